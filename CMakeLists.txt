@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.20)
+project(placegrasp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+option(PLACEGRASP_BUILD_TESTS "Build the gtest suites" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(experiments)
+add_subdirectory(cli)
+
+if(PLACEGRASP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

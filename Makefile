@@ -1,0 +1,30 @@
+# The two README commands and a few helpers. Every target installs missing Debian packages first.
+BUILD_DIR ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
+	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
+	-DPython3_EXECUTABLE=/usr/bin/python3
+
+.PHONY: deps configure build demo test clean format
+
+deps:
+	@scripts/install-deps
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS) > $(BUILD_DIR).configure.log 2>&1 || \
+	(cat $(BUILD_DIR).configure.log; exit 1)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+demo: build
+	$(BUILD_DIR)/cli/placegrasp demo --out demo_out
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+
+format:
+	clang-format -i $$(git ls-files '*.h' '*.cc')
+
+clean:
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log demo_out

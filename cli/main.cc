@@ -1,0 +1,188 @@
+// The `placegrasp` command line: parse, call the libraries, print. Errors are one sentence on
+// stderr and a non-zero exit; outputs appear whole or not at all.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/atomic_file.h"
+#include "core/mesh_io.h"
+#include "core/mesh_report.h"
+#include "core/result_output.h"
+#include "core/scene.h"
+#include "core/task_filter.h"
+#include "experiments/default_tasks.h"
+
+namespace placegrasp {
+namespace {
+
+constexpr int kInputError = 2;
+
+struct FilterArguments {
+  std::string scene;
+  std::string method = "discrete";
+  std::string mode = "conservative";
+  std::optional<double> d_safe, step_linear, step_angle;
+  bool all_placements = false;
+  std::string out, export_ply;
+};
+
+void AddFilterOptions(CLI::App* command, FilterArguments* a) {
+  command->add_option("--method", a->method, "placement search: discrete")->capture_default_str();
+  command->add_option("--mode", a->mode, "clearance decision: conservative | nominal")
+      ->capture_default_str();
+  command->add_option("--d-safe", a->d_safe, "clearance margin in metres (overrides the scene)");
+  command->add_option("--step-linear", a->step_linear, "step of every linear factor [m]");
+  command->add_option("--step-angle", a->step_angle, "step of every rotation factor [rad]");
+  command->add_flag("--all-placements", a->all_placements,
+                    "check every placement instead of stopping at the first feasible one");
+  command->add_option("--export-ply", a->export_ply, "also write a coloured PLY of the result");
+}
+
+TaskFilterOptions ToOptions(const FilterArguments& a) {
+  if (a.method != "discrete") {
+    throw std::invalid_argument("unknown --method '" + a.method +
+                                "'; the methods in this build are: discrete");
+  }
+  TaskFilterOptions options;
+  options.mode = ClearanceModeFromString(a.mode);
+  options.d_safe = a.d_safe;
+  options.step_linear = a.step_linear;
+  options.step_angle = a.step_angle;
+  options.all_placements = a.all_placements;
+  options.Validate();
+  return options;
+}
+
+void PrintSummary(const TaskFilterRun& run) {
+  long feasible = 0, pick = 0, place = 0;
+  for (const auto& d : run.filter.decisions) {
+    feasible += d.verdict == GraspVerdict::kOk;
+    pick += d.verdict == GraspVerdict::kPickCollision;
+    place += d.verdict == GraspVerdict::kNoFeasiblePlacement;
+  }
+  std::printf("%-28s %ld\n", "grasps", static_cast<long>(run.grasps.size()));
+  std::printf("%-28s %ld\n", "placements per grasp", static_cast<long>(run.placements.size()));
+  std::printf("%-28s %ld\n", "feasible (ok)", feasible);
+  std::printf("%-28s %ld\n", "rejected: pick_collision", pick);
+  std::printf("%-28s %ld\n", "rejected: no placement", place);
+  if (run.filter.selected >= 0) {
+    const Grasp& g = run.grasps[run.filter.selected];
+    std::printf("%-28s grasp %d (quality %.3f, width %.4f m)\n", "selected", g.id, g.quality,
+                g.width);
+  } else {
+    std::printf("%-28s none (no grasp is task-feasible)\n", "selected");
+  }
+  std::printf("%-28s %s, d_safe %.4f m\n", "clearance", ToString(run.mode), run.d_safe);
+  if (run.grid) {
+    const auto& dims = run.grid->lattice().dims;
+    std::printf("%-28s %d x %d x %d at %.4f m, %.2f s\n", "sdf grid", dims.x(), dims.y(),
+                dims.z(), run.grid->lattice().voxel, run.grid_seconds);
+  }
+  std::printf("%-28s %.3f s (total %.3f s)\n", "filter", run.filter.seconds, run.total_seconds);
+}
+
+void WriteRunOutputs(const Scene& scene, const TaskFilterRun& run, const std::string& method,
+                     const std::string& result_path, const std::string& ply_path,
+                     OutputFiles* outputs) {
+  outputs->AddText(result_path, ResultToJson(scene, run, method).dump(1) + "\n");
+  if (!ply_path.empty()) {
+    outputs->Add(ply_path, [&](const std::string& temporary) {
+      WritePly(ResultVisualisation(scene, run), temporary);
+    });
+  }
+}
+
+int RunFilter(const FilterArguments& a) {
+  const TaskFilterOptions options = ToOptions(a);
+  const Scene scene = LoadScene(a.scene);
+  const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), options);
+  OutputFiles outputs;
+  WriteRunOutputs(scene, run, a.method, a.out, a.export_ply, &outputs);
+  outputs.Commit();
+  PrintSummary(run);
+  std::printf("wrote %s%s%s\n", a.out.c_str(), a.export_ply.empty() ? "" : " and ",
+              a.export_ply.c_str());
+  return 0;
+}
+
+int RunDemo(const std::string& task, const std::string& out_dir) {
+  Scene scene = DefaultTask(task);
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  scene.path = (dir / "scene.yaml").string();
+  const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), TaskFilterOptions{});
+  OutputFiles outputs;
+  outputs.AddText((dir / "scene.yaml").string(), SceneToYaml(scene, "grasps.json"));
+  outputs.AddText((dir / "grasps.json").string(), GraspsToJson(run.grasps));
+  WriteRunOutputs(scene, run, "discrete", (dir / "result.json").string(),
+                  (dir / "scene.ply").string(), &outputs);
+  outputs.Commit();
+  std::printf("task %s\n", task.c_str());
+  PrintSummary(run);
+  std::printf("wrote %s/{scene.yaml, grasps.json, result.json, scene.ply}\n", out_dir.c_str());
+  std::printf("repeat with: placegrasp filter %s/scene.yaml --out %s/result.json\n",
+              out_dir.c_str(), out_dir.c_str());
+  return 0;
+}
+
+int RunInspect(const std::string& path, double scale) {
+  const TriangleMesh mesh = LoadMesh(path).Scaled(scale);
+  const MeshReport report = AnalyseMesh(mesh);
+  std::printf("mesh %s (scale %g)\n%s", path.c_str(), scale, FormatMeshReport(report).c_str());
+  try {
+    CheckMeshPlausible(report, MeshRole::kObject, "as an object, it");
+    std::printf("units             plausible for an object in metres\n");
+  } catch (const std::invalid_argument& e) {
+    std::printf("units             warning: %s\n", e.what());
+  }
+  return 0;
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"placegrasp: task-oriented picking under placing constraints"};
+  app.require_subcommand(1);
+
+  FilterArguments filter;
+  CLI::App* filter_cmd = app.add_subcommand("filter", "decide which grasps are task-feasible");
+  filter_cmd->add_option("scene", filter.scene, "scene file (YAML)")->required();
+  filter_cmd->add_option("--out", filter.out, "result file (JSON)")->required();
+  AddFilterOptions(filter_cmd, &filter);
+
+  std::string task = "mug-hanging", demo_out = "placegrasp_demo";
+  CLI::App* demo_cmd = app.add_subcommand("demo", "run a built-in task end to end");
+  demo_cmd->add_option("--task", task, "built-in task")->capture_default_str();
+  demo_cmd->add_option("--out", demo_out, "output folder")->capture_default_str();
+
+  std::string mesh_path;
+  double scale = 1.0;
+  CLI::App* inspect_cmd = app.add_subcommand("inspect", "report on a mesh file");
+  inspect_cmd->add_option("mesh", mesh_path, "mesh file")->required();
+  inspect_cmd->add_option("--scale", scale, "scale applied to the vertices")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*filter_cmd) return RunFilter(filter);
+    if (*demo_cmd) return RunDemo(task, demo_out);
+    if (*inspect_cmd) {
+      if (!(scale > 0)) throw std::invalid_argument("--scale must be positive");
+      return RunInspect(mesh_path, scale);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "placegrasp: error: %s\n", e.what());
+    return kInputError;
+  }
+  return kInputError;
+}
+
+}  // namespace
+}  // namespace placegrasp
+
+int main(int argc, char** argv) { return placegrasp::Main(argc, argv); }

@@ -1,0 +1,173 @@
+#include "core/antipodal_sampler.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <tbb/parallel_for.h>
+
+#include "core/mesh_sdf.h"
+
+namespace placegrasp {
+
+void AntipodalOptions::Validate() const {
+  const auto require = [](bool ok, const char* message) {
+    if (!ok) throw std::invalid_argument(std::string("antipodal sampler: ") + message);
+  };
+  require(count > 0, "count must be positive");
+  require(friction > 0 && std::isfinite(friction), "friction must be positive");
+  require(approach_angles > 0, "approach_angles must be positive");
+  require(min_width >= 0 && finger_margin >= 0, "min_width and finger_margin must be ≥ 0");
+  require(sample_spacing > 0, "sample_spacing must be positive");
+}
+
+namespace {
+
+constexpr double kRayStartDepth = 0.001;  // metres below the surface where contact rays start
+
+struct Candidate {
+  Eigen::Isometry3d X_OG;
+  double width, quality;
+};
+
+// True when some point of the rectangle [u0,u1]×[v0,v1] on a box face lies deeper than
+// `tolerance` inside the object. Lipschitz culling: no point of a patch is deeper than the
+// centre's distance minus the patch's half-diagonal, so most of the palm is dismissed at once;
+// patches are split until they are no larger than `spacing`, then their corners decide.
+bool PatchPenetrates(const MeshSdf& object, const Eigen::Isometry3d& X_OB, int axis, double side,
+                     const Eigen::Vector3d& half, double u0, double u1, double v0, double v1,
+                     double spacing, double tolerance) {
+  const int u_axis = (axis + 1) % 3, v_axis = (axis + 2) % 3;
+  const auto point = [&](double u, double v) {
+    Eigen::Vector3d p_B;
+    p_B[axis] = side * half[axis], p_B[u_axis] = u, p_B[v_axis] = v;
+    return X_OB * p_B;
+  };
+  const double d = object.Distance(point(0.5 * (u0 + u1), 0.5 * (v0 + v1)));
+  if (d < -tolerance) return true;
+  if (d - 0.5 * std::hypot(u1 - u0, v1 - v0) >= -tolerance) return false;
+  if (u1 - u0 <= spacing && v1 - v0 <= spacing) {
+    for (double u : {u0, u1}) {
+      for (double v : {v0, v1}) {
+        if (object.Distance(point(u, v)) < -tolerance) return true;
+      }
+    }
+    return false;
+  }
+  if (u1 - u0 >= v1 - v0) {
+    const double um = 0.5 * (u0 + u1);
+    return PatchPenetrates(object, X_OB, axis, side, half, u0, um, v0, v1, spacing, tolerance) ||
+           PatchPenetrates(object, X_OB, axis, side, half, um, u1, v0, v1, spacing, tolerance);
+  }
+  const double vm = 0.5 * (v0 + v1);
+  return PatchPenetrates(object, X_OB, axis, side, half, u0, u1, v0, vm, spacing, tolerance) ||
+         PatchPenetrates(object, X_OB, axis, side, half, u0, u1, vm, v1, spacing, tolerance);
+}
+
+bool BoxPenetrates(const MeshSdf& object, const Eigen::Isometry3d& X_OB,
+                   const Eigen::Vector3d& size, double spacing, double tolerance) {
+  const Eigen::Vector3d half = 0.5 * size;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u_axis = (axis + 1) % 3, v_axis = (axis + 2) % 3;
+    for (double side : {1.0, -1.0}) {
+      if (PatchPenetrates(object, X_OB, axis, side, half, -half[u_axis], half[u_axis],
+                          -half[v_axis], half[v_axis], spacing, tolerance)) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X_WO0,
+                                         const GripperGeometry& geometry,
+                                         const AntipodalOptions& options) {
+  options.Validate();
+  const MeshSdf object(mesh_O, "the object mesh");
+  const TriangleMesh& mesh = object.mesh();
+  const GripperModel gripper(geometry, options.sample_spacing);  // for Boxes() only
+  std::vector<double> cumulative_area;
+  double total = 0;
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+    cumulative_area.push_back(total += mesh.FaceArea(f));
+  }
+  const double cos_cone = std::cos(std::atan(options.friction));
+  const double penetration_tolerance = 1e-4;  // samples may touch the surface, not enter it
+  std::mt19937_64 rng(options.seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+
+  std::vector<Grasp> grasps;
+  const int batch = 64, max_batches = std::max(50, options.count);
+  for (int b = 0; b < max_batches && static_cast<int>(grasps.size()) < options.count; ++b) {
+    // Candidates are drawn sequentially (determinism), checked in parallel.
+    std::vector<Candidate> candidates;
+    for (int s = 0; s < batch; ++s) {
+      const double r = uniform(rng) * total, u = uniform(rng), v = uniform(rng);
+      const double phase = uniform(rng);
+      const int face = static_cast<int>(
+          std::lower_bound(cumulative_area.begin(), cumulative_area.end(), r) -
+          cumulative_area.begin());
+      const Eigen::Vector3i& f = mesh.faces[std::min<size_t>(face, mesh.faces.size() - 1)];
+      const double su = std::sqrt(u);
+      const Eigen::Vector3d p = (1 - su) * mesh.vertices[f[0]] + su * (1 - v) * mesh.vertices[f[1]] +
+                                su * v * mesh.vertices[f[2]];
+      const Eigen::Vector3d axis = -mesh.FaceNormal(face);
+      // Cast from just inside the surface: on scanned meshes a ray that starts on a bumpy face
+      // clips its neighbours; from inside, the first hit is where the ray leaves the object.
+      const Eigen::Vector3d start = p + kRayStartDepth * axis;
+      if (object.Distance(start) >= 0) continue;
+      const auto hit = object.FirstHit(start, axis, geometry.max_opening);
+      if (!hit || kRayStartDepth + hit->distance < options.min_width) continue;
+      const double alignment = hit->normal.dot(axis);  // outward normal at q along the axis
+      if (alignment < cos_cone) continue;
+      const double contact_width = kRayStartDepth + hit->distance;
+      const double width = contact_width + 2 * options.finger_margin;
+      if (width > geometry.max_opening) continue;
+      // Approach directions perpendicular to the closing axis y = axis.
+      const Eigen::Vector3d y = axis;
+      const Eigen::Vector3d seed_dir =
+          std::abs(y.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d z0 = (seed_dir - seed_dir.dot(y) * y).normalized();
+      for (int k = 0; k < options.approach_angles; ++k) {
+        const double angle = 2 * M_PI * (k + phase) / options.approach_angles;
+        const Eigen::Vector3d z = Eigen::AngleAxisd(angle, y) * z0;
+        Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
+        X_OG.linear() << y.cross(z), y, z;
+        // Grasp depth: the contacts sit at z_G = depth on the pads, between the TCP (0) and
+        // 80% of the way to the fingertips, so short handles and shallow rims can be held
+        // without the fingertips running into the body.
+        const double depth = 0.4 * geometry.finger_length * uniform(rng);
+        X_OG.translation() = 0.5 * (p + hit->point) - depth * z;
+        const double quality = (alignment - cos_cone) / (1 - cos_cone);
+        candidates.push_back({X_OG, width, std::clamp(quality, 0.0, 1.0)});
+      }
+    }
+    std::vector<char> accepted(candidates.size(), 0);
+    tbb::parallel_for(size_t{0}, candidates.size(), [&](size_t i) {
+      const Candidate& c = candidates[i];
+      for (const GripperBox& box : gripper.Boxes(c.width)) {
+        if (BoxPenetrates(object, c.X_OG * box.X_GB, box.size, options.sample_spacing,
+                          penetration_tolerance)) {
+          return;
+        }
+      }
+      accepted[i] = 1;
+    });
+    for (size_t i = 0; i < candidates.size() && static_cast<int>(grasps.size()) < options.count;
+         ++i) {
+      if (!accepted[i]) continue;
+      Grasp g;
+      g.id = static_cast<int>(grasps.size());
+      g.X_WG = X_WO0 * candidates[i].X_OG;
+      g.width = candidates[i].width;
+      g.quality = candidates[i].quality;
+      g.source = "antipodal";
+      grasps.push_back(g);
+    }
+  }
+  return grasps;
+}
+
+}  // namespace placegrasp

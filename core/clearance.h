@@ -1,0 +1,85 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/environment.h"
+#include "core/gripper.h"
+#include "core/signed_distance_field.h"
+
+namespace placegrasp {
+
+/// conservative: "clear" guarantees the exact clearance ≥ d_safe (bound C below).
+/// nominal: raw field values at the samples; faster decisions that may be wrong near thin
+/// features, sharp corners or where samples straddle a small part.
+enum class ClearanceMode { kConservative, kNominal };
+
+const char* ToString(ClearanceMode mode);
+/// @throws std::invalid_argument for anything but "conservative" or "nominal".
+ClearanceMode ClearanceModeFromString(const std::string& name);
+
+/// The gripper at one grasp's width, prepared once per grasp: surface samples p_Gj and boxes.
+struct PreparedGripper {
+  double width = 0;
+  std::vector<Eigen::Vector3d> samples_G;
+  std::vector<GripperBox> boxes;
+};
+
+/// Decides φ(O_G, O_e) ≥ d_safe for gripper poses X_WG (Eq. 1c at g0, Eq. 1d at g_f).
+///
+/// Bound C (conservative mode). Let d* be the exact signed distance to the environment, f the
+/// field used (grid or exact) with f(p) − ErrorBound(p) ≤ d*(p) wherever that left side is ≥ 0
+/// (grid_sdf.h, bound G; exact fields have ErrorBound 0), and r_c the samples' covering radius.
+/// (a) Every point q of the gripper surface has a sample p_j with |q − p_j| ≤ r_c, and d* is
+///     1-Lipschitz, so d*(q) ≥ d*(p_j) − r_c ≥ min_j [f(p_j) − ErrorBound(p_j)] − r_c =: B.
+/// (b) If B ≥ d_safe ≥ 0 the gripper surface does not meet the environment, so each connected
+///     piece of the environment lies wholly outside or wholly inside the gripper. A piece
+///     inside would contain its representative point (environment.h), whose distance to the
+///     gripper boxes would then be < 0; when no such point is found, no piece is inside.
+/// (a) and (b) give: the gripper and the environment are disjoint and every gripper point is
+/// at least B from the environment, i.e. φ ≥ B ≥ d_safe. Nominal mode uses B' = min_j f(p_j).
+///
+/// Early out (both modes): the gripper lies in a sphere (c, R); if f(c) − ErrorBound(c) − R ≥
+/// d_safe the whole sphere, hence the gripper, is clear and no sample is evaluated.
+class ClearanceChecker {
+ public:
+  /// @throws std::invalid_argument when d_safe is negative or not finite.
+  ClearanceChecker(std::shared_ptr<const SignedDistanceField> field,
+                   std::vector<Eigen::Vector3d> environment_points, const GripperModel& gripper,
+                   ClearanceMode mode, double d_safe);
+
+  PreparedGripper Prepare(double width) const;
+
+  /// The clearance estimate: max(B, sphere bound) in conservative mode, max(B', sphere value)
+  /// in nominal mode; when an environment point lies inside the gripper, the (negative) depth
+  /// of the deepest one. IsClear(...) == (Clearance(...) ≥ d_safe). Evaluates every
+  /// sample. `queries` (optional) is incremented by the number of field queries.
+  double Clearance(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
+                   long* queries = nullptr) const;
+
+  /// Clearance(...) ≥ d_safe, with early outs (sphere test; first failing sample).
+  bool IsClear(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
+               long* queries = nullptr) const;
+
+  ClearanceMode mode() const { return mode_; }
+  double d_safe() const { return d_safe_; }
+  double covering_radius() const { return covering_radius_; }
+  const GripperModel& gripper() const { return gripper_; }
+  const SignedDistanceField& field() const { return *field_; }
+
+ private:
+  double SampleValue(const Eigen::Vector3d& p_W) const;
+  /// Most negative distance of an environment point inside the gripper boxes, or +inf.
+  double DeepestEnvironmentPoint(const PreparedGripper& gripper,
+                                 const Eigen::Isometry3d& X_WG) const;
+
+  std::shared_ptr<const SignedDistanceField> field_;
+  std::vector<Eigen::Vector3d> environment_points_;
+  GripperModel gripper_;
+  ClearanceMode mode_;
+  double d_safe_;
+  double covering_radius_;  // r_c in conservative mode, 0 in nominal mode
+};
+
+}  // namespace placegrasp

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+namespace placegrasp {
+
+/// A pose in a JSON file, in any form of DESIGN §2. @throws std::invalid_argument naming `what`.
+Eigen::Isometry3d PoseFromJson(const nlohmann::json& value, const std::string& what);
+
+/// `{"matrix": [[4 rows of 4]]}`, the form output files write.
+nlohmann::json PoseToJson(const Eigen::Isometry3d& pose);
+
+/// A vector as a JSON array.
+nlohmann::json VectorToJson(const Eigen::VectorXd& v);
+
+}  // namespace placegrasp

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/gripper.h"
+#include "core/placing_set.h"
+#include "core/procedural_meshes.h"
+#include "core/triangle_mesh.h"
+
+namespace placegrasp {
+
+/// One environment body: a primitive (DESIGN §2) or a mesh, placed by X_WP.
+struct EnvironmentPart {
+  enum class Shape { kBox, kSphere, kCylinder, kCapsule, kMesh };
+  Shape shape = Shape::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box
+  double radius = 0, length = 0;                   ///< sphere, cylinder, capsule
+  std::string mesh_path;                           ///< as written in the file
+  double scale = 1.0;
+  TriangleMesh mesh;  ///< mesh parts: loaded and scaled, in the part's frame
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  std::string name;   ///< "environment[i]" or the entry's `name:`
+
+  /// The part as a triangle mesh in world (primitives tessellated; for export).
+  TriangleMesh WorldMesh() const;
+};
+
+struct SceneObject {
+  std::optional<MugParameters> procedural_mug;  ///< set when the object is `procedural: {mug}`
+  std::string mesh_path;
+  double scale = 1.0;
+  TriangleMesh mesh_O;  ///< in the object frame, scaled
+  Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  ///< x0
+};
+
+/// Where the grasp candidates come from: a file, or a detector run on the object.
+struct GraspSource {
+  std::string file;      ///< resolved path, or empty
+  std::string detector;  ///< "antipodal" (more in later issues), or empty
+  int count = 200;
+  std::uint64_t seed = 0;
+};
+
+/// Discretisation settings: grid voxel and padding, gripper surface sample spacing, memory cap.
+struct SdfOptions {
+  double voxel = 0.002;
+  double padding = 0.03;
+  double sample_spacing = 0.004;
+  double max_memory_mb = 2048;
+  /// @throws std::invalid_argument naming the field that is not positive and finite.
+  void Validate() const;
+};
+
+/// A whole task (DESIGN §6): the object at x0, the environment, S_f, the gripper, d_safe, the
+/// grasp source and the SDF settings.
+struct Scene {
+  std::string path;  ///< the scene file, if loaded from one
+  SceneObject object;
+  std::vector<EnvironmentPart> environment;
+  PlacingSet placing_set;
+  GripperGeometry gripper;
+  double d_safe = 0.005;
+  GraspSource grasps;
+  SdfOptions sdf;
+};
+
+/// Loads and fully validates a scene file; relative paths are resolved against its folder.
+/// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong and what to do" for unknown keys,
+/// wrong types, NaN, non-orthonormal rotations, empty or reversed ranges, non-positive steps,
+/// missing files and implausible mesh units.
+Scene LoadScene(const std::string& path);
+
+/// The scene as YAML in the format LoadScene reads (poses as `matrix`, full precision). Paths
+/// are written as given; `grasps_file` replaces the grasp source when non-empty.
+std::string SceneToYaml(const Scene& scene, const std::string& grasps_file = "");
+
+}  // namespace placegrasp

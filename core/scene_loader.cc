@@ -1,0 +1,569 @@
+// Scene files (DESIGN §6): parsing with full validation, and writing.
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/mesh_io.h"
+#include "core/mesh_report.h"
+#include "core/pose.h"
+#include "core/procedural_meshes.h"
+#include "core/scene.h"
+
+namespace placegrasp {
+namespace {
+
+// Reads values from a YAML document; every error names the file, the line and the key path.
+class SceneReader {
+ public:
+  SceneReader(std::string file, std::filesystem::path directory)
+      : file_(std::move(file)), directory_(std::move(directory)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
+                         const std::string& message) const {
+    const int line = node.IsDefined() ? node.Mark().line + 1 : 0;
+    throw std::invalid_argument(file_ + ":" + (line > 0 ? std::to_string(line) : "?") + ": " +
+                                key + ": " + message);
+  }
+
+  void ExpectMap(const YAML::Node& node, const std::string& key,
+                 const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) Fail(node, key, "expected a mapping of keys");
+    for (const auto& entry : node) {
+      const std::string name = entry.first.as<std::string>();
+      if (!allowed.count(name)) {
+        std::string expected;
+        for (const auto& a : allowed) expected += (expected.empty() ? "" : ", ") + a;
+        Fail(entry.first, key.empty() ? name : key + "." + name,
+             "unknown key; expected one of " + expected);
+      }
+    }
+  }
+
+  YAML::Node Required(const YAML::Node& map, const std::string& name,
+                      const std::string& key) const {
+    const YAML::Node value = map[name];
+    if (!value.IsDefined() || value.IsNull()) {
+      Fail(map, Join(key, name), "missing; this key is required");
+    }
+    return value;
+  }
+
+  double Number(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) Fail(node, key, "expected a number");
+    double value = 0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(node, key, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) Fail(node, key, "must be a finite number, got " + node.Scalar());
+    return value;
+  }
+
+  double Positive(const YAML::Node& node, const std::string& key) const {
+    const double value = Number(node, key);
+    if (!(value > 0)) Fail(node, key, "must be positive, got " + node.Scalar());
+    return value;
+  }
+
+  std::vector<double> Numbers(const YAML::Node& node, const std::string& key,
+                              size_t expected) const {
+    if (!node.IsSequence()) Fail(node, key, "expected a list of " + std::to_string(expected) +
+                                                " numbers");
+    if (node.size() != expected) {
+      Fail(node, key, "expected " + std::to_string(expected) + " numbers, got " +
+                          std::to_string(node.size()));
+    }
+    std::vector<double> values;
+    for (size_t i = 0; i < node.size(); ++i) {
+      values.push_back(Number(node[i], key + "[" + std::to_string(i) + "]"));
+    }
+    return values;
+  }
+
+  Eigen::Vector3d Vector3(const YAML::Node& node, const std::string& key) const {
+    const auto v = Numbers(node, key, 3);
+    return {v[0], v[1], v[2]};
+  }
+
+  std::string String(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar() || node.Scalar().empty()) Fail(node, key, "expected a non-empty string");
+    return node.Scalar();
+  }
+
+  long Integer(const YAML::Node& node, const std::string& key, long lo, long hi) const {
+    const double value = Number(node, key);
+    if (value != std::floor(value) || value < lo || value > hi) {
+      Fail(node, key, "expected a whole number in [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "], got " + node.Scalar());
+    }
+    return static_cast<long>(value);
+  }
+
+  Eigen::Isometry3d Pose(const YAML::Node& node, const std::string& key) const {
+    ExpectMap(node, key, {"xyz", "rpy", "quat_wxyz", "matrix"});
+    PoseComponents components;
+    if (node["xyz"]) components.xyz = Numbers(node["xyz"], key + ".xyz", 3);
+    if (node["rpy"]) components.rpy = Numbers(node["rpy"], key + ".rpy", 3);
+    if (node["quat_wxyz"]) components.quat_wxyz = Numbers(node["quat_wxyz"], key + ".quat_wxyz", 4);
+    if (node["matrix"]) {
+      const YAML::Node rows = node["matrix"];
+      if (!rows.IsSequence() || rows.size() != 4) Fail(rows, key + ".matrix", "expected 4 rows");
+      components.matrix.emplace();
+      for (size_t r = 0; r < 4; ++r) {
+        components.matrix->push_back(
+            Numbers(rows[r], key + ".matrix[" + std::to_string(r) + "]", 4));
+      }
+    }
+    try {
+      return PoseFromComponents(components, key);
+    } catch (const std::invalid_argument& e) {
+      Fail(node, key, StripPrefix(e.what(), key));
+    }
+  }
+
+  // A path relative to the scene file's folder that must name an existing file.
+  std::string ExistingFile(const YAML::Node& node, const std::string& key) const {
+    const std::filesystem::path given = String(node, key);
+    const std::filesystem::path resolved = given.is_absolute() ? given : directory_ / given;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(resolved, ec)) {
+      Fail(node, key, "file '" + resolved.string() + "' does not exist");
+    }
+    return resolved.string();
+  }
+
+  TriangleMesh Mesh(const YAML::Node& mesh_node, const YAML::Node& scale_node, double* scale,
+                    MeshRole role, const std::string& key) const {
+    const std::string path = ExistingFile(mesh_node, key + ".mesh");
+    *scale = scale_node ? Positive(scale_node, key + ".scale") : 1.0;
+    TriangleMesh mesh;
+    try {
+      mesh = LoadMesh(path).Scaled(*scale);
+      CheckMeshPlausible(AnalyseMesh(mesh), role, "mesh '" + path + "'");
+    } catch (const std::invalid_argument& e) {
+      Fail(mesh_node, key + ".mesh", e.what());
+    }
+    return mesh;
+  }
+
+  static std::string Join(const std::string& key, const std::string& name) {
+    return key.empty() ? name : key + "." + name;
+  }
+
+ private:
+  static std::string StripPrefix(const std::string& message, const std::string& key) {
+    return message.rfind(key, 0) == 0 ? message.substr(key.size() + (message[key.size()] == ' '))
+                                      : message;
+  }
+
+  std::string file_;
+  std::filesystem::path directory_;
+};
+
+MugParameters ReadMug(const SceneReader& in, const YAML::Node& node, const std::string& key) {
+  in.ExpectMap(node, key, {"type", "radius", "height", "wall", "bottom", "handle_radius",
+                           "handle_thickness", "handle_height"});
+  const std::string type = in.String(in.Required(node, "type", key), key + ".type");
+  if (type != "mug") in.Fail(node["type"], key + ".type", "unknown procedural object '" + type +
+                                                               "'; the known one is mug");
+  MugParameters mug;
+  const std::pair<const char*, double*> fields[] = {
+      {"radius", &mug.radius},         {"height", &mug.height},
+      {"wall", &mug.wall},             {"bottom", &mug.bottom},
+      {"handle_radius", &mug.handle_radius}, {"handle_thickness", &mug.handle_thickness},
+      {"handle_height", &mug.handle_height}};
+  for (const auto& [name, field] : fields) {
+    if (node[name]) *field = in.Positive(node[name], key + "." + name);
+  }
+  try {
+    mug.Validate();
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node, key, e.what());
+  }
+  return mug;
+}
+
+SceneObject ReadObject(const SceneReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "object", {"mesh", "procedural", "scale", "pose"});
+  SceneObject object;
+  if (node["mesh"] && node["procedural"]) {
+    in.Fail(node, "object", "give either mesh or procedural, not both");
+  }
+  if (node["procedural"]) {
+    if (node["scale"]) in.Fail(node["scale"], "object.scale", "applies to meshes only");
+    object.procedural_mug = ReadMug(in, node["procedural"], "object.procedural");
+    object.mesh_O = MugMesh(*object.procedural_mug);
+  } else if (node["mesh"]) {
+    object.mesh_O = in.Mesh(node["mesh"], node["scale"], &object.scale, MeshRole::kObject, "object");
+    object.mesh_path = node["mesh"].Scalar();
+  } else {
+    in.Fail(node, "object", "needs `mesh: PATH` or `procedural: {type: mug, ...}`");
+  }
+  object.X_WO0 = in.Pose(in.Required(node, "pose", "object"), "object.pose");
+  return object;
+}
+
+EnvironmentPart ReadEnvironmentPart(const SceneReader& in, const YAML::Node& node,
+                                    const std::string& key) {
+  in.ExpectMap(node, key, {"mesh", "box", "sphere", "cylinder", "capsule", "pose", "scale", "name"});
+  EnvironmentPart part;
+  part.name = node["name"] ? in.String(node["name"], key + ".name") : key;
+  int shapes = 0;
+  for (const char* s : {"mesh", "box", "sphere", "cylinder", "capsule"}) shapes += node[s] ? 1 : 0;
+  if (shapes != 1) {
+    in.Fail(node, key, "needs exactly one of mesh, box, sphere, cylinder, capsule");
+  }
+  if (node["scale"] && !node["mesh"]) in.Fail(node["scale"], key + ".scale", "applies to meshes only");
+  if (node["mesh"]) {
+    part.shape = EnvironmentPart::Shape::kMesh;
+    part.mesh = in.Mesh(node["mesh"], node["scale"], &part.scale, MeshRole::kEnvironment, key);
+    part.mesh_path = node["mesh"].Scalar();
+  } else if (node["box"]) {
+    part.shape = EnvironmentPart::Shape::kBox;
+    in.ExpectMap(node["box"], key + ".box", {"size"});
+    part.size = in.Vector3(in.Required(node["box"], "size", key + ".box"), key + ".box.size");
+    for (int i = 0; i < 3; ++i) {
+      if (!(part.size[i] > 0)) {
+        in.Fail(node["box"]["size"], key + ".box.size", "every side must be positive");
+      }
+    }
+  } else if (node["sphere"]) {
+    part.shape = EnvironmentPart::Shape::kSphere;
+    in.ExpectMap(node["sphere"], key + ".sphere", {"radius"});
+    part.radius = in.Positive(in.Required(node["sphere"], "radius", key + ".sphere"),
+                              key + ".sphere.radius");
+  } else {
+    const bool cylinder = static_cast<bool>(node["cylinder"]);
+    const std::string shape_key = key + (cylinder ? ".cylinder" : ".capsule");
+    const YAML::Node shape = cylinder ? node["cylinder"] : node["capsule"];
+    part.shape = cylinder ? EnvironmentPart::Shape::kCylinder : EnvironmentPart::Shape::kCapsule;
+    in.ExpectMap(shape, shape_key, {"radius", "length"});
+    part.radius = in.Positive(in.Required(shape, "radius", shape_key), shape_key + ".radius");
+    part.length = in.Positive(in.Required(shape, "length", shape_key), shape_key + ".length");
+  }
+  part.X_WP = node["pose"] ? in.Pose(node["pose"], key + ".pose") : Eigen::Isometry3d::Identity();
+  return part;
+}
+
+PlacingFactor ReadFactor(const SceneReader& in, const YAML::Node& node, const std::string& key) {
+  in.ExpectMap(node, key, {"linear", "rotation"});
+  if (node.size() != 1) in.Fail(node, key, "needs exactly one of linear, rotation");
+  PlacingFactor factor;
+  const bool linear = static_cast<bool>(node["linear"]);
+  const std::string k = key + (linear ? ".linear" : ".rotation");
+  const YAML::Node body = linear ? node["linear"] : node["rotation"];
+  factor.kind = linear ? PlacingFactor::Kind::kLinear : PlacingFactor::Kind::kRotation;
+  if (linear) {
+    in.ExpectMap(body, k, {"axis", "range", "step"});
+  } else {
+    in.ExpectMap(body, k, {"axis", "point", "range", "step"});
+    factor.point = in.Vector3(in.Required(body, "point", k), k + ".point");
+  }
+  const YAML::Node axis = in.Required(body, "axis", k);
+  factor.axis = in.Vector3(axis, k + ".axis");
+  if (std::abs(factor.axis.norm() - 1.0) > 1e-9) {
+    std::ostringstream m;
+    m << "must be a unit vector, got norm " << factor.axis.norm() << "; normalise it";
+    in.Fail(axis, k + ".axis", m.str());
+  }
+  const YAML::Node range = in.Required(body, "range", k);
+  const auto bounds = in.Numbers(range, k + ".range", 2);
+  factor.lower = bounds[0], factor.upper = bounds[1];
+  if (!(factor.lower < factor.upper)) {
+    in.Fail(range, k + ".range",
+            std::string(factor.lower == factor.upper ? "is empty" : "is reversed") +
+                "; give [lower, upper] with lower < upper");
+  }
+  factor.step = in.Positive(in.Required(body, "step", k), k + ".step");
+  return factor;
+}
+
+PlacingSet ReadPlacingSet(const SceneReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "placing_set", {"nominal", "factors", "poses"});
+  if (node["poses"]) {
+    if (node["nominal"] || node["factors"]) {
+      in.Fail(node, "placing_set", "give either poses or nominal + factors, not both");
+    }
+    const YAML::Node poses = node["poses"];
+    if (!poses.IsSequence() || poses.size() == 0) {
+      in.Fail(poses, "placing_set.poses", "expected a non-empty list of poses");
+    }
+    std::vector<Eigen::Isometry3d> list;
+    for (size_t i = 0; i < poses.size(); ++i) {
+      list.push_back(in.Pose(poses[i], "placing_set.poses[" + std::to_string(i) + "]"));
+    }
+    return PlacingSet::Discrete(std::move(list));
+  }
+  const Eigen::Isometry3d nominal =
+      in.Pose(in.Required(node, "nominal", "placing_set"), "placing_set.nominal");
+  const YAML::Node factors = in.Required(node, "factors", "placing_set");
+  if (!factors.IsSequence() || factors.size() == 0) {
+    in.Fail(factors, "placing_set.factors", "expected a non-empty list of factors");
+  }
+  std::vector<PlacingFactor> list;
+  for (size_t i = 0; i < factors.size(); ++i) {
+    list.push_back(ReadFactor(in, factors[i], "placing_set.factors[" + std::to_string(i) + "]"));
+  }
+  return PlacingSet::Parametrised(nominal, std::move(list));
+}
+
+GripperGeometry ReadGripper(const SceneReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "gripper", {"preset", "finger_length", "finger_width", "finger_thickness",
+                                 "palm_size", "max_opening"});
+  GripperGeometry g;
+  if (node["preset"]) {
+    try {
+      g = GripperGeometry::FromPreset(in.String(node["preset"], "gripper.preset"));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["preset"], "gripper.preset", e.what());
+    }
+  }
+  const std::pair<const char*, double*> fields[] = {{"finger_length", &g.finger_length},
+                                                    {"finger_width", &g.finger_width},
+                                                    {"finger_thickness", &g.finger_thickness},
+                                                    {"max_opening", &g.max_opening}};
+  for (const auto& [name, field] : fields) {
+    if (node[name]) *field = in.Positive(node[name], std::string("gripper.") + name);
+  }
+  if (node["palm_size"]) {
+    g.palm_size = in.Vector3(node["palm_size"], "gripper.palm_size");
+    for (int i = 0; i < 3; ++i) {
+      if (!(g.palm_size[i] > 0)) {
+        in.Fail(node["palm_size"], "gripper.palm_size", "every side must be positive");
+      }
+    }
+  }
+  try {
+    g.Validate();
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node, "gripper", e.what());
+  }
+  return g;
+}
+
+GraspSource ReadGraspSource(const SceneReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "grasps", {"file", "detector", "count", "seed"});
+  GraspSource source;
+  if (node["file"]) {
+    if (node["detector"] || node["count"] || node["seed"]) {
+      in.Fail(node, "grasps", "give either file or detector (with count, seed), not both");
+    }
+    source.file = in.ExistingFile(node["file"], "grasps.file");
+    return source;
+  }
+  if (!node["detector"]) in.Fail(node, "grasps", "needs `file: PATH` or `detector: antipodal`");
+  source.detector = in.String(node["detector"], "grasps.detector");
+  if (source.detector != "antipodal") {
+    in.Fail(node["detector"], "grasps.detector",
+            "unknown detector '" + source.detector + "'; the available one is antipodal");
+  }
+  if (node["count"]) source.count = in.Integer(node["count"], "grasps.count", 1, 1000000);
+  if (node["seed"]) {
+    source.seed = in.Integer(node["seed"], "grasps.seed", 0, std::numeric_limits<int>::max());
+  }
+  return source;
+}
+
+SdfOptions ReadSdf(const SceneReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "sdf", {"voxel", "padding", "sample_spacing", "max_memory_mb"});
+  SdfOptions sdf;
+  if (node["voxel"]) sdf.voxel = in.Positive(node["voxel"], "sdf.voxel");
+  if (node["padding"]) sdf.padding = in.Positive(node["padding"], "sdf.padding");
+  if (node["sample_spacing"]) {
+    sdf.sample_spacing = in.Positive(node["sample_spacing"], "sdf.sample_spacing");
+  }
+  if (node["max_memory_mb"]) sdf.max_memory_mb = in.Positive(node["max_memory_mb"], "sdf.max_memory_mb");
+  return sdf;
+}
+
+}  // namespace
+
+void SdfOptions::Validate() const {
+  const std::pair<const char*, double> fields[] = {{"voxel", voxel},
+                                                   {"padding", padding},
+                                                   {"sample_spacing", sample_spacing},
+                                                   {"max_memory_mb", max_memory_mb}};
+  for (const auto& [name, value] : fields) {
+    if (!(value > 0) || !std::isfinite(value)) {
+      throw std::invalid_argument(std::string("sdf.") + name + " must be positive, got " +
+                                  std::to_string(value));
+    }
+  }
+}
+
+Scene LoadScene(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::invalid_argument("scene file '" + path + "' does not exist or is not a file");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) +
+                                ": not valid YAML: " + e.msg);
+  }
+  const SceneReader in(path, std::filesystem::path(path).parent_path());
+  if (!root.IsMap()) {
+    throw std::invalid_argument(path + ":1: the scene must be a mapping with object, "
+                                "environment, placing_set and grasps");
+  }
+  in.ExpectMap(root, "", {"object", "environment", "placing_set", "gripper", "d_safe", "grasps",
+                          "sdf"});
+  Scene scene;
+  scene.path = path;
+  scene.object = ReadObject(in, in.Required(root, "object", ""));
+  const YAML::Node environment = in.Required(root, "environment", "");
+  if (!environment.IsSequence() || environment.size() == 0) {
+    in.Fail(environment, "environment", "expected a non-empty list of parts");
+  }
+  for (size_t i = 0; i < environment.size(); ++i) {
+    scene.environment.push_back(
+        ReadEnvironmentPart(in, environment[i], "environment[" + std::to_string(i) + "]"));
+  }
+  scene.placing_set = ReadPlacingSet(in, in.Required(root, "placing_set", ""));
+  if (root["gripper"]) scene.gripper = ReadGripper(in, root["gripper"]);
+  if (root["d_safe"]) {
+    scene.d_safe = in.Number(root["d_safe"], "d_safe");
+    if (scene.d_safe < 0) in.Fail(root["d_safe"], "d_safe", "must be ≥ 0 metres");
+  }
+  scene.grasps = ReadGraspSource(in, in.Required(root, "grasps", ""));
+  if (root["sdf"]) scene.sdf = ReadSdf(in, root["sdf"]);
+  return scene;
+}
+
+namespace {
+
+void EmitPose(YAML::Emitter& out, const Eigen::Isometry3d& pose) {
+  out << YAML::Flow << YAML::BeginMap << YAML::Key << "matrix" << YAML::Value << YAML::BeginSeq;
+  for (int r = 0; r < 4; ++r) {
+    out << YAML::BeginSeq;
+    for (int c = 0; c < 4; ++c) out << pose.matrix()(r, c);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+void EmitVector(YAML::Emitter& out, const Eigen::Vector3d& v) {
+  out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(std::numeric_limits<double>::max_digits10);
+  out << YAML::BeginMap;
+  out << YAML::Key << "object" << YAML::Value << YAML::BeginMap;
+  if (scene.object.procedural_mug) {
+    const MugParameters& m = *scene.object.procedural_mug;
+    out << YAML::Key << "procedural" << YAML::Value << YAML::BeginMap << YAML::Key << "type"
+        << YAML::Value << "mug" << YAML::Key << "radius" << YAML::Value << m.radius << YAML::Key
+        << "height" << YAML::Value << m.height << YAML::Key << "wall" << YAML::Value << m.wall
+        << YAML::Key << "bottom" << YAML::Value << m.bottom << YAML::Key << "handle_radius"
+        << YAML::Value << m.handle_radius << YAML::Key << "handle_thickness" << YAML::Value
+        << m.handle_thickness << YAML::Key << "handle_height" << YAML::Value << m.handle_height
+        << YAML::EndMap;
+  } else {
+    out << YAML::Key << "mesh" << YAML::Value << scene.object.mesh_path << YAML::Key << "scale"
+        << YAML::Value << scene.object.scale;
+  }
+  out << YAML::Key << "pose" << YAML::Value;
+  EmitPose(out, scene.object.X_WO0);
+  out << YAML::EndMap;
+
+  out << YAML::Key << "environment" << YAML::Value << YAML::BeginSeq;
+  for (const EnvironmentPart& part : scene.environment) {
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << part.name;
+    switch (part.shape) {
+      case EnvironmentPart::Shape::kBox:
+        out << YAML::Key << "box" << YAML::Value << YAML::BeginMap << YAML::Key << "size"
+            << YAML::Value;
+        EmitVector(out, part.size);
+        out << YAML::EndMap;
+        break;
+      case EnvironmentPart::Shape::kSphere:
+        out << YAML::Key << "sphere" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+            << "radius" << YAML::Value << part.radius << YAML::EndMap;
+        break;
+      case EnvironmentPart::Shape::kCylinder:
+      case EnvironmentPart::Shape::kCapsule:
+        out << YAML::Key
+            << (part.shape == EnvironmentPart::Shape::kCylinder ? "cylinder" : "capsule")
+            << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "radius" << YAML::Value
+            << part.radius << YAML::Key << "length" << YAML::Value << part.length << YAML::EndMap;
+        break;
+      case EnvironmentPart::Shape::kMesh:
+        out << YAML::Key << "mesh" << YAML::Value << part.mesh_path << YAML::Key << "scale"
+            << YAML::Value << part.scale;
+        break;
+    }
+    out << YAML::Key << "pose" << YAML::Value;
+    EmitPose(out, part.X_WP);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+
+  const PlacingSet& set = scene.placing_set;
+  out << YAML::Key << "placing_set" << YAML::Value << YAML::BeginMap;
+  if (set.parametrised()) {
+    out << YAML::Key << "nominal" << YAML::Value;
+    EmitPose(out, set.nominal());
+    out << YAML::Key << "factors" << YAML::Value << YAML::BeginSeq;
+    for (const PlacingFactor& f : set.factors()) {
+      const bool linear = f.kind == PlacingFactor::Kind::kLinear;
+      out << YAML::BeginMap << YAML::Key << (linear ? "linear" : "rotation") << YAML::Value
+          << YAML::BeginMap << YAML::Key << "axis" << YAML::Value;
+      EmitVector(out, f.axis);
+      if (!linear) {
+        out << YAML::Key << "point" << YAML::Value;
+        EmitVector(out, f.point);
+      }
+      out << YAML::Key << "range" << YAML::Value << YAML::Flow << YAML::BeginSeq << f.lower
+          << f.upper << YAML::EndSeq << YAML::Key << "step" << YAML::Value << f.step
+          << YAML::EndMap << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  } else {
+    out << YAML::Key << "poses" << YAML::Value << YAML::BeginSeq;
+    for (const auto& pose : set.poses()) EmitPose(out, pose);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+
+  const GripperGeometry& g = scene.gripper;
+  out << YAML::Key << "gripper" << YAML::Value << YAML::BeginMap << YAML::Key << "preset"
+      << YAML::Value << g.preset << YAML::Key << "finger_length" << YAML::Value << g.finger_length
+      << YAML::Key << "finger_width" << YAML::Value << g.finger_width << YAML::Key
+      << "finger_thickness" << YAML::Value << g.finger_thickness << YAML::Key << "palm_size"
+      << YAML::Value;
+  EmitVector(out, g.palm_size);
+  out << YAML::Key << "max_opening" << YAML::Value << g.max_opening << YAML::EndMap;
+  out << YAML::Key << "d_safe" << YAML::Value << scene.d_safe;
+  out << YAML::Key << "grasps" << YAML::Value << YAML::BeginMap;
+  if (!grasps_file.empty()) {
+    out << YAML::Key << "file" << YAML::Value << grasps_file;
+  } else if (!scene.grasps.file.empty()) {
+    out << YAML::Key << "file" << YAML::Value << scene.grasps.file;
+  } else {
+    out << YAML::Key << "detector" << YAML::Value << scene.grasps.detector << YAML::Key << "count"
+        << YAML::Value << scene.grasps.count << YAML::Key << "seed" << YAML::Value
+        << scene.grasps.seed;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "sdf" << YAML::Value << YAML::BeginMap << YAML::Key << "voxel"
+      << YAML::Value << scene.sdf.voxel << YAML::Key << "padding" << YAML::Value
+      << scene.sdf.padding << YAML::Key << "sample_spacing" << YAML::Value
+      << scene.sdf.sample_spacing << YAML::Key << "max_memory_mb" << YAML::Value
+      << scene.sdf.max_memory_mb << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace placegrasp

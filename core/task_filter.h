@@ -1,0 +1,58 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/clearance.h"
+#include "core/discrete_filter.h"
+#include "core/environment.h"
+#include "core/grid_sdf.h"
+#include "core/scene.h"
+
+namespace placegrasp {
+
+/// Command-line style overrides of a scene's settings for one filter run.
+struct TaskFilterOptions {
+  ClearanceMode mode = ClearanceMode::kConservative;
+  std::optional<double> d_safe;
+  std::optional<double> step_linear;  ///< replaces the step of every linear factor
+  std::optional<double> step_angle;   ///< replaces the step of every rotation factor
+  bool all_placements = false;
+  /// @throws std::invalid_argument naming the option that is out of range.
+  void Validate() const;
+};
+
+/// Everything a run decided and what it used, for the result file and the summary.
+struct TaskFilterRun {
+  std::vector<Grasp> grasps;
+  std::vector<Placement> placements;
+  DiscreteFilterResult filter;
+  ClearanceMode mode = ClearanceMode::kConservative;
+  double d_safe = 0;
+  double covering_radius = 0;
+  std::vector<double> steps;            ///< per placing-set factor
+  std::shared_ptr<const GridSdf> grid;  ///< null when no query region met the environment
+  double grid_seconds = 0, total_seconds = 0;
+};
+
+/// The scene's grasp candidates: its grasps file, or its detector run on the object.
+std::vector<Grasp> CandidateGrasps(const Scene& scene);
+
+/// The steps used for each factor of the scene's placing set under the overrides.
+std::vector<double> PlacingSteps(const PlacingSet& set, const TaskFilterOptions& options);
+
+/// The box that every gripper sample of every grasp at g0 and at every g_f can reach: the
+/// union of the gripper's bounding spheres.
+Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
+                                 const std::vector<Placement>& placements,
+                                 const Eigen::Isometry3d& X_WO0, const GripperModel& gripper);
+
+/// Builds the environment field and its grid over the gripper's reach (clipped to the
+/// environment's bounds plus the padding), then runs the discrete filter (Eq. 1a–1e).
+/// @throws std::invalid_argument for invalid options or a grid over the memory cap.
+TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
+                            const TaskFilterOptions& options);
+
+}  // namespace placegrasp
