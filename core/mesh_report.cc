@@ -21,6 +21,7 @@ MeshReport AnalyseMesh(const TriangleMesh& mesh) {
   report.vertices = mesh.vertices.size();
   report.faces = mesh.faces.size();
   report.bounds = mesh.Bounds();
+  for (const auto& v : mesh.vertices) report.nonfinite_vertices += !v.allFinite();
   report.area = mesh.Area();
   const TriangleMesh welded = WeldVertices(mesh);
   std::vector<bool> used(welded.vertices.size(), false);
@@ -88,7 +89,8 @@ void CheckMeshPlausible(const MeshReport& report, MeshRole role, const std::stri
   if (report.faces == 0) {
     throw std::invalid_argument(what + " has no triangles; give a mesh with faces");
   }
-  if (!report.bounds.min().allFinite() || !report.bounds.max().allFinite()) {
+  if (report.nonfinite_vertices > 0 || !report.bounds.min().allFinite() ||
+      !report.bounds.max().allFinite()) {
     throw std::invalid_argument(what + " has NaN or infinite vertex coordinates; fix the file");
   }
   if (report.degenerate_faces == report.faces || report.area <= 0) {
@@ -98,9 +100,9 @@ void CheckMeshPlausible(const MeshReport& report, MeshRole role, const std::stri
   double lo = 0, hi = 0;
   const char* role_name = "";
   switch (role) {
-    case MeshRole::kObject: lo = 0.005, hi = 1.0, role_name = "graspable object"; break;
-    case MeshRole::kGripper: lo = 0.02, hi = 0.5, role_name = "gripper"; break;
-    case MeshRole::kEnvironment: lo = 0.0005, hi = 20.0, role_name = "environment part"; break;
+    case MeshRole::kObject: lo = 0.005, hi = 1.0, role_name = "a graspable object"; break;
+    case MeshRole::kGripper: lo = 0.02, hi = 0.5, role_name = "a gripper"; break;
+    case MeshRole::kEnvironment: lo = 0.0005, hi = 20.0, role_name = "an environment part"; break;
   }
   const double extent = report.Extent().maxCoeff();
   if (extent > hi) {
@@ -108,14 +110,14 @@ void CheckMeshPlausible(const MeshReport& report, MeshRole role, const std::stri
     const double typical = role == MeshRole::kEnvironment ? 0.5 : 0.15;
     const double scale = std::pow(10.0, std::round(std::log10(typical / extent)));
     std::ostringstream m;
-    m << what << " spans " << extent << " m, too large for a " << role_name
+    m << what << " spans " << extent << " m, too large for " << role_name
       << "; it is probably not in metres: set `scale: " << scale << "` (e.g. 0.001 for "
       << "millimetres, 0.01 for centimetres)";
     throw std::invalid_argument(m.str());
   }
   if (extent < lo) {
     std::ostringstream m;
-    m << what << " spans only " << extent << " m, too small for a " << role_name
+    m << what << " spans only " << extent << " m, too small for " << role_name
       << "; check its units and the `scale:` you set";
     throw std::invalid_argument(m.str());
   }

@@ -12,6 +12,7 @@ struct MeshReport {
   size_t vertices = 0;         ///< as loaded
   size_t welded_vertices = 0;  ///< distinct positions used by faces
   size_t faces = 0;
+  size_t nonfinite_vertices = 0;  ///< NaN or infinite coordinates
   size_t degenerate_faces = 0;  ///< zero area (collinear or repeated vertices)
   size_t boundary_edges = 0;    ///< edges used by one face
   size_t nonmanifold_edges = 0; ///< edges used by more than two faces

@@ -29,36 +29,26 @@ Eigen::Vector3d ToEigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
 // Which feature of a triangle holds the closest point: 0–2 vertex, 3–5 edge (k, k+1), 6 face.
 enum Feature { kVertex0 = 0, kEdge01 = 3, kFace = 6 };
 
-// Closest point on triangle abc to p with its feature (Ericson, Real-Time Collision Detection
-// §5.1.5). CGAL finds the triangle; this tells which pseudonormal applies.
-Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                                       int* feature) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return *feature = kVertex0, a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return *feature = kVertex0 + 1, b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    return *feature = kEdge01, Eigen::Vector3d(a + d1 / (d1 - d3) * ab);
+// Features closer than this to CGAL's closest point own it. Reading the feature off that one
+// point keeps the distance and the sign consistent; a point within a nanometre of an edge that
+// is called "edge" still gets the right sign, since the edge pseudonormal lies between the faces.
+constexpr double kFeatureTolerance = 1e-9;  // metres
+
+double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                         const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+int FeatureOf(const Eigen::Vector3d& c, const Eigen::Vector3d* v[3]) {
+  for (int k = 0; k < 3; ++k) {
+    if ((c - *v[k]).norm() <= kFeatureTolerance) return kVertex0 + k;
   }
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return *feature = kVertex0 + 2, c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    return *feature = kEdge01 + 2, Eigen::Vector3d(a + d2 / (d2 - d6) * ac);  // edge (2, 0)
+  for (int k = 0; k < 3; ++k) {
+    if (DistanceToSegment(c, *v[k], *v[(k + 1) % 3]) <= kFeatureTolerance) return kEdge01 + k;
   }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return *feature = kEdge01 + 1, Eigen::Vector3d(b + w * (c - b));
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  *feature = kFace;
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  return kFace;
 }
 
 }  // namespace
@@ -80,13 +70,12 @@ struct MeshSdf::Impl {
   double Evaluate(const Eigen::Vector3d& p, Eigen::Vector3d* closest,
                   Eigen::Vector3d* normal) const {
     const auto [cgal_point, id] = tree.closest_point_and_primitive(ToCgal(p));
-    (void)cgal_point;
     const int face = static_cast<int>(id - triangles.begin());
     const Eigen::Vector3i& f = mesh.faces[face];
-    int feature = kFace;
-    *closest = ClosestPointOnTriangle(p, mesh.vertices[f[0]], mesh.vertices[f[1]],
-                                      mesh.vertices[f[2]], &feature);
-    *normal = Pseudonormal(face, feature);
+    const Eigen::Vector3d* corners[3] = {&mesh.vertices[f[0]], &mesh.vertices[f[1]],
+                                         &mesh.vertices[f[2]]};
+    *closest = ToEigen(cgal_point);
+    *normal = Pseudonormal(face, FeatureOf(*closest, corners));
     const Eigen::Vector3d offset = p - *closest;
     const double distance = offset.norm();
     return offset.dot(*normal) >= 0 ? distance : -distance;
@@ -125,14 +114,15 @@ MeshSdf::MeshSdf(const TriangleMesh& mesh_W, const std::string& what) : impl_(ne
       const Eigen::Vector3d e1 = (m.mesh.vertices[f[(k + 1) % 3]] - v).normalized();
       const Eigen::Vector3d e2 = (m.mesh.vertices[f[(k + 2) % 3]] - v).normalized();
       m.vertex_normals[f[k]] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * n;
-      edge_sum[std::minmax(f[k], f[(k + 1) % 3])] += n;
+      // emplace with an explicit zero: Eigen's default constructor leaves vectors uninitialised.
+      edge_sum.emplace(std::minmax(f[k], f[(k + 1) % 3]), Eigen::Vector3d::Zero()).first->second += n;
     }
   }
   for (auto& n : m.vertex_normals) n.normalize();
   for (int fi = 0; fi < face_count; ++fi) {
     const Eigen::Vector3i& f = m.mesh.faces[fi];
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d sum = edge_sum[std::minmax(f[k], f[(k + 1) % 3])];
+      const Eigen::Vector3d sum = edge_sum.at(std::minmax(f[k], f[(k + 1) % 3]));
       // Opposite faces of a zero-thickness sheet cancel; fall back to this face's normal.
       m.edge_normals[fi][k] = sum.norm() > 1e-12 ? Eigen::Vector3d(sum.normalized())
                                                  : m.face_normals[fi];

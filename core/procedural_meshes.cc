@@ -145,10 +145,10 @@ TriangleMesh MugMesh(const MugParameters& m, int segments) {
     handle.vertices.push_back(c / around);
     for (int j = 0; j < around; ++j) {
       const int a = end * around + j, b = end * around + (j + 1) % around;
-      if (end == 0) {
-        handle.faces.emplace_back(centre, b, a);
-      } else {
+      if (end == 0) {  // wound to match the tube's faces
         handle.faces.emplace_back(centre, a, b);
+      } else {
+        handle.faces.emplace_back(centre, b, a);
       }
     }
   }

@@ -47,8 +47,11 @@ class SceneReader {
   YAML::Node Required(const YAML::Node& map, const std::string& name,
                       const std::string& key) const {
     const YAML::Node value = map[name];
-    if (!value.IsDefined() || value.IsNull()) {
-      Fail(map, Join(key, name), "missing; this key is required");
+    if (!value.IsDefined()) Fail(map, Join(key, name), "missing; this key is required");
+    if (value.IsNull()) {  // point at the key: a null value's mark is the next token's line
+      for (const auto& entry : map) {
+        if (entry.first.Scalar() == name) Fail(entry.first, Join(key, name), "has no value");
+      }
     }
     return value;
   }

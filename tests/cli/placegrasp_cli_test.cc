@@ -1,0 +1,153 @@
+// End-to-end tests of the `placegrasp` executable: exit codes, stderr sentences, output files.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_utilities/test_data.h"
+
+namespace placegrasp {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+CliRun Cli(const std::string& arguments, const test::TemporaryDirectory& dir) {
+  const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
+  const int status = std::system((std::string(PLACEGRASP_CLI) + " " + arguments + " > " + out +
+                                  " 2> " + err).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
+}
+
+bool Exists(const std::string& path) { return std::filesystem::exists(path); }
+
+TEST(PlacegraspCli, DemoWritesFourFilesThatFilterReproduces) {
+  test::TemporaryDirectory dir;
+  const std::string out = dir.File("demo");
+  const CliRun demo = Cli("demo --out " + out, dir);
+  ASSERT_EQ(demo.exit_code, 0) << demo.err;
+  for (const char* file : {"scene.yaml", "grasps.json", "result.json", "scene.ply"}) {
+    EXPECT_TRUE(Exists(out + "/" + file)) << file;
+  }
+  EXPECT_NE(demo.out.find("rejected: no placement"), std::string::npos) << demo.out;
+  const auto first = nlohmann::json::parse(ReadFile(out + "/result.json"));
+  const CliRun again = Cli("filter " + out + "/scene.yaml --out " + dir.File("again.json"), dir);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const auto second = nlohmann::json::parse(ReadFile(dir.File("again.json")));
+  EXPECT_EQ(first["counts"], second["counts"]);
+  EXPECT_EQ(first["selected"]["id"], second["selected"]["id"]);
+  ASSERT_EQ(first["grasps"].size(), second["grasps"].size());
+  for (size_t i = 0; i < first["grasps"].size(); ++i) {
+    EXPECT_EQ(first["grasps"][i]["reason"], second["grasps"][i]["reason"]) << i;
+  }
+  // Every documented field is there.
+  for (const char* key : {"method", "mode", "d_safe", "checks", "selected", "counts", "timings",
+                          "sdf", "placing_set", "grasps"}) {
+    EXPECT_TRUE(first.contains(key)) << key;
+  }
+  const auto& g = first["selected"];
+  for (const char* key : {"id", "quality", "width", "pose", "pick_clearance", "feasible",
+                          "reason", "witness", "placements_checked", "sdf_queries"}) {
+    EXPECT_TRUE(g.contains(key)) << key;
+  }
+  for (const char* key : {"theta", "x_f", "g_f", "place_clearance", "placement_index"}) {
+    EXPECT_TRUE(g["witness"].contains(key)) << key;
+  }
+}
+
+TEST(PlacegraspCli, FilterOptionsChangeTheRun) {
+  test::TemporaryDirectory dir;
+  ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
+  const std::string scene = dir.File("demo") + "/scene.yaml";
+  const CliRun run = Cli("filter " + scene + " --mode nominal --d-safe 0.01 --step-linear 0.01 "
+                      "--step-angle 0.2 --all-placements --out " + dir.File("r.json") +
+                      " --export-ply " + dir.File("r.ply"), dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto result = nlohmann::json::parse(ReadFile(dir.File("r.json")));
+  EXPECT_EQ(result["mode"], "nominal");
+  EXPECT_DOUBLE_EQ(result["d_safe"].get<double>(), 0.01);
+  EXPECT_EQ(result["counts"]["placements"], 7 * 5);  // 0.06 m / 0.01, 0.8 rad / 0.2
+  EXPECT_TRUE(result["grasps"][0].contains("feasible_placements"));
+  EXPECT_TRUE(Exists(dir.File("r.ply")));
+}
+
+// Every bad input: one sentence on stderr, a non-zero exit below 128, no output file.
+TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
+  test::TemporaryDirectory dir;
+  ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
+  const std::string scene = dir.File("demo") + "/scene.yaml";
+  std::ofstream(dir.File("bad.yaml")) << ReadFile(scene) + "colour: red\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"filter " + dir.File("missing.yaml"), "scene file '" + dir.File("missing.yaml") +
+                                                 "' does not exist or is not a file"},
+      {"filter " + scene + " --method simplex",
+       "unknown --method 'simplex'; the methods in this build are: discrete"},
+      {"filter " + scene + " --d-safe -0.01",
+       "--d-safe must be a non-negative length in metres, got -0.010000"},
+      {"filter " + scene + " --step-linear 0", "--step-linear must be positive, got 0.000000"},
+      {"filter " + scene + " --mode exact", "unknown clearance mode 'exact'; use conservative or "
+                                            "nominal"},
+      {"filter " + dir.File("bad.yaml"), dir.File("bad.yaml") + ":"},
+  };
+  for (const auto& [arguments, message] : cases) {
+    const std::string out = dir.File("out.json");
+    const CliRun run = Cli(arguments + " --out " + out, dir);
+    EXPECT_GT(run.exit_code, 0) << arguments;
+    EXPECT_LT(run.exit_code, 128) << arguments;
+    EXPECT_NE(run.err.find("placegrasp: error: " + message), std::string::npos)
+        << arguments << "\n" << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_FALSE(Exists(out)) << arguments;
+  }
+  // An output folder that does not exist: no file, no temporary left behind.
+  const CliRun run = Cli("filter " + scene + " --out " + dir.File("nowhere/out.json"), dir);
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("cannot write"), std::string::npos) << run.err;
+  EXPECT_FALSE(Exists(dir.File("nowhere")));
+  // A PLY that cannot be written leaves no result file either.
+  const CliRun ply = Cli("filter " + scene + " --out " + dir.File("r.json") + " --export-ply " +
+                      dir.File("nowhere/r.ply"), dir);
+  EXPECT_EQ(ply.exit_code, 2);
+  EXPECT_FALSE(Exists(dir.File("r.json")));
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+  }
+}
+
+TEST(PlacegraspCli, InspectReportsAMesh) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  test::TemporaryDirectory dir;
+  const CliRun run = Cli("inspect " + data + "/meshes/ycb/025_mug/nontextured.ply", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("closed            yes"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("plausible for an object in metres"), std::string::npos) << run.out;
+  const CliRun dave = Cli("inspect " + data + "/meshes/dave/m_to_f_plug/Electrical-Plug.dae", dir);
+  EXPECT_NE(dave.out.find("set `scale: 0.1`"), std::string::npos) << dave.out;
+}
+
+TEST(PlacegraspCli, FilterRunsTheRealMeshConfig) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  test::TemporaryDirectory dir;
+  std::string text = ReadFile(std::string(PLACEGRASP_SOURCE_DIR) +
+                              "/experiments/configs/ycb_mug_ndf_rack.yaml");
+  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
+  std::ofstream(dir.File("real.yaml")) << text;
+  const CliRun run = Cli("filter " + dir.File("real.yaml") + " --out " + dir.File("real.json"), dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto result = nlohmann::json::parse(ReadFile(dir.File("real.json")));
+  EXPECT_GT(result["counts"]["grasps"].get<int>(), 50);
+}
+
+}  // namespace
+}  // namespace placegrasp

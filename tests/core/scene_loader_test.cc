@@ -1,0 +1,226 @@
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/procedural_meshes.h"
+#include "core/scene.h"
+#include "test_utilities/test_data.h"
+
+namespace placegrasp {
+namespace {
+
+// A valid scene touching every section; malformed variants replace one line of it.
+const char* const kValidScene = R"(object:
+  procedural: {type: mug, radius: 0.04, height: 0.095}
+  pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}
+environment:
+  - name: table
+    box: {size: [0.8, 0.8, 0.04]}
+    pose: {xyz: [0.0, 0.0, -0.02]}
+  - cylinder: {radius: 0.01, length: 0.3}
+    pose: {xyz: [0.25, 0.1, 0.15], quat_wxyz: [1.0, 0.0, 0.0, 0.0]}
+  - mesh: block.obj
+    scale: 1.0
+    pose: {xyz: [0.3, -0.2, 0.05]}
+placing_set:
+  nominal: {xyz: [0.2, 0.1, 0.2], rpy: [1.5707963267948966, 0.0, 0.0]}
+  factors:
+    - linear: {axis: [1.0, 0.0, 0.0], range: [-0.03, 0.03], step: 0.01}
+    - rotation: {axis: [1.0, 0.0, 0.0], point: [0.25, 0.1, 0.28], range: [-0.4, 0.4], step: 0.1}
+gripper: {preset: franka_panda, finger_length: 0.05}
+d_safe: 0.005
+grasps: {detector: antipodal, count: 20, seed: 3}
+sdf: {voxel: 0.003, padding: 0.02}
+)";
+
+class SceneFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::ofstream obj(dir_.File("block.obj"));
+    const TriangleMesh box = BoxMesh({0.05, 0.05, 0.1});
+    for (const auto& v : box.vertices) obj << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
+    for (const auto& f : box.faces) obj << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  }
+
+  std::string Write(const std::string& text, const std::string& name = "scene.yaml") {
+    std::ofstream(dir_.File(name)) << text;
+    return dir_.File(name);
+  }
+
+  // kValidScene with the line containing `old_line` replaced by `new_line`.
+  static std::string Replace(const std::string& old_line, const std::string& new_line) {
+    std::string text = kValidScene;
+    const size_t at = text.find(old_line);
+    EXPECT_NE(at, std::string::npos) << old_line;
+    return text.replace(at, old_line.size(), new_line);
+  }
+
+  static int LineOf(const std::string& text, const std::string& snippet) {
+    const size_t at = text.find(snippet);
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  }
+
+  test::TemporaryDirectory dir_;
+};
+
+TEST_F(SceneFile, LoadsEverySection) {
+  const Scene scene = LoadScene(Write(kValidScene));
+  ASSERT_TRUE(scene.object.procedural_mug.has_value());
+  EXPECT_DOUBLE_EQ(scene.object.procedural_mug->radius, 0.04);
+  EXPECT_NEAR(scene.object.X_WO0.translation().y(), -0.1, 1e-15);
+  ASSERT_EQ(scene.environment.size(), 3u);
+  EXPECT_EQ(scene.environment[0].name, "table");
+  EXPECT_EQ(scene.environment[1].name, "environment[1]");
+  EXPECT_EQ(scene.environment[2].shape, EnvironmentPart::Shape::kMesh);
+  EXPECT_EQ(scene.environment[2].mesh.faces.size(), 12u);
+  EXPECT_EQ(scene.placing_set.dimension(), 2);
+  EXPECT_EQ(scene.placing_set.SampleCount(), 7u * 9u);
+  EXPECT_EQ(scene.gripper.preset, "franka_panda");
+  EXPECT_DOUBLE_EQ(scene.gripper.finger_length, 0.05);  // override of the preset
+  EXPECT_DOUBLE_EQ(scene.gripper.max_opening, 0.08);
+  EXPECT_EQ(scene.grasps.detector, "antipodal");
+  EXPECT_EQ(scene.grasps.count, 20);
+  EXPECT_DOUBLE_EQ(scene.sdf.voxel, 0.003);
+  EXPECT_DOUBLE_EQ(scene.sdf.sample_spacing, 0.004);  // default
+}
+
+TEST_F(SceneFile, RoundTripsThroughSceneToYaml) {
+  const Scene scene = LoadScene(Write(kValidScene));
+  const Scene again = LoadScene(Write(SceneToYaml(scene), "again.yaml"));
+  EXPECT_TRUE(again.object.X_WO0.isApprox(scene.object.X_WO0, 1e-15));
+  EXPECT_TRUE(again.placing_set.nominal().isApprox(scene.placing_set.nominal(), 1e-15));
+  EXPECT_EQ(again.placing_set.SampleCount(), scene.placing_set.SampleCount());
+  EXPECT_EQ(again.environment.size(), scene.environment.size());
+  EXPECT_DOUBLE_EQ(again.gripper.finger_length, 0.05);
+  EXPECT_EQ(again.grasps.seed, scene.grasps.seed);
+}
+
+struct Malformed {
+  const char* name;
+  const char* old_line;
+  const char* new_line;
+  const char* key_and_message;  // expected after "scene.yaml:LINE: "
+  const char* line_snippet;     // the line the error must point at
+};
+
+TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
+  const Malformed cases[] = {
+      {"unknown top-level key", "d_safe: 0.005", "d_saf: 0.005",
+       "d_saf: unknown key; expected one of d_safe, environment, grasps, gripper, object, "
+       "placing_set, sdf",
+       "d_saf"},
+      {"unknown pose key", "pose: {xyz: [0.0, 0.0, -0.02]}", "pose: {xyzz: [0.0, 0.0, -0.02]}",
+       "environment[0].pose.xyzz: unknown key; expected one of matrix, quat_wxyz, rpy, xyz",
+       "xyzz"},
+      {"wrong type", "d_safe: 0.005", "d_safe: five", "d_safe: expected a number, got 'five'",
+       "d_safe"},
+      {"NaN", "d_safe: 0.005", "d_safe: .nan", "d_safe: must be a finite number, got .nan",
+       "d_safe"},
+      {"negative d_safe", "d_safe: 0.005", "d_safe: -0.001", "d_safe: must be ≥ 0 metres",
+       "d_safe"},
+      {"NaN in a pose", "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}",
+       "pose: {xyz: [0.0, .nan, 0.0], rpy: [0.0, 0.0, 0.5]}",
+       "object.pose.xyz[1]: must be a finite number, got .nan", "pose: {xyz: [0.0, .nan"},
+      {"non-orthonormal matrix", "nominal: {xyz: [0.2, 0.1, 0.2], rpy: [1.5707963267948966, 0.0, 0.0]}",
+       "nominal: {matrix: [[1, 0, 0, 0.2], [0, 1.01, 0, 0.1], [0, 0, 1, 0.2], [0, 0, 0, 1]]}",
+       "placing_set.nominal: has a rotation that is not orthonormal (error 0.0201 > 1e-06); give "
+       "an exact rotation, it is not repaired",
+       "nominal:"},
+      {"quaternion not unit", "quat_wxyz: [1.0, 0.0, 0.0, 0.0]", "quat_wxyz: [1.0, 0.0, 0.0, 0.1]",
+       "environment[1].pose: .quat_wxyz has norm 1.00498756, not 1; give a unit quaternion, it is "
+       "not normalised",
+       "quat_wxyz"},
+      {"reversed range", "range: [-0.03, 0.03]", "range: [0.03, -0.03]",
+       "placing_set.factors[0].linear.range: is reversed; give [lower, upper] with lower < upper",
+       "range: [0.03, -0.03]"},
+      {"empty range", "range: [-0.4, 0.4]", "range: [0.4, 0.4]",
+       "placing_set.factors[1].rotation.range: is empty; give [lower, upper] with lower < upper",
+       "range: [0.4, 0.4]"},
+      {"zero step", "step: 0.01}", "step: 0}",
+       "placing_set.factors[0].linear.step: must be positive, got 0", "step: 0}"},
+      {"non-unit axis", "linear: {axis: [1.0, 0.0, 0.0]", "linear: {axis: [2.0, 0.0, 0.0]",
+       "placing_set.factors[0].linear.axis: must be a unit vector, got norm 2; normalise it",
+       "axis: [2.0"},
+      {"missing mesh file", "mesh: block.obj", "mesh: missing.obj",
+       "environment[2].mesh: file '", "mesh: missing.obj"},
+      {"two shapes", "box: {size: [0.8, 0.8, 0.04]}",
+       "box: {size: [0.8, 0.8, 0.04]}\n    sphere: {radius: 0.1}",
+       "environment[0]: needs exactly one of mesh, box, sphere, cylinder, capsule", "name: table"},
+      {"short vector", "box: {size: [0.8, 0.8, 0.04]}", "box: {size: [0.8, 0.8]}",
+       "environment[0].box.size: expected 3 numbers, got 2", "size: [0.8, 0.8]"},
+      {"missing required section", "grasps: {detector: antipodal, count: 20, seed: 3}", "",
+       "grasps: missing; this key is required", "object:"},
+      {"unknown preset", "gripper: {preset: franka_panda", "gripper: {preset: ur5e",
+       "gripper.preset: unknown gripper preset 'ur5e'; use generic, franka_panda or robotiq_2f85",
+       "gripper:"},
+      {"palm too narrow", "finger_length: 0.05}", "palm_size: [0.06, 0.05, 0.06]}",
+       "gripper: gripper palm_size[1] = 0.05 m is narrower than the open fingers", "gripper:"},
+      {"unknown detector", "detector: antipodal", "detector: graspnet",
+       "grasps.detector: unknown detector 'graspnet'; the available one is antipodal", "grasps:"},
+      {"count not a whole number", "count: 20", "count: 2.5",
+       "grasps.count: expected a whole number in [1, 1000000], got 2.5", "grasps:"},
+      {"scale on a primitive", "pose: {xyz: [0.0, 0.0, -0.02]}",
+       "pose: {xyz: [0.0, 0.0, -0.02]}\n    scale: 2.0", "environment[0].scale: applies to meshes only",
+       "scale: 2.0"},
+      {"empty environment",
+       "  - name: table\n    box: {size: [0.8, 0.8, 0.04]}\n    pose: {xyz: [0.0, 0.0, -0.02]}\n"
+       "  - cylinder: {radius: 0.01, length: 0.3}\n    pose: {xyz: [0.25, 0.1, 0.15], quat_wxyz: "
+       "[1.0, 0.0, 0.0, 0.0]}\n  - mesh: block.obj\n    scale: 1.0\n    pose: {xyz: [0.3, -0.2, "
+       "0.05]}\n",
+       "", "environment: has no value", "environment:"},
+      {"empty list", "factors:\n    - linear: {axis: [1.0, 0.0, 0.0], range: [-0.03, 0.03], step: 0.01}\n"
+       "    - rotation: {axis: [1.0, 0.0, 0.0], point: [0.25, 0.1, 0.28], range: [-0.4, 0.4], "
+       "step: 0.1}",
+       "factors: []", "placing_set.factors: expected a non-empty list of factors", "factors: []"},
+  };
+  for (const Malformed& c : cases) {
+    const std::string text = Replace(c.old_line, c.new_line);
+    const std::string path = Write(text);
+    try {
+      LoadScene(path);
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string expected =
+          path + ":" + std::to_string(LineOf(text, c.line_snippet)) + ": " + c.key_and_message;
+      EXPECT_EQ(std::string(e.what()).substr(0, expected.size()), expected) << c.name;
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << c.name << ": one line";
+    }
+  }
+}
+
+TEST_F(SceneFile, MillimetreMeshesAskForAScale) {
+  std::ofstream obj(dir_.File("big.obj"));
+  const TriangleMesh box = BoxMesh({50, 50, 100});
+  for (const auto& v : box.vertices) obj << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
+  for (const auto& f : box.faces) obj << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  obj.close();
+  const std::string text = Replace("mesh: block.obj", "mesh: big.obj");
+  try {
+    LoadScene(Write(text));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("spans 100 m, too large for an environment part"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("set `scale: 0.01`"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SceneFile, InvalidYamlAndMissingFileAreOneSentence) {
+  try {
+    LoadScene(Write("object: [unclosed\n"));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid YAML"), std::string::npos) << e.what();
+  }
+  try {
+    LoadScene(dir_.File("nope.yaml"));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("nope.yaml' does not exist"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace placegrasp

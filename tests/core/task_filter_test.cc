@@ -1,0 +1,88 @@
+#include "core/task_filter.h"
+
+#include <fstream>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "core/result_output.h"
+#include "test_utilities/test_data.h"
+
+namespace placegrasp {
+namespace {
+
+// The hand-made task of discrete_filter_test.cc, this time through scene and grasp files.
+TEST(RunTaskFilter, HandMadeSceneFromFilesGivesTheKnownVerdicts) {
+  test::TemporaryDirectory dir;
+  std::ofstream(dir.File("grasps.json")) << R"({"frame": "world", "grasps": [
+    {"pose": {"xyz": [0, 0, 0]}, "width": 0.04, "quality": 0.9},
+    {"pose": {"xyz": [0, -0.2, 0]}, "width": 0.04, "quality": 0.5},
+    {"pose": {"xyz": [0.5, 0, 0]}, "width": 0.04, "quality": 0.95},
+    {"pose": {"xyz": [0, -0.1, 0]}, "width": 0.04, "quality": 0.7}]})";
+  std::ofstream(dir.File("scene.yaml")) << R"(object:
+  procedural: {type: mug}
+  pose: {xyz: [0, 0, 0]}
+environment:
+  - {name: bar, box: {size: [2.0, 0.004, 0.004]}, pose: {xyz: [0, 0.325, 0.5]}}
+  - {name: pick_block, box: {size: [0.05, 0.05, 0.02]}, pose: {xyz: [0.5, 0, -0.045]}}
+  - {name: blocker, box: {size: [0.2525, 0.06, 0.02]}, pose: {xyz: [-0.07375, 0.2, 0.5]}}
+placing_set:
+  nominal: {xyz: [0, 0.3, 0.5]}
+  factors: [{linear: {axis: [1, 0, 0], range: [-0.2, 0.2], step: 0.005}}]
+gripper: {preset: generic}
+d_safe: 0.005
+grasps: {file: grasps.json}
+)";
+  const Scene scene = LoadScene(dir.File("scene.yaml"));
+  const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), TaskFilterOptions{});
+  ASSERT_EQ(run.filter.decisions.size(), 4u);
+  EXPECT_EQ(run.filter.decisions[0].verdict, GraspVerdict::kNoFeasiblePlacement);
+  EXPECT_EQ(run.filter.decisions[1].verdict, GraspVerdict::kOk);
+  EXPECT_EQ(run.filter.decisions[2].verdict, GraspVerdict::kPickCollision);
+  EXPECT_EQ(run.filter.decisions[3].verdict, GraspVerdict::kOk);
+  EXPECT_EQ(run.filter.selected, 3);
+  ASSERT_NE(run.grid, nullptr);
+
+  const nlohmann::json result = ResultToJson(scene, run, "discrete");
+  EXPECT_EQ(result["selected"]["id"], 3);
+  EXPECT_EQ(result["mode"], "conservative");
+  EXPECT_EQ(result["counts"]["feasible"], 2);
+  EXPECT_EQ(result["grasps"][2]["reason"], "pick_collision");
+  EXPECT_EQ(result["grasps"][0]["reason"], "no_feasible_placement");
+  EXPECT_TRUE(result["grasps"][3].contains("witness"));
+  EXPECT_FALSE(result["grasps"][0].contains("witness"));
+
+  // Overrides: a d_safe of 0.2 m rejects every grasp; a coarser step samples fewer placements.
+  TaskFilterOptions strict;
+  strict.d_safe = 0.2;
+  const TaskFilterRun none = RunTaskFilter(scene, CandidateGrasps(scene), strict);
+  EXPECT_EQ(none.filter.selected, -1);
+  TaskFilterOptions coarse;
+  coarse.step_linear = 0.1;
+  EXPECT_EQ(RunTaskFilter(scene, CandidateGrasps(scene), coarse).placements.size(), 5u);
+  TaskFilterOptions bad;
+  bad.step_linear = 0.0;
+  EXPECT_THROW(RunTaskFilter(scene, CandidateGrasps(scene), bad), std::invalid_argument);
+}
+
+// The real-mesh config (YCB mug on the NDF rack) loads and runs; paths inside it are relative
+// to the repository layout, so with PLACEGRASP_DATA elsewhere it is rewritten to point there.
+TEST(RunTaskFilter, RealMeshConfigRuns) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  std::ifstream in(std::string(PLACEGRASP_SOURCE_DIR) + "/experiments/configs/ycb_mug_ndf_rack.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
+  test::TemporaryDirectory dir;
+  std::ofstream(dir.File("scene.yaml")) << text;
+  Scene scene = LoadScene(dir.File("scene.yaml"));
+  scene.grasps.count = 40;  // enough to exercise the pipeline; the CLI runs the full config
+  const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), TaskFilterOptions{});
+  EXPECT_GE(run.grasps.size(), 10u);
+  EXPECT_EQ(run.placements.size(), 9u * 9u);
+  long decided = 0;
+  for (const auto& d : run.filter.decisions) decided += d.pick_clearance == d.pick_clearance;
+  EXPECT_EQ(decided, static_cast<long>(run.grasps.size()));
+}
+
+}  // namespace
+}  // namespace placegrasp
