@@ -15,7 +15,8 @@ std::vector<std::string> DefaultTaskNames();
 Scene DefaultTask(const std::string& name);
 
 /// Mug hanging (the paper's Figure 2): a procedural mug upright on a table, a rack (base, post,
-/// a peg tilted 15° up) and the placing set "translations along the peg × rotations about it".
+/// two pegs tilted 15° up, another mug already hanging on the second) and the placing set
+/// "translations along the first peg × rotations about it".
 /// Grasps come from the seeded antipodal sampler on the mug.
 Scene MugHangingTask();
 
