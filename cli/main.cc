@@ -1,12 +1,11 @@
 // The `placegrasp` command line: parse, call the libraries, print. Errors are one sentence on
 // stderr and a non-zero exit; outputs appear whole or not at all.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "core/atomic_file.h"
 #include "core/mesh_io.h"
@@ -79,8 +78,8 @@ void PrintSummary(const TaskFilterRun& run) {
   std::printf("%-28s %s, d_safe %.4f m\n", "clearance", ToString(run.mode), run.d_safe);
   if (run.grid) {
     const auto& dims = run.grid->lattice().dims;
-    std::printf("%-28s %d x %d x %d at %.4f m, %.2f s\n", "sdf grid", dims.x(), dims.y(),
-                dims.z(), run.grid->lattice().voxel, run.grid_seconds);
+    std::printf("%-28s %d x %d x %d at %.4f m, %.2f s\n", "sdf grid", dims.x(), dims.y(), dims.z(),
+                run.grid->lattice().voxel, run.grid_seconds);
   }
   std::printf("%-28s %.3f s (total %.3f s)\n", "filter", run.filter.seconds, run.total_seconds);
 }

@@ -1,10 +1,10 @@
 #include "core/antipodal_sampler.h"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <random>
 #include <stdexcept>
-
-#include <tbb/parallel_for.h>
 
 #include "core/mesh_sdf.h"
 
@@ -106,13 +106,13 @@ std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen
     for (int s = 0; s < batch; ++s) {
       const double r = uniform(rng) * total, u = uniform(rng), v = uniform(rng);
       const double phase = uniform(rng);
-      const int face = static_cast<int>(
-          std::lower_bound(cumulative_area.begin(), cumulative_area.end(), r) -
-          cumulative_area.begin());
+      const int face =
+          static_cast<int>(std::lower_bound(cumulative_area.begin(), cumulative_area.end(), r) -
+                           cumulative_area.begin());
       const Eigen::Vector3i& f = mesh.faces[std::min<size_t>(face, mesh.faces.size() - 1)];
       const double su = std::sqrt(u);
-      const Eigen::Vector3d p = (1 - su) * mesh.vertices[f[0]] + su * (1 - v) * mesh.vertices[f[1]] +
-                                su * v * mesh.vertices[f[2]];
+      const Eigen::Vector3d p = (1 - su) * mesh.vertices[f[0]] +
+                                su * (1 - v) * mesh.vertices[f[1]] + su * v * mesh.vertices[f[2]];
       const Eigen::Vector3d axis = -mesh.FaceNormal(face);
       // Cast from just inside the surface: on scanned meshes a ray that starts on a bumpy face
       // clips its neighbours; from inside, the first hit is where the ray leaves the object.

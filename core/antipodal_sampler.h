@@ -12,11 +12,11 @@ namespace placegrasp {
 struct AntipodalOptions {
   int count = 200;
   std::uint64_t seed = 0;
-  double friction = 0.5;           ///< Coulomb μ: contact normals within atan(μ) of the axis
-  int approach_angles = 24;         ///< approach directions tried about each grasp axis
-  double min_width = 0.002;        ///< thinner contact pairs are scan noise
-  double finger_margin = 0.003;    ///< opening beyond the contact width, each side
-  double sample_spacing = 0.004;   ///< resolution of the object-penetration check
+  double friction = 0.5;          ///< Coulomb μ: contact normals within atan(μ) of the axis
+  int approach_angles = 24;       ///< approach directions tried about each grasp axis
+  double min_width = 0.002;       ///< thinner contact pairs are scan noise
+  double finger_margin = 0.003;   ///< opening beyond the contact width, each side
+  double sample_spacing = 0.004;  ///< resolution of the object-penetration check
   /// @throws std::invalid_argument naming the first field out of range.
   void Validate() const;
 };
@@ -26,8 +26,9 @@ struct AntipodalOptions {
 /// the object, width |p − q| + 2·finger_margin within the opening, q's normal within the
 /// friction cone, approach directions about the axis p→q, a random grasp depth (contacts between
 /// the TCP and 80% of the way to the fingertips), and no point of the gripper boxes
-/// (checked down to sample_spacing) deeper than 0.1 mm inside the object. Quality is the friction-cone alignment mapped to [0, 1]. The same seed gives the same
-/// grasps. Returns fewer than `count` when the object offers fewer (attempts are capped).
+/// (checked down to sample_spacing) deeper than 0.1 mm inside the object. Quality is the
+/// friction-cone alignment mapped to [0, 1]. The same seed gives the same grasps. Returns fewer
+/// than `count` when the object offers fewer (attempts are capped).
 std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X_WO0,
                                          const GripperGeometry& gripper,
                                          const AntipodalOptions& options);

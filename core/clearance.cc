@@ -15,8 +15,7 @@ const char* ToString(ClearanceMode mode) {
 ClearanceMode ClearanceModeFromString(const std::string& name) {
   if (name == "conservative") return ClearanceMode::kConservative;
   if (name == "nominal") return ClearanceMode::kNominal;
-  throw std::invalid_argument("unknown clearance mode '" + name +
-                              "'; use conservative or nominal");
+  throw std::invalid_argument("unknown clearance mode '" + name + "'; use conservative or nominal");
 }
 
 ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> field,
@@ -76,8 +75,7 @@ bool ClearanceChecker::IsClear(const PreparedGripper& gripper, const Eigen::Isom
                                long* queries) const {
   const Eigen::Vector3d centre = X_WG * gripper_.BoundingSphereCentre();
   long count = 1;
-  const bool sphere_clear =
-      SampleValue(centre) - gripper_.BoundingSphereRadius() >= d_safe_;
+  const bool sphere_clear = SampleValue(centre) - gripper_.BoundingSphereRadius() >= d_safe_;
   bool clear = true;
   if (!sphere_clear) {
     const double threshold = d_safe_ + covering_radius_;
@@ -88,7 +86,8 @@ bool ClearanceChecker::IsClear(const PreparedGripper& gripper, const Eigen::Isom
         break;
       }
     }
-    if (clear) clear = DeepestEnvironmentPoint(gripper, X_WG) == std::numeric_limits<double>::infinity();
+    if (clear)
+      clear = DeepestEnvironmentPoint(gripper, X_WG) == std::numeric_limits<double>::infinity();
   }
   if (queries) *queries += count;
   return clear;

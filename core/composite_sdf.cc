@@ -16,13 +16,14 @@ Eigen::AlignedBox3d TransformBox(const Eigen::AlignedBox3d& box, const Eigen::Is
   return out;
 }
 
-PosedSdf::PosedSdf(std::shared_ptr<const SignedDistanceField> field,
-                   const Eigen::Isometry3d& X_WS)
+PosedSdf::PosedSdf(std::shared_ptr<const SignedDistanceField> field, const Eigen::Isometry3d& X_WS)
     : field_(std::move(field)), X_WS_(X_WS), X_SW_(X_WS.inverse()) {
   CheckRigidTransform(X_WS, "the pose of a signed distance field");
 }
 
-double PosedSdf::Distance(const Eigen::Vector3d& p_W) const { return field_->Distance(X_SW_ * p_W); }
+double PosedSdf::Distance(const Eigen::Vector3d& p_W) const {
+  return field_->Distance(X_SW_ * p_W);
+}
 
 double PosedSdf::DistanceAndGradient(const Eigen::Vector3d& p_W, Eigen::Vector3d* gradient) const {
   Eigen::Vector3d g_S;

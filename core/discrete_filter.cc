@@ -1,16 +1,19 @@
 #include "core/discrete_filter.h"
 
-#include <chrono>
-
 #include <tbb/parallel_for.h>
+
+#include <chrono>
 
 namespace placegrasp {
 
 const char* ToString(GraspVerdict verdict) {
   switch (verdict) {
-    case GraspVerdict::kOk: return "ok";
-    case GraspVerdict::kPickCollision: return "pick_collision";
-    case GraspVerdict::kNoFeasiblePlacement: return "no_feasible_placement";
+    case GraspVerdict::kOk:
+      return "ok";
+    case GraspVerdict::kPickCollision:
+      return "pick_collision";
+    case GraspVerdict::kNoFeasiblePlacement:
+      return "no_feasible_placement";
   }
   return "?";
 }
@@ -40,8 +43,8 @@ GraspDecision DecideGrasp(const Grasp& grasp, const std::vector<Placement>& plac
       ++decision.feasible_placements;
       if (clearance <= best) continue;
       best = clearance;
-      decision.witness = Witness{placement.index, placement.theta, placement.X_WOf, X_WGf,
-                                 clearance};
+      decision.witness =
+          Witness{placement.index, placement.theta, placement.X_WOf, X_WGf, clearance};
     } else if (checker.IsClear(gripper, X_WGf, &decision.sdf_queries)) {
       decision.witness = Witness{placement.index, placement.theta, placement.X_WOf, X_WGf,
                                  checker.Clearance(gripper, X_WGf, &decision.sdf_queries)};
@@ -71,8 +74,7 @@ DiscreteFilterResult RunDiscreteFilter(const std::vector<Grasp>& grasps,
       result.selected = static_cast<int>(i);
     }
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

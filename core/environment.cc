@@ -37,8 +37,12 @@ std::vector<int> ComponentVertices(const TriangleMesh& mesh) {
 std::shared_ptr<const SignedDistanceField> PartField(const EnvironmentPart& part) {
   std::shared_ptr<const SignedDistanceField> local;
   switch (part.shape) {
-    case EnvironmentPart::Shape::kBox: local = std::make_shared<BoxSdf>(part.size); break;
-    case EnvironmentPart::Shape::kSphere: local = std::make_shared<SphereSdf>(part.radius); break;
+    case EnvironmentPart::Shape::kBox:
+      local = std::make_shared<BoxSdf>(part.size);
+      break;
+    case EnvironmentPart::Shape::kSphere:
+      local = std::make_shared<SphereSdf>(part.radius);
+      break;
     case EnvironmentPart::Shape::kCylinder:
       local = std::make_shared<CylinderSdf>(part.radius, part.length);
       break;
@@ -78,11 +82,21 @@ TriangleMesh Environment::WorldMesh() const {
 TriangleMesh EnvironmentPart::WorldMesh() const {
   TriangleMesh local;
   switch (shape) {
-    case Shape::kBox: local = BoxMesh(size); break;
-    case Shape::kSphere: local = SphereMesh(radius); break;
-    case Shape::kCylinder: local = CylinderMesh(radius, length); break;
-    case Shape::kCapsule: local = CapsuleMesh(radius, length); break;
-    case Shape::kMesh: local = mesh; break;
+    case Shape::kBox:
+      local = BoxMesh(size);
+      break;
+    case Shape::kSphere:
+      local = SphereMesh(radius);
+      break;
+    case Shape::kCylinder:
+      local = CylinderMesh(radius, length);
+      break;
+    case Shape::kCapsule:
+      local = CapsuleMesh(radius, length);
+      break;
+    case Shape::kMesh:
+      local = mesh;
+      break;
   }
   return local.Transformed(X_WP);
 }

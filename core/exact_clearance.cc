@@ -1,8 +1,8 @@
 #include "core/exact_clearance.h"
 
-#include <limits>
-
 #include <fcl/fcl.h>
+
+#include <limits>
 
 #include "core/environment.h"
 

@@ -1,10 +1,8 @@
 #pragma once
 
-#include <cstdint>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 namespace placegrasp {
 

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <cstddef>
-
 #include <Eigen/Geometry>
+#include <cstddef>
 
 namespace placegrasp {
 

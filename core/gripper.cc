@@ -136,8 +136,9 @@ std::vector<Eigen::Vector3d> GripperModel::SurfaceSamples(double width) const {
     samples.insert(samples.end(), box_samples.begin(), box_samples.end());
   }
   // Fingertips first: sort by descending z (stable keeps the per-face order otherwise).
-  std::stable_sort(samples.begin(), samples.end(),
-                   [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.z() > b.z(); });
+  std::stable_sort(
+      samples.begin(), samples.end(),
+      [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.z() > b.z(); });
   return samples;
 }
 

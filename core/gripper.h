@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "core/triangle_mesh.h"
 
@@ -13,9 +12,9 @@ namespace placegrasp {
 /// the TCP midway between the finger pads, +z approach, +y closing axis, +x = y × z.
 struct GripperGeometry {
   std::string preset = "generic";
-  double finger_length = 0.05;     ///< along z; fingers span z ∈ [−L/2, L/2]
-  double finger_width = 0.02;      ///< along x
-  double finger_thickness = 0.01;  ///< along y; inner faces at y = ±w/2
+  double finger_length = 0.05;                  ///< along z; fingers span z ∈ [−L/2, L/2]
+  double finger_width = 0.02;                   ///< along x
+  double finger_thickness = 0.01;               ///< along y; inner faces at y = ±w/2
   Eigen::Vector3d palm_size{0.03, 0.12, 0.04};  ///< behind the fingers, z ∈ [−L/2 − palm_z, −L/2]
   double max_opening = 0.08;
 

@@ -21,7 +21,8 @@ std::vector<double> Numbers(const nlohmann::json& value, const std::string& what
 
 Eigen::Isometry3d PoseFromJson(const nlohmann::json& value, const std::string& what) {
   if (!value.is_object()) {
-    throw std::invalid_argument(what + " must be an object {xyz, rpy}, {xyz, quat_wxyz} or "
+    throw std::invalid_argument(what +
+                                " must be an object {xyz, rpy}, {xyz, quat_wxyz} or "
                                 "{matrix}");
   }
   PoseComponents pose;
@@ -49,8 +50,8 @@ Eigen::Isometry3d PoseFromJson(const nlohmann::json& value, const std::string& w
 nlohmann::json PoseToJson(const Eigen::Isometry3d& pose) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) {
-    rows.push_back({pose.matrix()(r, 0), pose.matrix()(r, 1), pose.matrix()(r, 2),
-                    pose.matrix()(r, 3)});
+    rows.push_back(
+        {pose.matrix()(r, 0), pose.matrix()(r, 1), pose.matrix()(r, 2), pose.matrix()(r, 3)});
   }
   return {{"matrix", rows}};
 }

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <string>
-
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace placegrasp {
 

@@ -1,16 +1,15 @@
 #include "core/mesh_io.h"
 
-#include <filesystem>
-#include <functional>
-#include <memory>
-#include <stdexcept>
-
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <stdexcept>
 
 namespace placegrasp {
 
@@ -21,10 +20,10 @@ TriangleMesh LoadMesh(const std::string& path) {
   }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_SortByPType);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw std::invalid_argument("mesh file '" + path +
                                 "' could not be read: " + importer.GetErrorString());
@@ -34,25 +33,25 @@ TriangleMesh LoadMesh(const std::string& path) {
   if (!(unit_scale > 0)) unit_scale = 1.0;
 
   TriangleMesh mesh;
-  std::function<void(const aiNode*, const aiMatrix4x4&)> visit =
-      [&](const aiNode* node, const aiMatrix4x4& parent) {
-        const aiMatrix4x4 transform = parent * node->mTransformation;
-        for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-          const aiMesh* part = scene->mMeshes[node->mMeshes[m]];
-          const int offset = static_cast<int>(mesh.vertices.size());
-          for (unsigned v = 0; v < part->mNumVertices; ++v) {
-            const aiVector3D p = transform * part->mVertices[v];
-            mesh.vertices.emplace_back(unit_scale * p.x, unit_scale * p.y, unit_scale * p.z);
-          }
-          for (unsigned f = 0; f < part->mNumFaces; ++f) {
-            const aiFace& face = part->mFaces[f];
-            if (face.mNumIndices != 3) continue;
-            mesh.faces.emplace_back(offset + face.mIndices[0], offset + face.mIndices[1],
-                                    offset + face.mIndices[2]);
-          }
-        }
-        for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], transform);
-      };
+  std::function<void(const aiNode*, const aiMatrix4x4&)> visit = [&](const aiNode* node,
+                                                                     const aiMatrix4x4& parent) {
+    const aiMatrix4x4 transform = parent * node->mTransformation;
+    for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+      const aiMesh* part = scene->mMeshes[node->mMeshes[m]];
+      const int offset = static_cast<int>(mesh.vertices.size());
+      for (unsigned v = 0; v < part->mNumVertices; ++v) {
+        const aiVector3D p = transform * part->mVertices[v];
+        mesh.vertices.emplace_back(unit_scale * p.x, unit_scale * p.y, unit_scale * p.z);
+      }
+      for (unsigned f = 0; f < part->mNumFaces; ++f) {
+        const aiFace& face = part->mFaces[f];
+        if (face.mNumIndices != 3) continue;
+        mesh.faces.emplace_back(offset + face.mIndices[0], offset + face.mIndices[1],
+                                offset + face.mIndices[2]);
+      }
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], transform);
+  };
   visit(scene->mRootNode, aiMatrix4x4());
   if (mesh.faces.empty()) {
     throw std::invalid_argument("mesh file '" + path + "' holds no triangles");
@@ -63,9 +62,9 @@ TriangleMesh LoadMesh(const std::string& path) {
 void WritePly(const TriangleMesh& mesh, const std::string& path) {
   aiScene scene;
   scene.mRootNode = new aiNode();
-  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene.mNumMaterials = 1;
-  scene.mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene.mMeshes = new aiMesh* [1] { new aiMesh() };
   scene.mNumMeshes = 1;
   scene.mRootNode->mMeshes = new unsigned[1]{0};
   scene.mRootNode->mNumMeshes = 1;

@@ -100,9 +100,15 @@ void CheckMeshPlausible(const MeshReport& report, MeshRole role, const std::stri
   double lo = 0, hi = 0;
   const char* role_name = "";
   switch (role) {
-    case MeshRole::kObject: lo = 0.005, hi = 1.0, role_name = "a graspable object"; break;
-    case MeshRole::kGripper: lo = 0.02, hi = 0.5, role_name = "a gripper"; break;
-    case MeshRole::kEnvironment: lo = 0.0005, hi = 20.0, role_name = "an environment part"; break;
+    case MeshRole::kObject:
+      lo = 0.005, hi = 1.0, role_name = "a graspable object";
+      break;
+    case MeshRole::kGripper:
+      lo = 0.02, hi = 0.5, role_name = "a gripper";
+      break;
+    case MeshRole::kEnvironment:
+      lo = 0.0005, hi = 20.0, role_name = "an environment part";
+      break;
   }
   const double extent = report.Extent().maxCoeff();
   if (extent > hi) {

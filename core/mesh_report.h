@@ -13,13 +13,13 @@ struct MeshReport {
   size_t welded_vertices = 0;  ///< distinct positions used by faces
   size_t faces = 0;
   size_t nonfinite_vertices = 0;  ///< NaN or infinite coordinates
-  size_t degenerate_faces = 0;  ///< zero area (collinear or repeated vertices)
-  size_t boundary_edges = 0;    ///< edges used by one face
-  size_t nonmanifold_edges = 0; ///< edges used by more than two faces
-  size_t inconsistent_edges = 0;///< manifold edges whose two faces traverse them the same way
-  size_t components = 0;        ///< connected by shared edges
-  bool closed = false;          ///< no boundary edge
-  double volume = 0;            ///< signed (divergence theorem); meaningful when closed
+  size_t degenerate_faces = 0;    ///< zero area (collinear or repeated vertices)
+  size_t boundary_edges = 0;      ///< edges used by one face
+  size_t nonmanifold_edges = 0;   ///< edges used by more than two faces
+  size_t inconsistent_edges = 0;  ///< manifold edges whose two faces traverse them the same way
+  size_t components = 0;          ///< connected by shared edges
+  bool closed = false;            ///< no boundary edge
+  double volume = 0;              ///< signed (divergence theorem); meaningful when closed
   double area = 0;
   Eigen::AlignedBox3d bounds;
   Eigen::Vector3d Extent() const { return bounds.sizes(); }

@@ -2,14 +2,14 @@
 // to compile; keep them here).
 #include "core/mesh_sdf.h"
 
-#include <cmath>
-#include <map>
-#include <stdexcept>
-
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
 
 #include "core/mesh_report.h"
 
@@ -115,7 +115,8 @@ MeshSdf::MeshSdf(const TriangleMesh& mesh_W, const std::string& what) : impl_(ne
       const Eigen::Vector3d e2 = (m.mesh.vertices[f[(k + 2) % 3]] - v).normalized();
       m.vertex_normals[f[k]] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * n;
       // emplace with an explicit zero: Eigen's default constructor leaves vectors uninitialised.
-      edge_sum.emplace(std::minmax(f[k], f[(k + 1) % 3]), Eigen::Vector3d::Zero()).first->second += n;
+      edge_sum.emplace(std::minmax(f[k], f[(k + 1) % 3]), Eigen::Vector3d::Zero()).first->second +=
+          n;
     }
   }
   for (auto& n : m.vertex_normals) n.normalize();
@@ -124,8 +125,8 @@ MeshSdf::MeshSdf(const TriangleMesh& mesh_W, const std::string& what) : impl_(ne
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d sum = edge_sum.at(std::minmax(f[k], f[(k + 1) % 3]));
       // Opposite faces of a zero-thickness sheet cancel; fall back to this face's normal.
-      m.edge_normals[fi][k] = sum.norm() > 1e-12 ? Eigen::Vector3d(sum.normalized())
-                                                 : m.face_normals[fi];
+      m.edge_normals[fi][k] =
+          sum.norm() > 1e-12 ? Eigen::Vector3d(sum.normalized()) : m.face_normals[fi];
     }
   }
   m.triangles.reserve(face_count);
@@ -165,8 +166,8 @@ std::optional<MeshSdf::RayHit> MeshSdf::FirstHit(const Eigen::Vector3d& origin,
                                                  const Eigen::Vector3d& direction,
                                                  double max_distance, int skip_face) const {
   const Impl& m = *impl_;
-  const Kernel::Ray_3 ray(ToCgal(origin), Kernel::Vector_3(direction.x(), direction.y(),
-                                                           direction.z()));
+  const Kernel::Ray_3 ray(ToCgal(origin),
+                          Kernel::Vector_3(direction.x(), direction.y(), direction.z()));
   const auto skip = [&](TriangleIterator id) {
     return static_cast<int>(id - m.triangles.begin()) == skip_face;
   };
@@ -188,9 +189,9 @@ std::optional<MeshSdf::RayHit> MeshSdf::FirstHit(const Eigen::Vector3d& origin,
 }
 
 bool MeshSdf::IsInsideByRayParity(const Eigen::Vector3d& p) const {
-  static const Eigen::Vector3d kDirections[3] = {
-      Eigen::Vector3d(0.5773, 0.5319, 0.6196), Eigen::Vector3d(-0.4113, 0.7917, -0.4518),
-      Eigen::Vector3d(0.2113, -0.3317, 0.9194)};
+  static const Eigen::Vector3d kDirections[3] = {Eigen::Vector3d(0.5773, 0.5319, 0.6196),
+                                                 Eigen::Vector3d(-0.4113, 0.7917, -0.4518),
+                                                 Eigen::Vector3d(0.2113, -0.3317, 0.9194)};
   int inside_votes = 0;
   for (const auto& d : kDirections) {
     const Kernel::Ray_3 ray(ToCgal(p), Kernel::Vector_3(d.x(), d.y(), d.z()));

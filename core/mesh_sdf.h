@@ -34,7 +34,7 @@ class MeshSdf final : public SignedDistanceField {
   double UnsignedDistance(const Eigen::Vector3d& p, Eigen::Vector3d* closest = nullptr) const;
 
   struct RayHit {
-    double distance;         ///< along the (unit) direction
+    double distance;  ///< along the (unit) direction
     Eigen::Vector3d point;
     int face;
     Eigen::Vector3d normal;  ///< the face's unit normal

@@ -56,7 +56,8 @@ std::vector<double> PlacingFactor::Samples(double sample_step) const {
     throw std::invalid_argument("a placing-set step must be positive, got " +
                                 std::to_string(sample_step));
   }
-  const int intervals = std::max(1, static_cast<int>(std::ceil((upper - lower) / sample_step - 1e-9)));
+  const int intervals =
+      std::max(1, static_cast<int>(std::ceil((upper - lower) / sample_step - 1e-9)));
   std::vector<double> samples(intervals + 1);
   for (int i = 0; i <= intervals; ++i) samples[i] = lower + (upper - lower) * i / intervals;
   return samples;

@@ -33,8 +33,8 @@ void CheckRigidTransform(const Eigen::Isometry3d& pose, const std::string& what)
     throw std::invalid_argument(what + " has a NaN or infinite entry: " + FormatPose(pose));
   }
   if (pose.matrix().row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
-    throw std::invalid_argument(what + " has a last row other than [0, 0, 0, 1]: " +
-                                FormatPose(pose));
+    throw std::invalid_argument(what +
+                                " has a last row other than [0, 0, 0, 1]: " + FormatPose(pose));
   }
   const double error = RotationError(pose.linear());
   if (error > kRotationTolerance) {
@@ -72,7 +72,8 @@ Eigen::Isometry3d PoseFromComponents(const PoseComponents& pose, const std::stri
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   if (pose.matrix) {
     if (pose.xyz || pose.rpy || pose.quat_wxyz) {
-      throw std::invalid_argument(what + " gives `matrix` together with xyz/rpy/quat_wxyz; "
+      throw std::invalid_argument(what +
+                                  " gives `matrix` together with xyz/rpy/quat_wxyz; "
                                   "give one form");
     }
     const auto& rows = *pose.matrix;

@@ -82,11 +82,10 @@ double CylinderSdf::Distance(const Eigen::Vector3d& p) const {
   return DistanceAndGradient(p, &unused);
 }
 
-double CylinderSdf::DistanceAndGradient(const Eigen::Vector3d& p,
-                                        Eigen::Vector3d* gradient) const {
+double CylinderSdf::DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
   const double rho = std::hypot(p.x(), p.y());
-  const Eigen::Vector2d radial = rho > 0 ? Eigen::Vector2d(p.x() / rho, p.y() / rho)
-                                         : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d radial =
+      rho > 0 ? Eigen::Vector2d(p.x() / rho, p.y() / rho) : Eigen::Vector2d::UnitX();
   Eigen::Vector2d g;
   const double d = RoundedRectangle({rho - radius_, std::abs(p.z()) - half_length_}, &g);
   *gradient << g.x() * radial.x(), g.x() * radial.y(), g.y() * SignOf(p.z());
@@ -98,8 +97,7 @@ Eigen::AlignedBox3d CylinderSdf::Bounds() const {
           Eigen::Vector3d(radius_, radius_, half_length_)};
 }
 
-CapsuleSdf::CapsuleSdf(double radius, double length)
-    : radius_(radius), half_length_(0.5 * length) {
+CapsuleSdf::CapsuleSdf(double radius, double length) : radius_(radius), half_length_(0.5 * length) {
   RequirePositive(radius, "capsule radius");
   RequirePositive(length, "capsule length");
 }
@@ -110,8 +108,8 @@ double CapsuleSdf::Distance(const Eigen::Vector3d& p) const {
 }
 
 double CapsuleSdf::DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
-  const Eigen::Vector3d offset = p - Eigen::Vector3d(0, 0, std::clamp(p.z(), -half_length_,
-                                                                       half_length_));
+  const Eigen::Vector3d offset =
+      p - Eigen::Vector3d(0, 0, std::clamp(p.z(), -half_length_, half_length_));
   const double n = offset.norm();
   *gradient = n > 0 ? Eigen::Vector3d(offset / n) : Eigen::Vector3d::UnitX();
   return n - radius_;

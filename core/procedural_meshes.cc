@@ -112,8 +112,12 @@ void MugParameters::Validate() const {
 TriangleMesh MugMesh(const MugParameters& m, int segments) {
   m.Validate();
   const double inner = m.radius - m.wall;
-  TriangleMesh mug = RevolveProfile({{0, 0}, {m.radius, 0}, {m.radius, m.height},
-                                     {inner, m.height}, {inner, m.bottom}, {0, m.bottom}},
+  TriangleMesh mug = RevolveProfile({{0, 0},
+                                     {m.radius, 0},
+                                     {m.radius, m.height},
+                                     {inner, m.height},
+                                     {inner, m.bottom},
+                                     {0, m.bottom}},
                                     segments);
   // Handle: a tube along the half circle of radius handle_radius in the xz-plane, centred on
   // the wall's mid-surface so both ends are buried in the wall (the union is what is meant).
@@ -127,8 +131,8 @@ TriangleMesh MugMesh(const MugParameters& m, int segments) {
     const Eigen::Vector3d radial(std::cos(phi), 0, std::sin(phi));
     for (int j = 0; j < around; ++j) {
       const double a = 2 * M_PI * j / around;
-      handle.vertices.push_back(centre + tube * (std::cos(a) * radial +
-                                                 std::sin(a) * Eigen::Vector3d::UnitY()));
+      handle.vertices.push_back(
+          centre + tube * (std::cos(a) * radial + std::sin(a) * Eigen::Vector3d::UnitY()));
     }
   }
   for (int i = 0; i < arc; ++i) {

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/triangle_mesh.h"
 
@@ -23,13 +22,13 @@ TriangleMesh RevolveProfile(const std::vector<Eigen::Vector2d>& profile, int seg
 /// A mug in its own frame: origin at the centre of its bottom, +z up through the opening, the
 /// handle on +x in the xz-plane (its hole runs along y).
 struct MugParameters {
-  double radius = 0.04;           ///< outer radius of the body
+  double radius = 0.04;  ///< outer radius of the body
   double height = 0.095;
-  double wall = 0.004;            ///< side wall thickness
-  double bottom = 0.006;          ///< bottom thickness
-  double handle_radius = 0.028;   ///< radius of the handle's centre-line arc
-  double handle_thickness = 0.012;///< diameter of the handle's tube
-  double handle_height = 0.05;    ///< height of the arc's centre above the bottom
+  double wall = 0.004;              ///< side wall thickness
+  double bottom = 0.006;            ///< bottom thickness
+  double handle_radius = 0.028;     ///< radius of the handle's centre-line arc
+  double handle_thickness = 0.012;  ///< diameter of the handle's tube
+  double handle_height = 0.05;      ///< height of the arc's centre above the bottom
 
   /// @throws std::invalid_argument naming the first inconsistent field.
   void Validate() const;

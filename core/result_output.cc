@@ -75,8 +75,8 @@ nlohmann::json ResultToJson(const Scene& scene, const TaskFilterRun& run,
 
 TriangleMesh ResultVisualisation(const Scene& scene, const TaskFilterRun& run) {
   const Eigen::Vector3f kGrey(0.6f, 0.6f, 0.6f), kObject(0.25f, 0.45f, 0.9f),
-      kPlacedObject(0.55f, 0.75f, 1.0f), kFeasible(0.1f, 0.75f, 0.2f), kInfeasible(0.85f, 0.1f, 0.1f),
-      kSelected(1.0f, 0.85f, 0.0f);
+      kPlacedObject(0.55f, 0.75f, 1.0f), kFeasible(0.1f, 0.75f, 0.2f),
+      kInfeasible(0.85f, 0.1f, 0.1f), kSelected(1.0f, 0.85f, 0.0f);
   const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
   TriangleMesh out = Environment(scene.environment).WorldMesh();
   out.Paint(kGrey);

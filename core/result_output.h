@@ -1,8 +1,7 @@
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/scene.h"
 #include "core/task_filter.h"
@@ -11,7 +10,8 @@ namespace placegrasp {
 
 /// The result file of `placegrasp filter` (DESIGN §6; fields documented in README "Result
 /// format"). `method` names the placement search that produced it.
-nlohmann::json ResultToJson(const Scene& scene, const TaskFilterRun& run, const std::string& method);
+nlohmann::json ResultToJson(const Scene& scene, const TaskFilterRun& run,
+                            const std::string& method);
 
 /// One coloured mesh of the run: environment grey, object at x0 blue, every gripper at g0 green
 /// (feasible) or red (infeasible); the selected grasp's gripper at g0 yellow, and at its witness

@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "core/gripper.h"
 #include "core/placing_set.h"
@@ -24,7 +23,7 @@ struct EnvironmentPart {
   double scale = 1.0;
   TriangleMesh mesh;  ///< mesh parts: loaded and scaled, in the part's frame
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
-  std::string name;   ///< "environment[i]" or the entry's `name:`
+  std::string name;  ///< "environment[i]" or the entry's `name:`
 
   /// The part as a triangle mesh in world (primitives tessellated; for export).
   TriangleMesh WorldMesh() const;
@@ -34,7 +33,7 @@ struct SceneObject {
   std::optional<MugParameters> procedural_mug;  ///< set when the object is `procedural: {mug}`
   std::string mesh_path;
   double scale = 1.0;
-  TriangleMesh mesh_O;  ///< in the object frame, scaled
+  TriangleMesh mesh_O;                                      ///< in the object frame, scaled
   Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  ///< x0
 };
 

@@ -1,12 +1,12 @@
 // Scene files (DESIGN §6): parsing with full validation, and writing.
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/mesh_io.h"
 #include "core/mesh_report.h"
@@ -26,8 +26,8 @@ class SceneReader {
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
                          const std::string& message) const {
     const int line = node.IsDefined() ? node.Mark().line + 1 : 0;
-    throw std::invalid_argument(file_ + ":" + (line > 0 ? std::to_string(line) : "?") + ": " +
-                                key + ": " + message);
+    throw std::invalid_argument(file_ + ":" + (line > 0 ? std::to_string(line) : "?") + ": " + key +
+                                ": " + message);
   }
 
   void ExpectMap(const YAML::Node& node, const std::string& key,
@@ -76,11 +76,11 @@ class SceneReader {
 
   std::vector<double> Numbers(const YAML::Node& node, const std::string& key,
                               size_t expected) const {
-    if (!node.IsSequence()) Fail(node, key, "expected a list of " + std::to_string(expected) +
-                                                " numbers");
+    if (!node.IsSequence())
+      Fail(node, key, "expected a list of " + std::to_string(expected) + " numbers");
     if (node.size() != expected) {
-      Fail(node, key, "expected " + std::to_string(expected) + " numbers, got " +
-                          std::to_string(node.size()));
+      Fail(node, key,
+           "expected " + std::to_string(expected) + " numbers, got " + std::to_string(node.size()));
     }
     std::vector<double> values;
     for (size_t i = 0; i < node.size(); ++i) {
@@ -102,8 +102,9 @@ class SceneReader {
   long Integer(const YAML::Node& node, const std::string& key, long lo, long hi) const {
     const double value = Number(node, key);
     if (value != std::floor(value) || value < lo || value > hi) {
-      Fail(node, key, "expected a whole number in [" + std::to_string(lo) + ", " +
-                          std::to_string(hi) + "], got " + node.Scalar());
+      Fail(node, key,
+           "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+               "], got " + node.Scalar());
     }
     return static_cast<long>(value);
   }
@@ -170,17 +171,21 @@ class SceneReader {
 };
 
 MugParameters ReadMug(const SceneReader& in, const YAML::Node& node, const std::string& key) {
-  in.ExpectMap(node, key, {"type", "radius", "height", "wall", "bottom", "handle_radius",
-                           "handle_thickness", "handle_height"});
+  in.ExpectMap(node, key,
+               {"type", "radius", "height", "wall", "bottom", "handle_radius", "handle_thickness",
+                "handle_height"});
   const std::string type = in.String(in.Required(node, "type", key), key + ".type");
-  if (type != "mug") in.Fail(node["type"], key + ".type", "unknown procedural object '" + type +
-                                                               "'; the known one is mug");
+  if (type != "mug")
+    in.Fail(node["type"], key + ".type",
+            "unknown procedural object '" + type + "'; the known one is mug");
   MugParameters mug;
-  const std::pair<const char*, double*> fields[] = {
-      {"radius", &mug.radius},         {"height", &mug.height},
-      {"wall", &mug.wall},             {"bottom", &mug.bottom},
-      {"handle_radius", &mug.handle_radius}, {"handle_thickness", &mug.handle_thickness},
-      {"handle_height", &mug.handle_height}};
+  const std::pair<const char*, double*> fields[] = {{"radius", &mug.radius},
+                                                    {"height", &mug.height},
+                                                    {"wall", &mug.wall},
+                                                    {"bottom", &mug.bottom},
+                                                    {"handle_radius", &mug.handle_radius},
+                                                    {"handle_thickness", &mug.handle_thickness},
+                                                    {"handle_height", &mug.handle_height}};
   for (const auto& [name, field] : fields) {
     if (node[name]) *field = in.Positive(node[name], key + "." + name);
   }
@@ -203,7 +208,8 @@ SceneObject ReadObject(const SceneReader& in, const YAML::Node& node) {
     object.procedural_mug = ReadMug(in, node["procedural"], "object.procedural");
     object.mesh_O = MugMesh(*object.procedural_mug);
   } else if (node["mesh"]) {
-    object.mesh_O = in.Mesh(node["mesh"], node["scale"], &object.scale, MeshRole::kObject, "object");
+    object.mesh_O =
+        in.Mesh(node["mesh"], node["scale"], &object.scale, MeshRole::kObject, "object");
     object.mesh_path = node["mesh"].Scalar();
   } else {
     in.Fail(node, "object", "needs `mesh: PATH` or `procedural: {type: mug, ...}`");
@@ -214,7 +220,8 @@ SceneObject ReadObject(const SceneReader& in, const YAML::Node& node) {
 
 EnvironmentPart ReadEnvironmentPart(const SceneReader& in, const YAML::Node& node,
                                     const std::string& key) {
-  in.ExpectMap(node, key, {"mesh", "box", "sphere", "cylinder", "capsule", "pose", "scale", "name"});
+  in.ExpectMap(node, key,
+               {"mesh", "box", "sphere", "cylinder", "capsule", "pose", "scale", "name"});
   EnvironmentPart part;
   part.name = node["name"] ? in.String(node["name"], key + ".name") : key;
   int shapes = 0;
@@ -222,7 +229,8 @@ EnvironmentPart ReadEnvironmentPart(const SceneReader& in, const YAML::Node& nod
   if (shapes != 1) {
     in.Fail(node, key, "needs exactly one of mesh, box, sphere, cylinder, capsule");
   }
-  if (node["scale"] && !node["mesh"]) in.Fail(node["scale"], key + ".scale", "applies to meshes only");
+  if (node["scale"] && !node["mesh"])
+    in.Fail(node["scale"], key + ".scale", "applies to meshes only");
   if (node["mesh"]) {
     part.shape = EnvironmentPart::Shape::kMesh;
     part.mesh = in.Mesh(node["mesh"], node["scale"], &part.scale, MeshRole::kEnvironment, key);
@@ -239,8 +247,8 @@ EnvironmentPart ReadEnvironmentPart(const SceneReader& in, const YAML::Node& nod
   } else if (node["sphere"]) {
     part.shape = EnvironmentPart::Shape::kSphere;
     in.ExpectMap(node["sphere"], key + ".sphere", {"radius"});
-    part.radius = in.Positive(in.Required(node["sphere"], "radius", key + ".sphere"),
-                              key + ".sphere.radius");
+    part.radius =
+        in.Positive(in.Required(node["sphere"], "radius", key + ".sphere"), key + ".sphere.radius");
   } else {
     const bool cylinder = static_cast<bool>(node["cylinder"]);
     const std::string shape_key = key + (cylinder ? ".cylinder" : ".capsule");
@@ -317,8 +325,9 @@ PlacingSet ReadPlacingSet(const SceneReader& in, const YAML::Node& node) {
 }
 
 GripperGeometry ReadGripper(const SceneReader& in, const YAML::Node& node) {
-  in.ExpectMap(node, "gripper", {"preset", "finger_length", "finger_width", "finger_thickness",
-                                 "palm_size", "max_opening"});
+  in.ExpectMap(
+      node, "gripper",
+      {"preset", "finger_length", "finger_width", "finger_thickness", "palm_size", "max_opening"});
   GripperGeometry g;
   if (node["preset"]) {
     try {
@@ -381,7 +390,8 @@ SdfOptions ReadSdf(const SceneReader& in, const YAML::Node& node) {
   if (node["sample_spacing"]) {
     sdf.sample_spacing = in.Positive(node["sample_spacing"], "sdf.sample_spacing");
   }
-  if (node["max_memory_mb"]) sdf.max_memory_mb = in.Positive(node["max_memory_mb"], "sdf.max_memory_mb");
+  if (node["max_memory_mb"])
+    sdf.max_memory_mb = in.Positive(node["max_memory_mb"], "sdf.max_memory_mb");
   return sdf;
 }
 
@@ -414,11 +424,12 @@ Scene LoadScene(const std::string& path) {
   }
   const SceneReader in(path, std::filesystem::path(path).parent_path());
   if (!root.IsMap()) {
-    throw std::invalid_argument(path + ":1: the scene must be a mapping with object, "
+    throw std::invalid_argument(path +
+                                ":1: the scene must be a mapping with object, "
                                 "environment, placing_set and grasps");
   }
-  in.ExpectMap(root, "", {"object", "environment", "placing_set", "gripper", "d_safe", "grasps",
-                          "sdf"});
+  in.ExpectMap(root, "",
+               {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf"});
   Scene scene;
   scene.path = path;
   scene.object = ReadObject(in, in.Required(root, "object", ""));
@@ -529,8 +540,8 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
         EmitVector(out, f.point);
       }
       out << YAML::Key << "range" << YAML::Value << YAML::Flow << YAML::BeginSeq << f.lower
-          << f.upper << YAML::EndSeq << YAML::Key << "step" << YAML::Value << f.step
-          << YAML::EndMap << YAML::EndMap;
+          << f.upper << YAML::EndSeq << YAML::Key << "step" << YAML::Value << f.step << YAML::EndMap
+          << YAML::EndMap;
     }
     out << YAML::EndSeq;
   } else {
@@ -560,11 +571,10 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
         << scene.grasps.seed;
   }
   out << YAML::EndMap;
-  out << YAML::Key << "sdf" << YAML::Value << YAML::BeginMap << YAML::Key << "voxel"
-      << YAML::Value << scene.sdf.voxel << YAML::Key << "padding" << YAML::Value
-      << scene.sdf.padding << YAML::Key << "sample_spacing" << YAML::Value
-      << scene.sdf.sample_spacing << YAML::Key << "max_memory_mb" << YAML::Value
-      << scene.sdf.max_memory_mb << YAML::EndMap;
+  out << YAML::Key << "sdf" << YAML::Value << YAML::BeginMap << YAML::Key << "voxel" << YAML::Value
+      << scene.sdf.voxel << YAML::Key << "padding" << YAML::Value << scene.sdf.padding << YAML::Key
+      << "sample_spacing" << YAML::Value << scene.sdf.sample_spacing << YAML::Key << "max_memory_mb"
+      << YAML::Value << scene.sdf.max_memory_mb << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

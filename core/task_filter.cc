@@ -102,12 +102,12 @@ TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
   }
   run.grid_seconds = SecondsSince(grid_start);
 
-  const ClearanceChecker checker(field, environment.representative_points(), gripper,
-                                 options.mode, run.d_safe);
+  const ClearanceChecker checker(field, environment.representative_points(), gripper, options.mode,
+                                 run.d_safe);
   DiscreteFilterOptions filter_options;
   filter_options.all_placements = options.all_placements;
-  run.filter = RunDiscreteFilter(run.grasps, run.placements, scene.object.X_WO0, checker,
-                                 filter_options);
+  run.filter =
+      RunDiscreteFilter(run.grasps, run.placements, scene.object.X_WO0, checker, filter_options);
   run.total_seconds = SecondsSince(start);
   return run;
 }

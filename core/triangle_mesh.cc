@@ -63,8 +63,8 @@ TriangleMesh WeldVertices(const TriangleMesh& mesh) {
   TriangleMesh out;
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& v = mesh.vertices[i];
-    auto [it, inserted] =
-        index_of.emplace(std::make_tuple(v.x(), v.y(), v.z()), static_cast<int>(out.vertices.size()));
+    auto [it, inserted] = index_of.emplace(std::make_tuple(v.x(), v.y(), v.z()),
+                                           static_cast<int>(out.vertices.size()));
     if (inserted) out.vertices.push_back(v);
     remap[i] = it->second;
   }

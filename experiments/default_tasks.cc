@@ -32,7 +32,8 @@ Eigen::Isometry3d Translation(double x, double y, double z) {
 // A frame whose z axis is `z` (unit), positioned at `origin`.
 Eigen::Isometry3d FrameWithZ(const Eigen::Vector3d& z, const Eigen::Vector3d& origin) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z).toRotationMatrix();
+  pose.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z).toRotationMatrix();
   pose.translation() = origin;
   return pose;
 }
@@ -44,8 +45,8 @@ Eigen::Isometry3d FrameWithZ(const Eigen::Vector3d& z, const Eigen::Vector3d& or
 // top), so the body hangs below the peg.
 Eigen::Isometry3d HangingPose(const MugParameters& mug, const Eigen::Vector3d& root,
                               const Eigen::Vector3d& axis, double peg_radius, double along) {
-  const double hole_top_x = mug.radius - 0.5 * mug.wall + mug.handle_radius -
-                            0.5 * mug.handle_thickness;
+  const double hole_top_x =
+      mug.radius - 0.5 * mug.wall + mug.handle_radius - 0.5 * mug.handle_thickness;
   const Eigen::Vector3d peg_in_mug(hole_top_x - peg_radius - 0.001, 0.0, mug.handle_height);
   const Eigen::Vector3d x_axis =
       (Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ().dot(axis) * axis).normalized();
@@ -92,18 +93,19 @@ Scene MugHangingTask() {
     return Eigen::Vector3d(-std::cos(peg_tilt) * std::cos(yaw), -std::cos(peg_tilt) * std::sin(yaw),
                            std::sin(peg_tilt));
   };
-  const Eigen::Vector3d peg_axis = peg_direction(0.0), other_axis = peg_direction(100.0 * M_PI / 180);
+  const Eigen::Vector3d peg_axis = peg_direction(0.0),
+                        other_axis = peg_direction(100.0 * M_PI / 180);
   for (const auto& [name, axis] : {std::pair{"rack_peg", peg_axis}, {"rack_peg_2", other_axis}}) {
-    scene.environment.push_back(
-        Cylinder(name, peg_radius, peg_length, FrameWithZ(axis, peg_root + 0.5 * peg_length * axis)));
+    scene.environment.push_back(Cylinder(name, peg_radius, peg_length,
+                                         FrameWithZ(axis, peg_root + 0.5 * peg_length * axis)));
   }
   const double along_peg = 0.085;  // the mug's hole this far out along the peg
   const Eigen::Isometry3d nominal = HangingPose(mug, peg_root, peg_axis, peg_radius, along_peg);
   Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
   body.translation().z() = 0.5 * mug.height;
-  scene.environment.push_back(Cylinder("hanging_mug", mug.radius, mug.height,
-                                       HangingPose(mug, peg_root, other_axis, peg_radius, 0.095) *
-                                           body));
+  scene.environment.push_back(
+      Cylinder("hanging_mug", mug.radius, mug.height,
+               HangingPose(mug, peg_root, other_axis, peg_radius, 0.095) * body));
 
   PlacingFactor slide;
   slide.kind = PlacingFactor::Kind::kLinear;

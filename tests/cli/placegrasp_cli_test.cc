@@ -1,12 +1,12 @@
 // End-to-end tests of the `placegrasp` executable: exit codes, stderr sentences, output files.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "test_utilities/test_data.h"
 
@@ -25,8 +25,8 @@ std::string ReadFile(const std::string& path) {
 
 CliRun Cli(const std::string& arguments, const test::TemporaryDirectory& dir) {
   const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
-  const int status = std::system((std::string(PLACEGRASP_CLI) + " " + arguments + " > " + out +
-                                  " 2> " + err).c_str());
+  const int status = std::system(
+      (std::string(PLACEGRASP_CLI) + " " + arguments + " > " + out + " 2> " + err).c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFile(out), ReadFile(err)};
 }
 
@@ -57,8 +57,8 @@ TEST(PlacegraspCli, DemoWritesFourFilesThatFilterReproduces) {
     EXPECT_TRUE(first.contains(key)) << key;
   }
   const auto& g = first["selected"];
-  for (const char* key : {"id", "quality", "width", "pose", "pick_clearance", "feasible",
-                          "reason", "witness", "placements_checked", "sdf_queries"}) {
+  for (const char* key : {"id", "quality", "width", "pose", "pick_clearance", "feasible", "reason",
+                          "witness", "placements_checked", "sdf_queries"}) {
     EXPECT_TRUE(g.contains(key)) << key;
   }
   for (const char* key : {"theta", "x_f", "g_f", "place_clearance", "placement_index"}) {
@@ -70,9 +70,11 @@ TEST(PlacegraspCli, FilterOptionsChangeTheRun) {
   test::TemporaryDirectory dir;
   ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
   const std::string scene = dir.File("demo") + "/scene.yaml";
-  const CliRun run = Cli("filter " + scene + " --mode nominal --d-safe 0.01 --step-linear 0.01 "
-                      "--step-angle 0.2 --all-placements --out " + dir.File("r.json") +
-                      " --export-ply " + dir.File("r.ply"), dir);
+  const CliRun run = Cli("filter " + scene +
+                             " --mode nominal --d-safe 0.01 --step-linear 0.01 "
+                             "--step-angle 0.2 --all-placements --out " +
+                             dir.File("r.json") + " --export-ply " + dir.File("r.ply"),
+                         dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto result = nlohmann::json::parse(ReadFile(dir.File("r.json")));
   EXPECT_EQ(result["mode"], "nominal");
@@ -89,15 +91,16 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
   const std::string scene = dir.File("demo") + "/scene.yaml";
   std::ofstream(dir.File("bad.yaml")) << ReadFile(scene) + "colour: red\n";
   const std::pair<std::string, std::string> cases[] = {
-      {"filter " + dir.File("missing.yaml"), "scene file '" + dir.File("missing.yaml") +
-                                                 "' does not exist or is not a file"},
+      {"filter " + dir.File("missing.yaml"),
+       "scene file '" + dir.File("missing.yaml") + "' does not exist or is not a file"},
       {"filter " + scene + " --method simplex",
        "unknown --method 'simplex'; the methods in this build are: discrete"},
       {"filter " + scene + " --d-safe -0.01",
        "--d-safe must be a non-negative length in metres, got -0.010000"},
       {"filter " + scene + " --step-linear 0", "--step-linear must be positive, got 0.000000"},
-      {"filter " + scene + " --mode exact", "unknown clearance mode 'exact'; use conservative or "
-                                            "nominal"},
+      {"filter " + scene + " --mode exact",
+       "unknown clearance mode 'exact'; use conservative or "
+       "nominal"},
       {"filter " + dir.File("bad.yaml"), dir.File("bad.yaml") + ":"},
   };
   for (const auto& [arguments, message] : cases) {
@@ -105,8 +108,8 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
     const CliRun run = Cli(arguments + " --out " + out, dir);
     EXPECT_GT(run.exit_code, 0) << arguments;
     EXPECT_LT(run.exit_code, 128) << arguments;
-    EXPECT_NE(run.err.find("placegrasp: error: " + message), std::string::npos)
-        << arguments << "\n" << run.err;
+    EXPECT_NE(run.err.find("placegrasp: error: " + message), std::string::npos) << arguments << "\n"
+                                                                                << run.err;
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
     EXPECT_FALSE(Exists(out)) << arguments;
   }
@@ -117,7 +120,8 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
   EXPECT_FALSE(Exists(dir.File("nowhere")));
   // A PLY that cannot be written leaves no result file either.
   const CliRun ply = Cli("filter " + scene + " --out " + dir.File("r.json") + " --export-ply " +
-                      dir.File("nowhere/r.ply"), dir);
+                             dir.File("nowhere/r.ply"),
+                         dir);
   EXPECT_EQ(ply.exit_code, 2);
   EXPECT_FALSE(Exists(dir.File("r.json")));
   for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
@@ -139,11 +143,12 @@ TEST(PlacegraspCli, InspectReportsAMesh) {
 TEST(PlacegraspCli, FilterRunsTheRealMeshConfig) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
   test::TemporaryDirectory dir;
-  std::string text = ReadFile(std::string(PLACEGRASP_SOURCE_DIR) +
-                              "/experiments/configs/ycb_mug_ndf_rack.yaml");
+  std::string text =
+      ReadFile(std::string(PLACEGRASP_SOURCE_DIR) + "/experiments/configs/ycb_mug_ndf_rack.yaml");
   text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
   std::ofstream(dir.File("real.yaml")) << text;
-  const CliRun run = Cli("filter " + dir.File("real.yaml") + " --out " + dir.File("real.json"), dir);
+  const CliRun run =
+      Cli("filter " + dir.File("real.yaml") + " --out " + dir.File("real.json"), dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto result = nlohmann::json::parse(ReadFile(dir.File("real.json")));
   EXPECT_GT(result["counts"]["grasps"].get<int>(), 50);

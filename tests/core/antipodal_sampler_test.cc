@@ -14,8 +14,10 @@ TEST(AntipodalSampler, SameSeedSameGraspsAndDifferentSeedDifferent) {
   options.count = 30;
   options.seed = 5;
   const TriangleMesh mug = MugMesh(MugParameters{});
-  const auto a = SampleAntipodalGrasps(mug, Eigen::Isometry3d::Identity(), GripperGeometry{}, options);
-  const auto b = SampleAntipodalGrasps(mug, Eigen::Isometry3d::Identity(), GripperGeometry{}, options);
+  const auto a =
+      SampleAntipodalGrasps(mug, Eigen::Isometry3d::Identity(), GripperGeometry{}, options);
+  const auto b =
+      SampleAntipodalGrasps(mug, Eigen::Isometry3d::Identity(), GripperGeometry{}, options);
   ASSERT_EQ(a.size(), 30u);
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
@@ -23,7 +25,8 @@ TEST(AntipodalSampler, SameSeedSameGraspsAndDifferentSeedDifferent) {
     EXPECT_EQ(a[i].width, b[i].width);
   }
   options.seed = 6;
-  const auto c = SampleAntipodalGrasps(mug, Eigen::Isometry3d::Identity(), GripperGeometry{}, options);
+  const auto c =
+      SampleAntipodalGrasps(mug, Eigen::Isometry3d::Identity(), GripperGeometry{}, options);
   EXPECT_FALSE(c[0].X_WG.isApprox(a[0].X_WG));
 }
 
@@ -44,7 +47,7 @@ TEST(AntipodalSampler, GraspsABoxAcrossItsGraspableWidth) {
     EXPECT_NEAR(g.width, 0.03 + 2 * options.finger_margin, 1e-9);
     EXPECT_LE(g.width, gripper.max_opening);
     EXPECT_NEAR(std::abs(g.X_WG.linear().col(1).y()), 1.0, 1e-9);  // closing axis along y
-    EXPECT_NEAR(g.quality, 1.0, 1e-9);                              // parallel faces
+    EXPECT_NEAR(g.quality, 1.0, 1e-9);                             // parallel faces
     EXPECT_NEAR(g.X_WG.linear().col(2).dot(g.X_WG.linear().col(1)), 0.0, 1e-12);
     for (const auto& p : model.SurfaceSamples(g.width)) {
       ASSERT_GE(sdf.Distance(g.X_WG * p), -1e-4);

@@ -1,8 +1,8 @@
 #include "core/clearance.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "core/composite_sdf.h"
 #include "core/environment.h"
@@ -153,7 +153,8 @@ TEST(ClearanceChecker, ConservativeIsNeverLessCautiousThanNominal) {
 }
 
 TEST(ClearanceChecker, RejectsNegativeDSafeAndUnknownModes) {
-  const Environment environment({test::BoxPart("b", {0.1, 0.1, 0.1}, Eigen::Isometry3d::Identity())});
+  const Environment environment(
+      {test::BoxPart("b", {0.1, 0.1, 0.1}, Eigen::Isometry3d::Identity())});
   const GripperModel gripper(GripperGeometry{}, 0.004);
   EXPECT_THROW(ClearanceChecker(environment.field(), {}, gripper, ClearanceMode::kNominal, -0.001),
                std::invalid_argument);

@@ -1,8 +1,8 @@
 #include "core/composite_sdf.h"
 
-#include <memory>
-
 #include <gtest/gtest.h>
+
+#include <memory>
 
 #include "core/pose.h"
 #include "core/primitive_sdf.h"
@@ -35,8 +35,10 @@ TEST(PosedSdf, RejectsNonRigidPose) {
 }
 
 TEST(UnionSdf, IsTheMinimumAndExactOutside) {
-  const auto a = std::make_shared<PosedSdf>(std::make_shared<SphereSdf>(0.1), Pose({0, 0, 0}, Eigen::Vector3d::Zero()));
-  const auto b = std::make_shared<PosedSdf>(std::make_shared<SphereSdf>(0.1), Pose({0.5, 0, 0}, Eigen::Vector3d::Zero()));
+  const auto a = std::make_shared<PosedSdf>(std::make_shared<SphereSdf>(0.1),
+                                            Pose({0, 0, 0}, Eigen::Vector3d::Zero()));
+  const auto b = std::make_shared<PosedSdf>(std::make_shared<SphereSdf>(0.1),
+                                            Pose({0.5, 0, 0}, Eigen::Vector3d::Zero()));
   const UnionSdf both({a, b});
   EXPECT_DOUBLE_EQ(both.Distance({0.25, 0, 0}), 0.15);
   EXPECT_DOUBLE_EQ(both.Distance({0.7, 0, 0}), 0.1);
@@ -46,7 +48,8 @@ TEST(UnionSdf, IsTheMinimumAndExactOutside) {
 
 TEST(UnionSdf, LatticeSamplesAreTheNodewiseMinimum) {
   const auto a = std::make_shared<BoxSdf>(Eigen::Vector3d(0.1, 0.1, 0.1));
-  const auto b = std::make_shared<PosedSdf>(std::make_shared<SphereSdf>(0.05), Pose({0.1, 0, 0}, Eigen::Vector3d::Zero()));
+  const auto b = std::make_shared<PosedSdf>(std::make_shared<SphereSdf>(0.05),
+                                            Pose({0.1, 0, 0}, Eigen::Vector3d::Zero()));
   const UnionSdf both({a, b});
   GridLattice lattice;
   lattice.origin = Eigen::Vector3d::Constant(-0.1);

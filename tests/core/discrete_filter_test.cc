@@ -50,13 +50,14 @@ class HandMadeTask : public ::testing::Test {
     const Environment environment(parts_);
     std::shared_ptr<const SignedDistanceField> field = environment.field();
     if (use_grid) {
-      field = GridSdf::Build(field, Eigen::AlignedBox3d(Eigen::Vector3d(-0.4, -0.35, -0.2),
-                                                        Eigen::Vector3d(0.7, 0.45, 0.65)),
-                             0.002);
+      field = GridSdf::Build(
+          field,
+          Eigen::AlignedBox3d(Eigen::Vector3d(-0.4, -0.35, -0.2), Eigen::Vector3d(0.7, 0.45, 0.65)),
+          0.002);
     }
-    checker_ = std::make_unique<ClearanceChecker>(field, environment.representative_points(),
-                                                  GripperModel(GripperGeometry{}, 0.004), mode,
-                                                  0.005);
+    checker_ =
+        std::make_unique<ClearanceChecker>(field, environment.representative_points(),
+                                           GripperModel(GripperGeometry{}, 0.004), mode, 0.005);
     DiscreteFilterOptions options;
     options.all_placements = all_placements;
     return RunDiscreteFilter(grasps_, placements_, Eigen::Isometry3d::Identity(), *checker_,
@@ -110,8 +111,7 @@ TEST(RunDiscreteFilter, NoGraspsAndNoFeasibleGraspSelectNothing) {
   const ClearanceChecker checker(environment.field(), environment.representative_points(),
                                  GripperModel(GripperGeometry{}, 0.004),
                                  ClearanceMode::kConservative, 0.005);
-  const std::vector<Placement> placements = {
-      {Eigen::VectorXd(), Eigen::Isometry3d::Identity(), 0}};
+  const std::vector<Placement> placements = {{Eigen::VectorXd(), Eigen::Isometry3d::Identity(), 0}};
   EXPECT_EQ(RunDiscreteFilter({}, placements, Eigen::Isometry3d::Identity(), checker).selected, -1);
   Grasp inside;
   inside.width = 0.04, inside.quality = 1.0;  // at the centre of the 1 m cube

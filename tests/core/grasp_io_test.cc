@@ -1,6 +1,6 @@
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "core/grasp.h"
 #include "core/pose.h"
@@ -54,7 +54,8 @@ TEST_F(GraspFile, MalformedFilesNameTheGraspAndKey) {
        "grasps[0].pose.xyz needs 3 numbers, got 2"},
       {R"({"grasps": [{"pose": {"xyz": [0,0,0]}, "width": 0.02, "quality": 0.5, "score": 1}]})",
        "grasps[0].score: unknown key"},
-      {R"({"frame": "camera", "grasps": []})", "frame: is 'camera'; expected \"world\" or \"object\""},
+      {R"({"frame": "camera", "grasps": []})",
+       "frame: is 'camera'; expected \"world\" or \"object\""},
   };
   for (const auto& [text, expected] : cases) {
     try {

@@ -1,9 +1,9 @@
 #include "core/grid_sdf.h"
 
+#include <gtest/gtest.h>
+
 #include <random>
 #include <regex>
-
-#include <gtest/gtest.h>
 
 #include "core/composite_sdf.h"
 #include "core/mesh_sdf.h"

@@ -1,8 +1,8 @@
 #include "core/gripper.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "core/primitive_sdf.h"
 
@@ -25,8 +25,9 @@ TEST(GripperGeometry, ValidateNamesTheField) {
     g.Validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "gripper finger_width must be a positive length in metres, "
-                                     "got -0.01");
+    EXPECT_EQ(std::string(e.what()),
+              "gripper finger_width must be a positive length in metres, "
+              "got -0.01");
   }
   g = GripperGeometry();
   g.palm_size.y() = 0.05;

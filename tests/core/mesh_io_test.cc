@@ -1,9 +1,9 @@
 #include "core/mesh_io.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "core/mesh_report.h"
 #include "core/procedural_meshes.h"
@@ -59,8 +59,8 @@ TEST(LoadMesh, ReadsTheSharedMeshesInTheirOwnCoordinates) {
   for (const Case& c : cases) {
     const TriangleMesh mesh = LoadMesh(data + "/meshes/" + c.file);
     EXPECT_EQ(mesh.faces.size(), c.triangles) << c.file;
-    EXPECT_TRUE(mesh.Bounds().sizes().isApprox(c.extent, 2e-3)) << c.file << ": "
-                                                                 << mesh.Bounds().sizes().transpose();
+    EXPECT_TRUE(mesh.Bounds().sizes().isApprox(c.extent, 2e-3))
+        << c.file << ": " << mesh.Bounds().sizes().transpose();
   }
 }
 

@@ -37,8 +37,8 @@ TEST(AnalyseMesh, CountsBoundaryDegenerateInconsistentAndComponents) {
   EXPECT_EQ(AnalyseMesh(degenerate).degenerate_faces, 1u);
 
   TriangleMesh two = BoxMesh({0.1, 0.1, 0.1});
-  two.Append(BoxMesh({0.1, 0.1, 0.1}).Transformed(
-      Eigen::Isometry3d(Eigen::Translation3d(1, 0, 0))));
+  two.Append(
+      BoxMesh({0.1, 0.1, 0.1}).Transformed(Eigen::Isometry3d(Eigen::Translation3d(1, 0, 0))));
   EXPECT_EQ(AnalyseMesh(two).components, 2u);
 }
 
@@ -76,10 +76,10 @@ TEST(CheckMeshPlausible, SaysWhichScaleToSet) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("set `scale: 0.01`"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(CheckMeshPlausible(AnalyseMesh(BoxMesh({0.117, 0.09, 0.08})), MeshRole::kObject,
-                                     "m"));
-  EXPECT_NO_THROW(CheckMeshPlausible(AnalyseMesh(BoxMesh({2, 1, 0.04})), MeshRole::kEnvironment,
-                                     "m"));
+  EXPECT_NO_THROW(
+      CheckMeshPlausible(AnalyseMesh(BoxMesh({0.117, 0.09, 0.08})), MeshRole::kObject, "m"));
+  EXPECT_NO_THROW(
+      CheckMeshPlausible(AnalyseMesh(BoxMesh({2, 1, 0.04})), MeshRole::kEnvironment, "m"));
   EXPECT_THROW(CheckMeshPlausible(AnalyseMesh(TriangleMesh{}), MeshRole::kObject, "m"),
                std::invalid_argument);
 }

@@ -1,8 +1,8 @@
 #include "core/mesh_sdf.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "core/mesh_io.h"
 #include "core/primitive_sdf.h"

@@ -1,8 +1,8 @@
 #include "core/placing_set.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "core/pose.h"
 #include "test_utilities/gradient_checker.h"

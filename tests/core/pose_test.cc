@@ -1,10 +1,10 @@
 #include "core/pose.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace placegrasp {
 namespace {
@@ -56,8 +56,8 @@ TEST(PoseFromComponents, ReadsEveryForm) {
   PoseComponents matrix;
   matrix.matrix.emplace();
   for (int r = 0; r < 4; ++r) {
-    matrix.matrix->push_back({a.matrix()(r, 0), a.matrix()(r, 1), a.matrix()(r, 2),
-                              a.matrix()(r, 3)});
+    matrix.matrix->push_back(
+        {a.matrix()(r, 0), a.matrix()(r, 1), a.matrix()(r, 2), a.matrix()(r, 3)});
   }
   EXPECT_TRUE(PoseFromComponents(matrix, "c").isApprox(a, 1e-15));
 }
@@ -74,8 +74,8 @@ TEST(PoseFromComponents, RefusesToRepairInput) {
   short_xyz.xyz = std::vector<double>{1, 2};
   EXPECT_THROW(PoseFromComponents(short_xyz, "q"), std::invalid_argument);
   PoseComponents bad_row;
-  bad_row.matrix = std::vector<std::vector<double>>{
-      {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 1, 1}};
+  bad_row.matrix =
+      std::vector<std::vector<double>>{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 1, 1}};
   EXPECT_THROW(PoseFromComponents(bad_row, "q"), std::invalid_argument);
 }
 

@@ -1,8 +1,8 @@
 #include "core/primitive_sdf.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "test_utilities/gradient_checker.h"
 
@@ -17,10 +17,10 @@ constexpr double kKinkMargin = 1e-4;
 
 TEST(BoxSdf, DistancesAtKnownPoints) {
   const BoxSdf box({0.2, 0.4, 0.6});
-  EXPECT_DOUBLE_EQ(box.Distance({0.3, 0, 0}), 0.2);                      // face
+  EXPECT_DOUBLE_EQ(box.Distance({0.3, 0, 0}), 0.2);                     // face
   EXPECT_DOUBLE_EQ(box.Distance({0.2, 0.3, 0}), std::hypot(0.1, 0.1));  // edge region
-  EXPECT_DOUBLE_EQ(box.Distance({0, 0, 0}), -0.1);                       // deepest: thinnest axis
-  EXPECT_DOUBLE_EQ(box.Distance({0.1, 0, 0}), 0.0);                      // on the surface
+  EXPECT_DOUBLE_EQ(box.Distance({0, 0, 0}), -0.1);                      // deepest: thinnest axis
+  EXPECT_DOUBLE_EQ(box.Distance({0.1, 0, 0}), 0.0);                     // on the surface
 }
 
 TEST(BoxSdf, GradientMatchesFiniteDifferencesAndIsUnit) {

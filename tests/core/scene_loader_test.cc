@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "core/procedural_meshes.h"
 #include "core/scene.h"
@@ -40,7 +40,8 @@ class SceneFile : public ::testing::Test {
     std::ofstream obj(dir_.File("block.obj"));
     const TriangleMesh box = BoxMesh({0.05, 0.05, 0.1});
     for (const auto& v : box.vertices) obj << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
-    for (const auto& f : box.faces) obj << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+    for (const auto& f : box.faces)
+      obj << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
   }
 
   std::string Write(const std::string& text, const std::string& name = "scene.yaml") {
@@ -122,7 +123,8 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
       {"NaN in a pose", "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}",
        "pose: {xyz: [0.0, .nan, 0.0], rpy: [0.0, 0.0, 0.5]}",
        "object.pose.xyz[1]: must be a finite number, got .nan", "pose: {xyz: [0.0, .nan"},
-      {"non-orthonormal matrix", "nominal: {xyz: [0.2, 0.1, 0.2], rpy: [1.5707963267948966, 0.0, 0.0]}",
+      {"non-orthonormal matrix",
+       "nominal: {xyz: [0.2, 0.1, 0.2], rpy: [1.5707963267948966, 0.0, 0.0]}",
        "nominal: {matrix: [[1, 0, 0, 0.2], [0, 1.01, 0, 0.1], [0, 0, 1, 0.2], [0, 0, 0, 1]]}",
        "placing_set.nominal: has a rotation that is not orthonormal (error 0.0201 > 1e-06); give "
        "an exact rotation, it is not repaired",
@@ -142,8 +144,8 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
       {"non-unit axis", "linear: {axis: [1.0, 0.0, 0.0]", "linear: {axis: [2.0, 0.0, 0.0]",
        "placing_set.factors[0].linear.axis: must be a unit vector, got norm 2; normalise it",
        "axis: [2.0"},
-      {"missing mesh file", "mesh: block.obj", "mesh: missing.obj",
-       "environment[2].mesh: file '", "mesh: missing.obj"},
+      {"missing mesh file", "mesh: block.obj", "mesh: missing.obj", "environment[2].mesh: file '",
+       "mesh: missing.obj"},
       {"two shapes", "box: {size: [0.8, 0.8, 0.04]}",
        "box: {size: [0.8, 0.8, 0.04]}\n    sphere: {radius: 0.1}",
        "environment[0]: needs exactly one of mesh, box, sphere, cylinder, capsule", "name: table"},
@@ -161,15 +163,16 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
       {"count not a whole number", "count: 20", "count: 2.5",
        "grasps.count: expected a whole number in [1, 1000000], got 2.5", "grasps:"},
       {"scale on a primitive", "pose: {xyz: [0.0, 0.0, -0.02]}",
-       "pose: {xyz: [0.0, 0.0, -0.02]}\n    scale: 2.0", "environment[0].scale: applies to meshes only",
-       "scale: 2.0"},
+       "pose: {xyz: [0.0, 0.0, -0.02]}\n    scale: 2.0",
+       "environment[0].scale: applies to meshes only", "scale: 2.0"},
       {"empty environment",
        "  - name: table\n    box: {size: [0.8, 0.8, 0.04]}\n    pose: {xyz: [0.0, 0.0, -0.02]}\n"
        "  - cylinder: {radius: 0.01, length: 0.3}\n    pose: {xyz: [0.25, 0.1, 0.15], quat_wxyz: "
        "[1.0, 0.0, 0.0, 0.0]}\n  - mesh: block.obj\n    scale: 1.0\n    pose: {xyz: [0.3, -0.2, "
        "0.05]}\n",
        "", "environment: has no value", "environment:"},
-      {"empty list", "factors:\n    - linear: {axis: [1.0, 0.0, 0.0], range: [-0.03, 0.03], step: 0.01}\n"
+      {"empty list",
+       "factors:\n    - linear: {axis: [1.0, 0.0, 0.0], range: [-0.03, 0.03], step: 0.01}\n"
        "    - rotation: {axis: [1.0, 0.0, 0.0], point: [0.25, 0.1, 0.28], range: [-0.4, 0.4], "
        "step: 0.1}",
        "factors: []", "placing_set.factors: expected a non-empty list of factors", "factors: []"},
@@ -193,7 +196,8 @@ TEST_F(SceneFile, MillimetreMeshesAskForAScale) {
   std::ofstream obj(dir_.File("big.obj"));
   const TriangleMesh box = BoxMesh({50, 50, 100});
   for (const auto& v : box.vertices) obj << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
-  for (const auto& f : box.faces) obj << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  for (const auto& f : box.faces)
+    obj << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
   obj.close();
   const std::string text = Replace("mesh: block.obj", "mesh: big.obj");
   try {

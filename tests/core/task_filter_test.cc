@@ -1,9 +1,9 @@
 #include "core/task_filter.h"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <regex>
-
-#include <gtest/gtest.h>
 
 #include "core/result_output.h"
 #include "test_utilities/test_data.h"
@@ -69,7 +69,8 @@ grasps: {file: grasps.json}
 // to the repository layout, so with PLACEGRASP_DATA elsewhere it is rewritten to point there.
 TEST(RunTaskFilter, RealMeshConfigRuns) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
-  std::ifstream in(std::string(PLACEGRASP_SOURCE_DIR) + "/experiments/configs/ycb_mug_ndf_rack.yaml");
+  std::ifstream in(std::string(PLACEGRASP_SOURCE_DIR) +
+                   "/experiments/configs/ycb_mug_ndf_rack.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
   test::TemporaryDirectory dir;

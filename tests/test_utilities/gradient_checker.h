@@ -1,12 +1,12 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <sstream>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 namespace placegrasp::test {
 

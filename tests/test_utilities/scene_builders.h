@@ -43,7 +43,8 @@ inline Eigen::Isometry3d RandomPose(std::mt19937& rng, const Eigen::AlignedBox3d
                              std::sqrt(1 - a) * std::cos(b), std::sqrt(a) * std::sin(c));
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = q.normalized().toRotationMatrix();
-  pose.translation() = box.min() + box.sizes().cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+  pose.translation() =
+      box.min() + box.sizes().cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
   return pose;
 }
 

@@ -1,12 +1,11 @@
 #pragma once
 
-#include <cstdlib>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace placegrasp::test {
 
@@ -42,9 +41,9 @@ class TemporaryDirectory {
 }  // namespace placegrasp::test
 
 /// Skips the test, saying why, when the shared meshes are absent.
-#define PLACEGRASP_REQUIRE_SHARED_DATA(dir)                                                \
-  const std::string dir = ::placegrasp::test::SharedDataDir();                             \
-  if (dir.empty()) {                                                                       \
-    GTEST_SKIP() << "shared meshes not found: set PLACEGRASP_DATA or place shared/data "   \
-                    "beside the repository";                                               \
+#define PLACEGRASP_REQUIRE_SHARED_DATA(dir)                                              \
+  const std::string dir = ::placegrasp::test::SharedDataDir();                           \
+  if (dir.empty()) {                                                                     \
+    GTEST_SKIP() << "shared meshes not found: set PLACEGRASP_DATA or place shared/data " \
+                    "beside the repository";                                             \
   }
