@@ -1,6 +1,5 @@
 #include "core/result_output.h"
 
-#include "core/environment.h"
 #include "core/json_pose.h"
 
 namespace placegrasp {
@@ -78,7 +77,8 @@ TriangleMesh ResultVisualisation(const Scene& scene, const TaskFilterRun& run) {
       kPlacedObject(0.55f, 0.75f, 1.0f), kFeasible(0.1f, 0.75f, 0.2f),
       kInfeasible(0.85f, 0.1f, 0.1f), kSelected(1.0f, 0.85f, 0.0f);
   const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
-  TriangleMesh out = Environment(scene.environment).WorldMesh();
+  TriangleMesh out;  // the parts' meshes only: no distance fields are needed here
+  for (const EnvironmentPart& part : scene.environment) out.Append(part.WorldMesh());
   out.Paint(kGrey);
   const auto add = [&](TriangleMesh part, const Eigen::Vector3f& color) {
     part.Paint(color);
