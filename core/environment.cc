@@ -73,12 +73,6 @@ Environment::Environment(std::vector<EnvironmentPart> parts) : parts_(std::move(
   field_ = fields.size() == 1 ? fields.front() : std::make_shared<UnionSdf>(std::move(fields));
 }
 
-TriangleMesh Environment::WorldMesh() const {
-  TriangleMesh mesh;
-  for (const EnvironmentPart& part : parts_) mesh.Append(part.WorldMesh());
-  return mesh;
-}
-
 TriangleMesh EnvironmentPart::WorldMesh() const {
   TriangleMesh local;
   switch (shape) {

@@ -25,7 +25,6 @@ class Environment {
   const std::vector<Eigen::Vector3d>& representative_points() const { return representatives_; }
 
   Eigen::AlignedBox3d Bounds() const { return field_->Bounds(); }
-  TriangleMesh WorldMesh() const;
 
  private:
   std::vector<EnvironmentPart> parts_;
