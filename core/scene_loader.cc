@@ -33,8 +33,12 @@ class SceneReader {
   void ExpectMap(const YAML::Node& node, const std::string& key,
                  const std::set<std::string>& allowed) const {
     if (!node.IsMap()) Fail(node, key, "expected a mapping of keys");
+    std::set<std::string> seen;  // yaml-cpp keeps the first of repeated keys without a word
     for (const auto& entry : node) {
       const std::string name = entry.first.as<std::string>();
+      if (!seen.insert(name).second) {
+        Fail(entry.first, key.empty() ? name : key + "." + name, "is given twice; keep one");
+      }
       if (!allowed.count(name)) {
         std::string expected;
         for (const auto& a : allowed) expected += (expected.empty() ? "" : ", ") + a;

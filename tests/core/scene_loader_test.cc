@@ -114,6 +114,8 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
       {"unknown pose key", "pose: {xyz: [0.0, 0.0, -0.02]}", "pose: {xyzz: [0.0, 0.0, -0.02]}",
        "environment[0].pose.xyzz: unknown key; expected one of matrix, quat_wxyz, rpy, xyz",
        "xyzz"},
+      {"repeated key", "d_safe: 0.005", "d_safe: 0.005\nd_safe: 0.5", "d_safe: is given twice; keep one",
+       "d_safe: 0.5"},
       {"wrong type", "d_safe: 0.005", "d_safe: five", "d_safe: expected a number, got 'five'",
        "d_safe"},
       {"NaN", "d_safe: 0.005", "d_safe: .nan", "d_safe: must be a finite number, got .nan",
