@@ -4,7 +4,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/primitive_sdf.h"
 
 namespace placegrasp {
 
@@ -34,7 +33,7 @@ ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> fi
 }
 
 PreparedGripper ClearanceChecker::Prepare(double width) const {
-  return {width, gripper_.SurfaceSamples(width), gripper_.Boxes(width)};
+  return {width, gripper_.SurfaceSamples(width), GripperBoxesSdf(gripper_.Boxes(width))};
 }
 
 double ClearanceChecker::SampleValue(const Eigen::Vector3d& p_W) const {
@@ -47,12 +46,8 @@ double ClearanceChecker::DeepestEnvironmentPoint(const PreparedGripper& gripper,
   double deepest = std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d X_GW = X_WG.inverse();
   for (const Eigen::Vector3d& e_W : environment_points_) {
-    const Eigen::Vector3d e_G = X_GW * e_W;
-    for (const GripperBox& box : gripper.boxes) {
-      const Eigen::Vector3d e_B = box.X_GB.inverse() * e_G;
-      const double d = BoxSdf(box.size).Distance(e_B);
-      if (d < 0) deepest = std::min(deepest, d);
-    }
+    const double d = gripper.boxes.Distance(X_GW * e_W);
+    if (d < 0) deepest = std::min(deepest, d);
   }
   return deepest;
 }

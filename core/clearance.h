@@ -19,11 +19,12 @@ const char* ToString(ClearanceMode mode);
 /// @throws std::invalid_argument for anything but "conservative" or "nominal".
 ClearanceMode ClearanceModeFromString(const std::string& name);
 
-/// The gripper at one grasp's width, prepared once per grasp: surface samples p_Gj and boxes.
+/// The gripper at one grasp's width, prepared once per grasp: surface samples p_Gj and the
+/// boxes' own SDF.
 struct PreparedGripper {
   double width = 0;
   std::vector<Eigen::Vector3d> samples_G;
-  std::vector<GripperBox> boxes;
+  GripperBoxesSdf boxes;
 };
 
 /// Decides φ(O_G, O_e) ≥ d_safe for gripper poses X_WG (Eq. 1c at g0, Eq. 1d at g_f).

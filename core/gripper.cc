@@ -4,7 +4,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/primitive_sdf.h"
 #include "core/procedural_meshes.h"
 
 namespace placegrasp {
@@ -142,12 +141,21 @@ std::vector<Eigen::Vector3d> GripperModel::SurfaceSamples(double width) const {
   return samples;
 }
 
-double GripperModel::Distance(const Eigen::Vector3d& p_G, double width) const {
-  double d = std::numeric_limits<double>::infinity();
-  for (const GripperBox& box : Boxes(width)) {
-    d = std::min(d, BoxSdf(box.size).Distance(box.X_GB.inverse() * p_G));
+GripperBoxesSdf::GripperBoxesSdf(const std::vector<GripperBox>& boxes) {
+  for (const GripperBox& box : boxes) {
+    X_BG_.push_back(box.X_GB.inverse());
+    fields_.emplace_back(box.size);
   }
+}
+
+double GripperBoxesSdf::Distance(const Eigen::Vector3d& p_G) const {
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < fields_.size(); ++i) d = std::min(d, fields_[i].Distance(X_BG_[i] * p_G));
   return d;
+}
+
+double GripperModel::Distance(const Eigen::Vector3d& p_G, double width) const {
+  return GripperBoxesSdf(Boxes(width)).Distance(p_G);
 }
 
 TriangleMesh GripperModel::Mesh(double width) const {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/primitive_sdf.h"
 #include "core/triangle_mesh.h"
 
 namespace placegrasp {
@@ -30,6 +31,18 @@ struct GripperBox {
   std::string name;  ///< "palm", "left_finger", "right_finger"
   Eigen::Isometry3d X_GB;
   Eigen::Vector3d size;
+};
+
+/// The exact signed distance (frame G) to the union of a gripper's boxes at one width: exact
+/// outside; inside, the depth in the deepest box. Build once per width, query many times.
+class GripperBoxesSdf {
+ public:
+  explicit GripperBoxesSdf(const std::vector<GripperBox>& boxes);
+  double Distance(const Eigen::Vector3d& p_G) const;
+
+ private:
+  std::vector<Eigen::Isometry3d> X_BG_;
+  std::vector<BoxSdf> fields_;
 };
 
 /// The gripper as collision geometry at a given opening width: boxes, their surface samples and
