@@ -17,6 +17,35 @@
 namespace placegrasp {
 namespace {
 
+// The positive-length keys of the mug, gripper and sdf sections. Each table serves reading,
+// writing and the lists of allowed keys, so a new field is added in one place.
+template <typename T>
+using LengthFields = std::vector<std::pair<const char*, double T::*>>;
+
+const LengthFields<MugParameters> kMugFields = {
+    {"radius", &MugParameters::radius},
+    {"height", &MugParameters::height},
+    {"wall", &MugParameters::wall},
+    {"bottom", &MugParameters::bottom},
+    {"handle_radius", &MugParameters::handle_radius},
+    {"handle_thickness", &MugParameters::handle_thickness},
+    {"handle_height", &MugParameters::handle_height}};
+const LengthFields<GripperGeometry> kGripperFields = {
+    {"finger_length", &GripperGeometry::finger_length},
+    {"finger_width", &GripperGeometry::finger_width},
+    {"finger_thickness", &GripperGeometry::finger_thickness},
+    {"max_opening", &GripperGeometry::max_opening}};
+const LengthFields<SdfOptions> kSdfFields = {{"voxel", &SdfOptions::voxel},
+                                             {"padding", &SdfOptions::padding},
+                                             {"sample_spacing", &SdfOptions::sample_spacing},
+                                             {"max_memory_mb", &SdfOptions::max_memory_mb}};
+
+template <typename T>
+std::set<std::string> KeysOf(const LengthFields<T>& fields, std::set<std::string> others) {
+  for (const auto& field : fields) others.insert(field.first);
+  return others;
+}
+
 // Reads values from a YAML document; every error names the file, the line and the key path.
 class SceneReader {
  public:
@@ -160,6 +189,15 @@ class SceneReader {
     return mesh;
   }
 
+  // Sets every field of the table that the mapping gives (each must be positive).
+  template <typename T>
+  void ReadLengths(const YAML::Node& node, const std::string& key, const LengthFields<T>& fields,
+                   T* target) const {
+    for (const auto& [name, member] : fields) {
+      if (node[name]) target->*member = Positive(node[name], key + "." + name);
+    }
+  }
+
   static std::string Join(const std::string& key, const std::string& name) {
     return key.empty() ? name : key + "." + name;
   }
@@ -175,24 +213,13 @@ class SceneReader {
 };
 
 MugParameters ReadMug(const SceneReader& in, const YAML::Node& node, const std::string& key) {
-  in.ExpectMap(node, key,
-               {"type", "radius", "height", "wall", "bottom", "handle_radius", "handle_thickness",
-                "handle_height"});
+  in.ExpectMap(node, key, KeysOf(kMugFields, {"type"}));
   const std::string type = in.String(in.Required(node, "type", key), key + ".type");
   if (type != "mug")
     in.Fail(node["type"], key + ".type",
             "unknown procedural object '" + type + "'; the known one is mug");
   MugParameters mug;
-  const std::pair<const char*, double*> fields[] = {{"radius", &mug.radius},
-                                                    {"height", &mug.height},
-                                                    {"wall", &mug.wall},
-                                                    {"bottom", &mug.bottom},
-                                                    {"handle_radius", &mug.handle_radius},
-                                                    {"handle_thickness", &mug.handle_thickness},
-                                                    {"handle_height", &mug.handle_height}};
-  for (const auto& [name, field] : fields) {
-    if (node[name]) *field = in.Positive(node[name], key + "." + name);
-  }
+  in.ReadLengths(node, key, kMugFields, &mug);
   try {
     mug.Validate();
   } catch (const std::invalid_argument& e) {
@@ -329,9 +356,7 @@ PlacingSet ReadPlacingSet(const SceneReader& in, const YAML::Node& node) {
 }
 
 GripperGeometry ReadGripper(const SceneReader& in, const YAML::Node& node) {
-  in.ExpectMap(
-      node, "gripper",
-      {"preset", "finger_length", "finger_width", "finger_thickness", "palm_size", "max_opening"});
+  in.ExpectMap(node, "gripper", KeysOf(kGripperFields, {"preset", "palm_size"}));
   GripperGeometry g;
   if (node["preset"]) {
     try {
@@ -340,13 +365,7 @@ GripperGeometry ReadGripper(const SceneReader& in, const YAML::Node& node) {
       in.Fail(node["preset"], "gripper.preset", e.what());
     }
   }
-  const std::pair<const char*, double*> fields[] = {{"finger_length", &g.finger_length},
-                                                    {"finger_width", &g.finger_width},
-                                                    {"finger_thickness", &g.finger_thickness},
-                                                    {"max_opening", &g.max_opening}};
-  for (const auto& [name, field] : fields) {
-    if (node[name]) *field = in.Positive(node[name], std::string("gripper.") + name);
-  }
+  in.ReadLengths(node, "gripper", kGripperFields, &g);
   if (node["palm_size"]) {
     g.palm_size = in.Vector3(node["palm_size"], "gripper.palm_size");
     for (int i = 0; i < 3; ++i) {
@@ -387,26 +406,17 @@ GraspSource ReadGraspSource(const SceneReader& in, const YAML::Node& node) {
 }
 
 SdfOptions ReadSdf(const SceneReader& in, const YAML::Node& node) {
-  in.ExpectMap(node, "sdf", {"voxel", "padding", "sample_spacing", "max_memory_mb"});
+  in.ExpectMap(node, "sdf", KeysOf(kSdfFields, {}));
   SdfOptions sdf;
-  if (node["voxel"]) sdf.voxel = in.Positive(node["voxel"], "sdf.voxel");
-  if (node["padding"]) sdf.padding = in.Positive(node["padding"], "sdf.padding");
-  if (node["sample_spacing"]) {
-    sdf.sample_spacing = in.Positive(node["sample_spacing"], "sdf.sample_spacing");
-  }
-  if (node["max_memory_mb"])
-    sdf.max_memory_mb = in.Positive(node["max_memory_mb"], "sdf.max_memory_mb");
+  in.ReadLengths(node, "sdf", kSdfFields, &sdf);
   return sdf;
 }
 
 }  // namespace
 
 void SdfOptions::Validate() const {
-  const std::pair<const char*, double> fields[] = {{"voxel", voxel},
-                                                   {"padding", padding},
-                                                   {"sample_spacing", sample_spacing},
-                                                   {"max_memory_mb", max_memory_mb}};
-  for (const auto& [name, value] : fields) {
+  for (const auto& [name, member] : kSdfFields) {
+    const double value = this->*member;
     if (!(value > 0) || !std::isfinite(value)) {
       throw std::invalid_argument(std::string("sdf.") + name + " must be positive, got " +
                                   std::to_string(value));
@@ -472,6 +482,12 @@ void EmitVector(YAML::Emitter& out, const Eigen::Vector3d& v) {
   out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
 }
 
+template <typename T>
+void EmitLengths(YAML::Emitter& out, const LengthFields<T>& fields, const T& source) {
+  for (const auto& [name, member] : fields)
+    out << YAML::Key << name << YAML::Value << source.*member;
+}
+
 }  // namespace
 
 std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
@@ -480,14 +496,10 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
   out << YAML::BeginMap;
   out << YAML::Key << "object" << YAML::Value << YAML::BeginMap;
   if (scene.object.procedural_mug) {
-    const MugParameters& m = *scene.object.procedural_mug;
     out << YAML::Key << "procedural" << YAML::Value << YAML::BeginMap << YAML::Key << "type"
-        << YAML::Value << "mug" << YAML::Key << "radius" << YAML::Value << m.radius << YAML::Key
-        << "height" << YAML::Value << m.height << YAML::Key << "wall" << YAML::Value << m.wall
-        << YAML::Key << "bottom" << YAML::Value << m.bottom << YAML::Key << "handle_radius"
-        << YAML::Value << m.handle_radius << YAML::Key << "handle_thickness" << YAML::Value
-        << m.handle_thickness << YAML::Key << "handle_height" << YAML::Value << m.handle_height
-        << YAML::EndMap;
+        << YAML::Value << "mug";
+    EmitLengths(out, kMugFields, *scene.object.procedural_mug);
+    out << YAML::EndMap;
   } else {
     out << YAML::Key << "mesh" << YAML::Value << scene.object.mesh_path << YAML::Key << "scale"
         << YAML::Value << scene.object.scale;
@@ -555,14 +567,12 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
   }
   out << YAML::EndMap;
 
-  const GripperGeometry& g = scene.gripper;
   out << YAML::Key << "gripper" << YAML::Value << YAML::BeginMap << YAML::Key << "preset"
-      << YAML::Value << g.preset << YAML::Key << "finger_length" << YAML::Value << g.finger_length
-      << YAML::Key << "finger_width" << YAML::Value << g.finger_width << YAML::Key
-      << "finger_thickness" << YAML::Value << g.finger_thickness << YAML::Key << "palm_size"
-      << YAML::Value;
-  EmitVector(out, g.palm_size);
-  out << YAML::Key << "max_opening" << YAML::Value << g.max_opening << YAML::EndMap;
+      << YAML::Value << scene.gripper.preset;
+  EmitLengths(out, kGripperFields, scene.gripper);
+  out << YAML::Key << "palm_size" << YAML::Value;
+  EmitVector(out, scene.gripper.palm_size);
+  out << YAML::EndMap;
   out << YAML::Key << "d_safe" << YAML::Value << scene.d_safe;
   out << YAML::Key << "grasps" << YAML::Value << YAML::BeginMap;
   if (!grasps_file.empty()) {
@@ -575,10 +585,9 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
         << scene.grasps.seed;
   }
   out << YAML::EndMap;
-  out << YAML::Key << "sdf" << YAML::Value << YAML::BeginMap << YAML::Key << "voxel" << YAML::Value
-      << scene.sdf.voxel << YAML::Key << "padding" << YAML::Value << scene.sdf.padding << YAML::Key
-      << "sample_spacing" << YAML::Value << scene.sdf.sample_spacing << YAML::Key << "max_memory_mb"
-      << YAML::Value << scene.sdf.max_memory_mb << YAML::EndMap;
+  out << YAML::Key << "sdf" << YAML::Value << YAML::BeginMap;
+  EmitLengths(out, kSdfFields, scene.sdf);
+  out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
