@@ -5,6 +5,7 @@ add_library(placegrasp_core
   atomic_file.cc
   clearance.cc
   composite_sdf.cc
+  cubic_grid_sdf.cc
   discrete_filter.cc
   environment.cc
   exact_clearance.cc

@@ -59,6 +59,8 @@ class GridSdf final : public SignedDistanceField {
   const SignedDistanceField& source() const { return *source_; }
   double exact_band() const { return exact_band_; }
   size_t MemoryBytes() const { return values_.size() * sizeof(float); }
+  /// Node values in lattice().Index order (lower bounds of the source, see bound G).
+  const std::vector<float>& values() const { return values_; }
 
  private:
   GridSdf(std::shared_ptr<const SignedDistanceField> source, const GridLattice& lattice,
