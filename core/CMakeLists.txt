@@ -15,6 +15,7 @@ add_library(placegrasp_core
   json_pose.cc
   mesh_io.cc
   mesh_report.cc
+  placement_problem.cc
   placing_set.cc
   pose.cc
   primitive_sdf.cc

@@ -15,7 +15,7 @@ enum class GraspVerdict { kOk, kPickCollision, kNoFeasiblePlacement };
 const char* ToString(GraspVerdict verdict);
 
 /// A placement that makes a grasp task-feasible: θ (empty for pose lists), x_f, g_f and the
-/// clearance estimate at g_f.
+/// clearance estimate at g_f. placement_index is −1 when a continuous solver found θ.
 struct Witness {
   int placement_index = 0;
   Eigen::VectorXd theta;
@@ -30,6 +30,10 @@ struct GraspDecision {
   long placements_checked = 0;
   long feasible_placements = -1;  ///< counted only with all_placements
   long sdf_queries = 0;
+  /// Set when a continuous solver decided: its status (solvers/placement_solver.h) and
+  /// iterations; placements_checked then counts the θ it evaluated.
+  std::string solver_status;
+  int iterations = 0;
   bool feasible() const { return verdict == GraspVerdict::kOk; }
 };
 

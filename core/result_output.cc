@@ -25,6 +25,9 @@ nlohmann::json ResultToJson(const Scene& scene, const TaskFilterRun& run,
     if (!g.part.empty()) entry["part"] = g.part;
     if (!g.source.empty()) entry["source"] = g.source;
     if (d.feasible_placements >= 0) entry["feasible_placements"] = d.feasible_placements;
+    if (!d.solver_status.empty()) {
+      entry["solver"] = {{"status", d.solver_status}, {"iterations", d.iterations}};
+    }
     if (d.witness) {
       entry["witness"] = {{"placement_index", d.witness->placement_index},
                           {"theta", VectorToJson(d.witness->theta)},

@@ -71,8 +71,8 @@ Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
   return reach;
 }
 
-TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
-                            const TaskFilterOptions& options) {
+TaskFilterRun PrepareTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
+                                const TaskFilterOptions& options) {
   options.Validate();
   scene.sdf.Validate();
   const auto start = std::chrono::steady_clock::now();
@@ -102,12 +102,20 @@ TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
   }
   run.grid_seconds = SecondsSince(grid_start);
 
-  const ClearanceChecker checker(field, environment.representative_points(), gripper, options.mode,
-                                 run.d_safe);
+  run.checker = std::make_shared<const ClearanceChecker>(field, environment.representative_points(),
+                                                         gripper, options.mode, run.d_safe);
+  run.total_seconds = SecondsSince(start);
+  return run;
+}
+
+TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
+                            const TaskFilterOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  TaskFilterRun run = PrepareTaskFilter(scene, std::move(grasps), options);
   DiscreteFilterOptions filter_options;
   filter_options.all_placements = options.all_placements;
-  run.filter =
-      RunDiscreteFilter(run.grasps, run.placements, scene.object.X_WO0, checker, filter_options);
+  run.filter = RunDiscreteFilter(run.grasps, run.placements, scene.object.X_WO0, *run.checker,
+                                 filter_options);
   run.total_seconds = SecondsSince(start);
   return run;
 }

@@ -34,6 +34,8 @@ struct TaskFilterRun {
   double covering_radius = 0;
   std::vector<double> steps;            ///< per placing-set factor
   std::shared_ptr<const GridSdf> grid;  ///< null when no query region met the environment
+  /// The clearance decision over the grid (or the exact field when there is no grid).
+  std::shared_ptr<const ClearanceChecker> checker;
   double grid_seconds = 0, total_seconds = 0;
 };
 
@@ -49,8 +51,14 @@ Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
                                  const std::vector<Placement>& placements,
                                  const Eigen::Isometry3d& X_WO0, const GripperModel& gripper);
 
-/// Builds the environment field and its grid over the gripper's reach (clipped to the
-/// environment's bounds plus the padding), then runs the discrete filter (Eq. 1a–1e).
+/// Everything but the filter itself: the sampled placements, the environment field and its grid
+/// over the gripper's reach (clipped to the environment's bounds plus the padding), and the
+/// checker. `run.filter` is left empty for a search method to fill.
+/// @throws std::invalid_argument for invalid options or a grid over the memory cap.
+TaskFilterRun PrepareTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
+                                const TaskFilterOptions& options);
+
+/// PrepareTaskFilter, then the paper's discrete filter (Eq. 1a–1e).
 /// @throws std::invalid_argument for invalid options or a grid over the memory cap.
 TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
                             const TaskFilterOptions& options);

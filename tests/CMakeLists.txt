@@ -23,3 +23,7 @@ placegrasp_test_suite(experiments_tests ${experiments_tests})
 file(GLOB cli_tests CONFIGURE_DEPENDS cli/*_test.cc)
 placegrasp_test_suite(cli_tests ${cli_tests})
 add_dependencies(cli_tests placegrasp)
+
+file(GLOB solvers_tests CONFIGURE_DEPENDS solvers/*_test.cc)
+placegrasp_test_suite(solvers_tests ${solvers_tests})
+target_link_libraries(solvers_tests PRIVATE placegrasp_solvers)

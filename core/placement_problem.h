@@ -1,0 +1,132 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/clearance.h"
+#include "core/placing_set.h"
+
+namespace placegrasp {
+
+/// What a solver optimises over the placing parameters θ (all in minimisation form).
+///  kFeasibility:        0; any θ with every c_j(θ) ≥ 0.
+///  kMaxMargin:          max t s.t. c_j(θ) ≥ t (epigraph form: variables [θ; t], t ≤ margin_cap).
+///  kClosestToPreferred: ½ Σ_i ((θ_i − θ*_i) / range_i)², ranges making metres and radians
+///                       comparable, s.t. c_j(θ) ≥ 0.
+enum class PlacementObjective { kFeasibility, kMaxMargin, kClosestToPreferred };
+const char* ToString(PlacementObjective objective);
+/// @throws std::invalid_argument for a name other than feasibility, max-margin, closest.
+PlacementObjective PlacementObjectiveFromString(const std::string& name);
+
+struct PlacementProblemOptions {
+  PlacementObjective objective = PlacementObjective::kMaxMargin;
+  /// Upper bound of t for kMaxMargin [m]: the solver may stop improving once every constraint
+  /// has this much to spare (infinity: the true maximum margin).
+  double margin_cap = 0.002;
+  /// Clearance [m] the constraints ask beyond the verifying checker's bound: the solver's C1
+  /// field and the checker's trilinear one differ by their interpolation errors, so an answer
+  /// on the constraint boundary could fail verification by a hair.
+  double buffer = 5e-4;
+  /// θ* for kClosestToPreferred; empty means the centre of every range.
+  Eigen::VectorXd preferred;
+  /// Optional object–environment clearance at x_f (DESIGN §1, off by default): points on the
+  /// object's surface in frame O that must keep `object_margin` from the environment.
+  std::vector<Eigen::Vector3d> object_samples_O;
+  double object_margin = 0;
+  /// @throws std::invalid_argument naming the field that is wrong.
+  void Validate(int dimension) const;
+};
+
+/// One grasp's placement problem (Eq. 1b, 1d, 1e) over a parametrised placing set, as a smooth
+/// nonlinear program that knows no solver (DESIGN §7):
+///
+///   variables  x = θ (or [θ; t] for kMaxMargin), θ within the set's ranges;
+///   constraints c_j(θ) = f(X_WOf(θ) · p_Oj) − threshold_j ≥ 0 (minus t in epigraph form),
+///
+/// where p_Oj are the gripper's surface samples carried into the object frame by the grasp,
+/// X_O0G = X_WO0⁻¹ · X_WG0 (non-slippage, Eq. 1b), and optionally object surface samples.
+/// For gripper points threshold_j = d_safe + r_c + e(q_j) + buffer with r_c and e the
+/// verifying checker's covering radius and field error bound (both 0 in nominal mode), so
+/// c_j ≥ 0 at every sample is the sample form of the checker's bound C with a buffer; for
+/// object points it is object_margin + buffer. f is `field` (normally the C1 CubicGridSdf:
+/// continuous gradients) and may differ from the checker's field by its interpolation error, which
+/// is why every answer is verified by `VerifiedClearance` before it is called feasible.
+///
+/// Gradients are exact: a point q = X_WOf(θ)·p_O moves by dq/dθ_i = ω_i × q + v_i for the
+/// world twist [ω_i; v_i] = J.col(i) of the set (placing_set.h), so
+/// ∂c_j/∂θ_i = ∇f(q)ᵀ(ω_i × q + v_i) = (q × ∇f(q))ᵀ ω_i + ∇f(q)ᵀ v_i.
+///
+/// Not thread-safe (it counts evaluations); use one problem per thread.
+class PlacementProblem {
+ public:
+  /// @pre `checker` and `gripper` outlive the problem; `gripper` was prepared by `checker`.
+  /// @throws std::invalid_argument when the set is not parametrised or the options are wrong.
+  PlacementProblem(const PlacingSet& set, const Eigen::Isometry3d& X_WO0,
+                   const Eigen::Isometry3d& X_WG0, const ClearanceChecker& checker,
+                   const PreparedGripper& gripper, std::shared_ptr<const SignedDistanceField> field,
+                   PlacementProblemOptions options = {});
+
+  int num_parameters() const { return set_.dimension(); }
+  int num_variables() const { return num_parameters() + (epigraph() ? 1 : 0); }
+  int num_constraints() const { return static_cast<int>(points_O_.size()); }
+  bool epigraph() const { return options_.objective == PlacementObjective::kMaxMargin; }
+  const PlacementProblemOptions& options() const { return options_; }
+  const PlacingSet& placing_set() const { return set_; }
+
+  /// Variable bounds: the set's ranges, and t ∈ [−∞, margin_cap] (−1e20 stands for −∞).
+  Eigen::VectorXd VariableLowerBounds() const;
+  Eigen::VectorXd VariableUpperBounds() const;
+  /// The variables at θ: θ itself, with t = min(min_j c_j(θ), margin_cap) appended for the
+  /// epigraph, so the start is feasible for the epigraph's constraints.
+  Eigen::VectorXd InitialPoint(const Eigen::VectorXd& theta) const;
+  Eigen::VectorXd Theta(const Eigen::VectorXd& x) const { return x.head(num_parameters()); }
+  /// The centre of every range.
+  Eigen::VectorXd CentreTheta() const;
+
+  /// The objective (minimised) and its gradient with respect to x (optional).
+  double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient = nullptr) const;
+
+  /// c(x) ≥ 0 (m values) and the dense m × num_variables() Jacobian (optional); each row has
+  /// num_parameters() entries (+1 for t), the structure Ipopt's sparse format states.
+  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* values,
+                   Eigen::MatrixXd* jacobian = nullptr) const;
+
+  /// min_j c_j(θ) without t: ≥ 0 exactly when θ satisfies every constraint.
+  double SmallestConstraint(const Eigen::VectorXd& theta) const;
+
+  Eigen::Isometry3d ObjectPose(const Eigen::VectorXd& theta) const { return set_.Pose(theta); }
+  Eigen::Isometry3d GripperPose(const Eigen::VectorXd& theta) const {
+    return set_.Pose(theta) * X_O0G_;
+  }
+
+  /// The verifying checker's clearance at g_f(θ) (Clearance in clearance.h, conservative in
+  /// conservative mode); θ is feasible when this is ≥ d_safe and VerifiedObjectMargin ≥ 0.
+  double VerifiedClearance(const Eigen::VectorXd& theta) const;
+  /// min_j over object samples of the checker field's value − its error bound (conservative
+  /// mode) − object_margin; +∞ when there are none. Sample-wise: not certified between samples.
+  double VerifiedObjectMargin(const Eigen::VectorXd& theta) const;
+  /// θ within the ranges, the checker's IsClear at g_f(θ) (== VerifiedClearance ≥ d_safe, with
+  /// its early outs) and VerifiedObjectMargin ≥ 0.
+  bool VerifiedFeasible(const Eigen::VectorXd& theta) const;
+  double d_safe() const { return checker_.d_safe(); }
+
+  /// Field queries so far (constraints and verification).
+  long sdf_evaluations() const { return evaluations_; }
+
+ private:
+  double Threshold(int j, const Eigen::Vector3d& q_W) const;
+
+  PlacingSet set_;
+  Eigen::Isometry3d X_O0G_;
+  const ClearanceChecker& checker_;
+  const PreparedGripper& gripper_;
+  std::shared_ptr<const SignedDistanceField> field_;
+  PlacementProblemOptions options_;
+  std::vector<Eigen::Vector3d> points_O_;  // gripper samples first, then object samples
+  int gripper_points_ = 0;
+  mutable long evaluations_ = 0;
+};
+
+}  // namespace placegrasp

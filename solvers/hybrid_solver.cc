@@ -1,0 +1,73 @@
+#include "solvers/hybrid_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "solvers/solver_registry.h"
+
+namespace placegrasp {
+
+HybridSolver::HybridSolver(SolverOptions options) : options_(std::move(options)) {
+  if (options_.local == "hybrid" || options_.local == "discrete") {
+    throw std::invalid_argument("the hybrid's local solver must be a continuous method, got '" +
+                                options_.local + "'");
+  }
+  local_ = MakePlacementSolver(options_.local, options_);
+}
+
+bool HybridSolver::available() const { return local_->available(); }
+std::string HybridSolver::unavailable_reason() const { return local_->unavailable_reason(); }
+
+SolverResult HybridSolver::Search(const PlacementProblem& problem,
+                                  const Eigen::VectorXd& /*start*/) const {
+  const auto start_time = std::chrono::steady_clock::now();
+  std::vector<double> steps = options_.discrete_steps;
+  if (steps.empty()) {
+    for (const PlacingFactor& f : problem.placing_set().factors()) steps.push_back(2 * f.step);
+  }
+  struct Seed {
+    Eigen::VectorXd theta;
+    double smallest;
+  };
+  std::vector<Seed> seeds;
+  SolverResult result;
+  for (const Placement& placement : problem.placing_set().Sample(steps)) {
+    ++result.iterations;
+    const double smallest = problem.SmallestConstraint(placement.theta);
+    if (smallest >= 0 && problem.VerifiedFeasible(placement.theta)) {
+      result.status = SolverStatus::kFeasible;
+      result.theta = placement.theta;
+      result.message = "seed " + std::to_string(placement.index) + " is clear";
+      return result;
+    }
+    seeds.push_back({placement.theta, smallest});
+  }
+  const size_t refined = std::min<size_t>(options_.starts, seeds.size());
+  std::partial_sort(seeds.begin(), seeds.begin() + refined, seeds.end(),
+                    [](const Seed& a, const Seed& b) { return a.smallest > b.smallest; });
+  result.status = SolverStatus::kInfeasible;
+  result.message = "no seed is clear";
+  for (size_t s = 0; s < refined; ++s) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+    if (elapsed > options_.max_seconds) {
+      result.status = SolverStatus::kLimitReached;
+      result.message += "; max_seconds reached";
+      break;
+    }
+    const SolverResult local = local_->Solve(problem, seeds[s].theta);
+    result.iterations += local.iterations;
+    result.message = "refined seed " + std::to_string(s + 1) + " of " + std::to_string(refined) +
+                     " with " + local_->name() + ": " + local.message;
+    if (result.theta.size() == 0) result.theta = local.theta;
+    if (local.feasible()) {
+      result.status = SolverStatus::kFeasible;
+      result.theta = local.theta;
+      return result;
+    }
+  }
+  return result;
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,32 @@
+#pragma once
+
+#include "solvers/placement_solver.h"
+
+namespace placegrasp {
+
+/// The NLopt algorithms offered (method names nlopt-<name>).
+///  slsqp, mma, ccsaq: gradient-based, with the m per-point inequality constraints;
+///  cobyla:            derivative-free, same constraints;
+///  auglag:            augmented Lagrangian around a bound-constrained L-BFGS;
+///  direct:            global DIRECT-L maximising min_j c_j(θ) over the ranges (no gradients,
+///                     no constraints), then a local polish by SolverOptions::local when its
+///                     best point is still infeasible.
+enum class NloptAlgorithm { kSlsqp, kMma, kCcsaq, kCobyla, kAuglag, kDirect };
+
+class NloptSolver final : public PlacementSolver {
+ public:
+  NloptSolver(NloptAlgorithm algorithm, SolverOptions options);
+  std::string name() const override;
+
+ protected:
+  SolverResult Search(const PlacementProblem& problem, const Eigen::VectorXd& start) const override;
+
+ private:
+  SolverResult Local(const PlacementProblem& problem, const Eigen::VectorXd& start) const;
+  SolverResult Direct(const PlacementProblem& problem, const Eigen::VectorXd& start) const;
+
+  NloptAlgorithm algorithm_;
+  SolverOptions options_;
+};
+
+}  // namespace placegrasp

@@ -1,0 +1,123 @@
+#include "solvers/placement_solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace placegrasp {
+
+const char* ToString(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::kFeasible:
+      return "feasible";
+    case SolverStatus::kInfeasible:
+      return "infeasible";
+    case SolverStatus::kRejectedByVerification:
+      return "rejected_by_verification";
+    case SolverStatus::kLimitReached:
+      return "limit_reached";
+    case SolverStatus::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
+void SolverOptions::Validate() const {
+  if (max_iterations < 1) {
+    throw std::invalid_argument("solver max_iterations must be at least 1, got " +
+                                std::to_string(max_iterations));
+  }
+  if (!(max_seconds > 0)) {
+    throw std::invalid_argument("solver max_seconds must be positive, got " +
+                                std::to_string(max_seconds));
+  }
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) {
+    throw std::invalid_argument("solver tolerance must be positive and finite, got " +
+                                std::to_string(tolerance));
+  }
+  for (double step : discrete_steps) {
+    if (!(step > 0) || !std::isfinite(step)) {
+      throw std::invalid_argument("discrete step must be positive, got " + std::to_string(step));
+    }
+  }
+  if (starts < 1) {
+    throw std::invalid_argument("solver starts must be at least 1, got " + std::to_string(starts));
+  }
+}
+
+std::string FormatTheta(const Eigen::VectorXd& theta) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "[";
+  for (int i = 0; i < theta.size(); ++i) s << (i ? ", " : "") << theta[i];
+  s << "]";
+  return s.str();
+}
+
+double TargetMargin(const PlacementProblem& problem) {
+  const double cap = problem.options().margin_cap;
+  return std::isfinite(cap) ? cap : 1e-3;
+}
+
+Eigen::VectorXd ClampToRanges(const PlacementProblem& problem, const Eigen::VectorXd& theta) {
+  const PlacingSet& set = problem.placing_set();
+  return theta.cwiseMax(set.LowerBounds()).cwiseMin(set.UpperBounds());
+}
+
+SolverResult ClassifyPoint(const PlacementProblem& problem, const Eigen::VectorXd& theta,
+                           int iterations, bool hit_limit, const std::string& message) {
+  SolverResult result;
+  result.theta = ClampToRanges(problem, theta);
+  result.iterations = iterations;
+  const double smallest = result.theta.allFinite() ? problem.SmallestConstraint(result.theta)
+                                                   : -std::numeric_limits<double>::infinity();
+  std::ostringstream m;
+  m << message << "; smallest constraint " << smallest << " m at θ = " << FormatTheta(result.theta);
+  result.message = m.str();
+  if (smallest >= -kConstraintTolerance) {
+    result.status = SolverStatus::kFeasible;
+  } else {
+    result.status = hit_limit ? SolverStatus::kLimitReached : SolverStatus::kInfeasible;
+  }
+  return result;
+}
+
+SolverResult PlacementSolver::Solve(const PlacementProblem& problem,
+                                    const Eigen::VectorXd& start) const {
+  const auto start_time = std::chrono::steady_clock::now();
+  const long evaluations_before = problem.sdf_evaluations();
+  SolverResult result;
+  if (!available()) {
+    result.status = SolverStatus::kFailed;
+    result.message = unavailable_reason();
+  } else if (start.size() != 0 && start.size() != problem.num_parameters()) {
+    throw std::invalid_argument("a start θ needs " + std::to_string(problem.num_parameters()) +
+                                " values, got " + std::to_string(start.size()));
+  } else {
+    result = Search(problem, start.size() ? ClampToRanges(problem, start) : problem.CentreTheta());
+  }
+  result.clearance = std::numeric_limits<double>::quiet_NaN();
+  if (result.theta.size() == problem.num_parameters() && result.theta.allFinite()) {
+    result.clearance = problem.VerifiedClearance(result.theta);
+    if (result.feasible() && !problem.VerifiedFeasible(result.theta)) {
+      std::ostringstream m;
+      m.precision(17);
+      m << name() << " ended at θ = " << FormatTheta(result.theta)
+        << ", which meets its constraints, but the verifying check gives clearance "
+        << result.clearance << " m against d_safe " << problem.d_safe() << " m";
+      result.status = SolverStatus::kRejectedByVerification;
+      result.message = m.str();
+    }
+  } else if (result.feasible()) {
+    result.status = SolverStatus::kFailed;
+    result.message = name() + " claimed a placement without a valid θ";
+  }
+  result.sdf_evaluations = problem.sdf_evaluations() - evaluations_before;
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,96 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/placement_problem.h"
+
+namespace placegrasp {
+
+/// How a search ended. Only kFeasible means task-feasible, and only after the verifying
+/// checker confirmed the point (PlacementSolver::Solve).
+enum class SolverStatus {
+  kFeasible,                ///< a θ that passed the verifying clearance check
+  kInfeasible,              ///< the backend ended at a point that violates the constraints
+  kRejectedByVerification,  ///< the backend's point met its constraints; the check refused it
+  kLimitReached,            ///< iteration or time cap hit before a feasible point was found
+  kFailed,                  ///< numerical failure or backend not available (see message)
+};
+const char* ToString(SolverStatus status);
+
+/// Options shared by the backends; each reads what applies to it.
+struct SolverOptions {
+  int max_iterations = 200;  ///< per local solve (NLopt: objective evaluations)
+  double max_seconds = 2.0;  ///< per grasp, over all starts
+  /// Convergence tolerance (relative, on θ and the objective; absolute on constraints, metres).
+  double tolerance = 1e-6;
+  /// Steps per placing-set factor for the discrete search and the hybrid's seeds; empty means
+  /// the set's own steps (the hybrid then uses twice them, see hybrid_solver.h).
+  std::vector<double> discrete_steps;
+  int starts = 3;                     ///< hybrid: seeds refined (best first)
+  std::string local = "nlopt-slsqp";  ///< hybrid and nlopt-direct: the local refiner
+  /// @throws std::invalid_argument naming the field that is wrong.
+  void Validate() const;
+};
+
+/// What Solve returns: status, message, θ (the feasible point, or the best point seen),
+/// the verified clearance at θ (NaN when θ is empty), iterations, field evaluations and time.
+struct [[nodiscard]] SolverResult {
+  SolverStatus status = SolverStatus::kFailed;
+  std::string message;
+  Eigen::VectorXd theta;
+  double clearance = 0;
+  int iterations = 0;
+  long sdf_evaluations = 0;
+  double seconds = 0;
+  bool feasible() const { return status == SolverStatus::kFeasible; }
+};
+
+/// One interface for every placement search (DESIGN §7): the paper's discrete search, the
+/// continuous backends and the hybrid. Solve() wraps the backend's Search() and re-verifies:
+/// a backend's kFeasible stands only when PlacementProblem::VerifiedFeasible(θ) holds, else it
+/// becomes kRejectedByVerification. So no backend can report an unverified placement.
+class PlacementSolver {
+ public:
+  virtual ~PlacementSolver() = default;
+  virtual std::string name() const = 0;
+  /// False when the backend's library was not found at build time; unavailable_reason() then
+  /// says what to install.
+  virtual bool available() const { return true; }
+  virtual std::string unavailable_reason() const { return {}; }
+
+  /// Searches from `start` (local backends; empty: the centre of the ranges) and verifies.
+  SolverResult Solve(const PlacementProblem& problem, const Eigen::VectorXd& start = {}) const;
+
+ protected:
+  /// The backend's own search from `start` (a valid θ). Set status kFeasible when its final θ meets
+  /// the problem's constraints (ClassifyPoint does this); Solve() fills clearance, evaluations and
+  /// time.
+  virtual SolverResult Search(const PlacementProblem& problem,
+                              const Eigen::VectorXd& start) const = 0;
+};
+
+/// Constraint violation [m] below which a backend's point counts as meeting its constraints
+/// (solvers stop within their tolerances of the boundary); far below the problem's buffer, and
+/// verification decides in the end.
+inline constexpr double kConstraintTolerance = 1e-6;
+
+/// The usual ending of a continuous backend: kFeasible when SmallestConstraint(θ) ≥
+/// −kConstraintTolerance, else
+/// kLimitReached when `hit_limit`, else kInfeasible; `message` carries the backend's words.
+SolverResult ClassifyPoint(const PlacementProblem& problem, const Eigen::VectorXd& theta,
+                           int iterations, bool hit_limit, const std::string& message);
+
+/// The margin the feasibility-style backends (ceres, nlopt-direct) aim for: the problem's
+/// margin_cap, or 1 mm when it is uncapped. A target above 0 leaves room for the difference
+/// between the solver's field and the verifying checker's.
+double TargetMargin(const PlacementProblem& problem);
+
+/// θ clamped into the set's ranges (solvers may step a rounding error outside them).
+Eigen::VectorXd ClampToRanges(const PlacementProblem& problem, const Eigen::VectorXd& theta);
+
+/// "[a, b, c]" at full precision, for messages that can be pasted into a test.
+std::string FormatTheta(const Eigen::VectorXd& theta);
+
+}  // namespace placegrasp

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/discrete_filter.h"
+#include "core/grasp.h"
+#include "solvers/placement_solver.h"
+
+namespace placegrasp {
+
+/// One grasp decided by a PlacementSolver: the pick clearance (Eq. 1c) by the checker, then,
+/// when it clears, the solver's search for x_f (Eq. 1d, 1e) on a PlacementProblem over `field`.
+/// The decision's witness is the solver's verified θ (placement_index −1), solver_status and
+/// iterations are filled, placements_checked counts iterations and sdf_queries every query.
+struct SolvedGrasp {
+  GraspDecision decision;
+  SolverResult result;  ///< status kFailed with "pick collision" when the search did not run
+};
+
+/// Every grasp decided by `solver`, in parallel over grasps, with the max-quality feasible one
+/// selected (Eq. 1a) as in RunDiscreteFilter. `solved` (optional) receives the raw results.
+/// @throws std::invalid_argument when the placing set is not parametrised or the solver is not
+/// available (the message says what to install).
+DiscreteFilterResult RunSolverFilter(const std::vector<Grasp>& grasps, const PlacingSet& set,
+                                     const Eigen::Isometry3d& X_WO0,
+                                     const ClearanceChecker& checker,
+                                     std::shared_ptr<const SignedDistanceField> field,
+                                     const PlacementSolver& solver,
+                                     const PlacementProblemOptions& problem_options = {},
+                                     std::vector<SolvedGrasp>* solved = nullptr);
+
+}  // namespace placegrasp

@@ -1,0 +1,94 @@
+#include "solvers/placement_solver.h"
+
+#include <gtest/gtest.h>
+
+#include "solvers/solver_registry.h"
+#include "solvers/unavailable_solver.h"
+#include "test_utilities/reference_problems.h"
+
+namespace placegrasp {
+namespace {
+
+// A backend that claims whatever θ it is given is feasible.
+class Overconfident final : public PlacementSolver {
+ public:
+  explicit Overconfident(Eigen::VectorXd theta) : theta_(std::move(theta)) {}
+  std::string name() const override { return "overconfident"; }
+
+ protected:
+  SolverResult Search(const PlacementProblem&, const Eigen::VectorXd&) const override {
+    SolverResult r;
+    r.status = SolverStatus::kFeasible;
+    r.theta = theta_;
+    return r;
+  }
+
+ private:
+  Eigen::VectorXd theta_;
+};
+
+TEST(PlacementSolver, AClaimThatFailsVerificationIsRejected) {
+  const auto reference = test::MakeSlotProblem("slot", 0.06, false);
+  const PlacementProblem problem = reference->Problem();
+  const SolverResult wrong = Overconfident(Eigen::VectorXd::Constant(1, 0.0)).Solve(problem);
+  EXPECT_EQ(wrong.status, SolverStatus::kRejectedByVerification);
+  EXPECT_FALSE(wrong.feasible());
+  EXPECT_NE(wrong.message.find("verifying check gives clearance"), std::string::npos);
+  EXPECT_LT(wrong.clearance, 0.0);
+  const SolverResult right = Overconfident(Eigen::VectorXd::Constant(1, 0.05)).Solve(problem);
+  EXPECT_TRUE(right.feasible()) << right.message;
+  EXPECT_GE(right.clearance, reference->d_safe);
+  // A claim outside the ranges is rejected too.
+  EXPECT_FALSE(Overconfident(Eigen::VectorXd::Constant(1, 0.5)).Solve(problem).feasible());
+}
+
+TEST(PlacementSolver, AnUnbuiltBackendSaysWhatToInstall) {
+  const auto reference = test::MakeSlotProblem("slot", 0.06, false);
+  const PlacementProblem problem = reference->Problem();
+  const UnavailableSolver missing("ipopt", "coinor-libipopt-dev");
+  EXPECT_FALSE(missing.available());
+  const SolverResult r = missing.Solve(problem);
+  EXPECT_EQ(r.status, SolverStatus::kFailed);
+  EXPECT_EQ(r.message,
+            "method 'ipopt' was not built: install coinor-libipopt-dev and rebuild placegrasp");
+}
+
+TEST(PlacementSolver, RegistryNamesEveryMethodAndRejectsUnknownOnes) {
+  const auto names = PlacementSolverNames();
+  EXPECT_EQ(names.size(), 10u);
+  for (const std::string& name : names) EXPECT_EQ(MakePlacementSolver(name)->name(), name);
+  try {
+    MakePlacementSolver("gradient-descent");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "unknown --method 'gradient-descent'; the methods are: discrete, ipopt, "
+              "nlopt-slsqp, nlopt-mma, nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, "
+              "ceres, hybrid");
+  }
+}
+
+TEST(SolverOptions, ValidateNamesTheField) {
+  SolverOptions o;
+  o.max_iterations = 0;
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  o = {};
+  o.tolerance = -1;
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  o = {};
+  o.discrete_steps = {0.01, 0.0};
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  o = {};
+  o.local = "hybrid";
+  EXPECT_THROW(MakePlacementSolver("hybrid", o), std::invalid_argument);
+}
+
+TEST(PlacementSolver, AStartOfTheWrongSizeIsAnError) {
+  const auto reference = test::MakeSlotProblem("slot", 0.06, false);
+  const PlacementProblem problem = reference->Problem();
+  EXPECT_THROW((void)MakePlacementSolver("discrete")->Solve(problem, Eigen::VectorXd::Zero(3)),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace placegrasp
