@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "core/atomic_file.h"
@@ -14,6 +15,9 @@
 #include "core/scene.h"
 #include "core/task_filter.h"
 #include "experiments/default_tasks.h"
+#include "solvers/solver_comparison.h"
+#include "solvers/solver_filter.h"
+#include "solvers/solver_registry.h"
 
 namespace placegrasp {
 namespace {
@@ -27,10 +31,75 @@ struct FilterArguments {
   std::optional<double> d_safe, step_linear, step_angle;
   bool all_placements = false;
   std::string out, export_ply;
+  // Continuous solvers.
+  std::string objective = "max-margin", solver_field = "cubic", local = "nlopt-slsqp";
+  double margin_cap = 0.002, buffer = 5e-4, max_seconds = 2.0, tolerance = 1e-6;
+  int max_iterations = 200, starts = 3;
 };
 
+std::string MethodList() {
+  std::string names;
+  for (const std::string& n : PlacementSolverNames()) names += (names.empty() ? "" : " | ") + n;
+  return names;
+}
+
+void AddSolverOptions(CLI::App* command, FilterArguments* a) {
+  const std::string group = "Continuous solvers";
+  command->add_option("--objective", a->objective, "feasibility | max-margin | closest")
+      ->capture_default_str()
+      ->group(group);
+  command
+      ->add_option("--margin-cap", a->margin_cap,
+                   "max-margin: stop improving once every constraint clears by this [m]")
+      ->capture_default_str()
+      ->group(group);
+  command
+      ->add_option("--buffer", a->buffer,
+                   "clearance asked beyond the checker's bound, against interpolation error [m]")
+      ->capture_default_str()
+      ->group(group);
+  command->add_option("--solver-field", a->solver_field, "cubic | trilinear | exact")
+      ->capture_default_str()
+      ->group(group);
+  command->add_option("--max-iterations", a->max_iterations, "per local solve")
+      ->capture_default_str()
+      ->group(group);
+  command->add_option("--max-seconds", a->max_seconds, "per grasp")
+      ->capture_default_str()
+      ->group(group);
+  command->add_option("--tolerance", a->tolerance, "convergence tolerance")
+      ->capture_default_str()
+      ->group(group);
+  command->add_option("--starts", a->starts, "hybrid: seeds refined")
+      ->capture_default_str()
+      ->group(group);
+  command->add_option("--local", a->local, "hybrid and nlopt-direct: the local refiner")
+      ->capture_default_str()
+      ->group(group);
+}
+
+SolverOptions ToSolverOptions(const FilterArguments& a) {
+  SolverOptions options;
+  options.max_iterations = a.max_iterations;
+  options.max_seconds = a.max_seconds;
+  options.tolerance = a.tolerance;
+  options.starts = a.starts;
+  options.local = a.local;
+  options.Validate();
+  return options;
+}
+
+PlacementProblemOptions ToProblemOptions(const FilterArguments& a) {
+  PlacementProblemOptions options;
+  options.objective = PlacementObjectiveFromString(a.objective);
+  options.margin_cap = a.margin_cap;
+  options.buffer = a.buffer;
+  return options;
+}
+
 void AddFilterOptions(CLI::App* command, FilterArguments* a) {
-  command->add_option("--method", a->method, "placement search: discrete")->capture_default_str();
+  command->add_option("--method", a->method, "placement search: " + MethodList())
+      ->capture_default_str();
   command->add_option("--mode", a->mode, "clearance decision: conservative | nominal")
       ->capture_default_str();
   command->add_option("--d-safe", a->d_safe, "clearance margin in metres (overrides the scene)");
@@ -39,13 +108,10 @@ void AddFilterOptions(CLI::App* command, FilterArguments* a) {
   command->add_flag("--all-placements", a->all_placements,
                     "check every placement instead of stopping at the first feasible one");
   command->add_option("--export-ply", a->export_ply, "also write a coloured PLY of the result");
+  AddSolverOptions(command, a);
 }
 
 TaskFilterOptions ToOptions(const FilterArguments& a) {
-  if (a.method != "discrete") {
-    throw std::invalid_argument("unknown --method '" + a.method +
-                                "'; the methods in this build are: discrete");
-  }
   TaskFilterOptions options;
   options.mode = ClearanceModeFromString(a.mode);
   options.d_safe = a.d_safe;
@@ -97,8 +163,27 @@ void WriteRunOutputs(const Scene& scene, const TaskFilterRun& run, const std::st
 
 int RunFilter(const FilterArguments& a) {
   const TaskFilterOptions options = ToOptions(a);
+  // Everything the method needs is checked before the scene is loaded and the grid built.
+  const auto solver = MakePlacementSolver(a.method, ToSolverOptions(a));
+  if (!solver->available()) throw std::invalid_argument(solver->unavailable_reason());
+  const PlacementProblemOptions problem_options = ToProblemOptions(a);
+  const SolverField field = SolverFieldFromString(a.solver_field);
   const Scene scene = LoadScene(a.scene);
-  const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), options);
+  TaskFilterRun run;
+  if (a.method == "discrete") {
+    // The core filter: pose lists and --all-placements too.
+    run = RunTaskFilter(scene, CandidateGrasps(scene), options);
+  } else {
+    if (a.all_placements) {
+      throw std::invalid_argument("--all-placements applies to --method discrete only");
+    }
+    run = PrepareTaskFilter(scene, CandidateGrasps(scene), options);
+    const auto run_solver =
+        MakePlacementSolver(a.method, OptionsForRun(a.method, ToSolverOptions(a), run.steps));
+    run.filter = RunSolverFilter(run.grasps, scene.placing_set, scene.object.X_WO0, *run.checker,
+                                 SolverFieldFor(run, field), *run_solver, problem_options);
+    run.total_seconds += run.filter.seconds;
+  }
   OutputFiles outputs;
   WriteRunOutputs(scene, run, a.method, a.out, a.export_ply, &outputs);
   outputs.Commit();
@@ -128,6 +213,57 @@ int RunDemo(const std::string& task, const std::string& out_dir) {
   return 0;
 }
 
+struct CompareArguments {
+  FilterArguments filter;
+  std::string methods, per_grasp;
+  double refinement = 10;
+};
+
+std::vector<std::string> SplitMethods(const std::string& list) {
+  std::vector<std::string> methods;
+  std::stringstream stream(list);
+  for (std::string m; std::getline(stream, m, ',');) {
+    if (!m.empty()) methods.push_back(m);
+  }
+  if (list == "all") return PlacementSolverNames();
+  return methods;
+}
+
+int RunCompare(const CompareArguments& a) {
+  const TaskFilterOptions options = ToOptions(a.filter);
+  ComparisonOptions comparison;
+  comparison.methods = SplitMethods(a.methods);
+  comparison.solver = ToSolverOptions(a.filter);
+  comparison.problem = ToProblemOptions(a.filter);
+  comparison.field = SolverFieldFromString(a.filter.solver_field);
+  comparison.reference_refinement = a.refinement;
+  comparison.Validate();
+  const Scene scene = LoadScene(a.filter.scene);
+  const TaskFilterRun run = PrepareTaskFilter(scene, CandidateGrasps(scene), options);
+  const ComparisonResult result = CompareMethods(scene, run, comparison);
+  OutputFiles outputs;
+  outputs.AddText(a.filter.out, SummaryCsv(result));
+  if (!a.per_grasp.empty()) outputs.AddText(a.per_grasp, PerGraspCsv(result));
+  outputs.Commit();
+  std::printf("%zu grasps; reference: discrete at steps / %g (%ld placements), %ld feasible, %.2f s\n",
+              run.grasps.size(), a.refinement, result.reference_placements,
+              result.reference_feasible, result.reference_s);
+  std::printf("%-14s %8s %6s %8s %6s %6s %9s %11s %8s\n", "method", "feasible", "agree", "false_f",
+              "missed", "extra", "median_ms", "sdf/grasp", "total_s");
+  for (const MethodSummary& m : result.summaries) {
+    if (!m.available) {
+      std::printf("%-14s %s\n", m.method.c_str(), m.note.c_str());
+      continue;
+    }
+    std::printf("%-14s %8ld %6ld %8ld %6ld %6ld %9.3f %11.0f %8.2f\n", m.method.c_str(), m.feasible,
+                m.agree_with_reference, m.false_feasible, m.missed, m.extra,
+                m.median_ms_per_grasp, m.sdf_evals_per_grasp, m.total_s);
+  }
+  std::printf("wrote %s%s%s\n", a.filter.out.c_str(), a.per_grasp.empty() ? "" : " and ",
+              a.per_grasp.c_str());
+  return 0;
+}
+
 int RunInspect(const std::string& path, double scale) {
   const TriangleMesh mesh = LoadMesh(path).Scaled(scale);
   const MeshReport report = AnalyseMesh(mesh);
@@ -151,6 +287,28 @@ int Main(int argc, char** argv) {
   filter_cmd->add_option("--out", filter.out, "result file (JSON)")->required();
   AddFilterOptions(filter_cmd, &filter);
 
+  CompareArguments compare;
+  CLI::App* compare_cmd =
+      app.add_subcommand("compare", "run several placement methods on the same grasps");
+  compare_cmd->add_option("scene", compare.filter.scene, "scene file (YAML)")->required();
+  compare_cmd
+      ->add_option("--methods", compare.methods,
+                   "comma-separated methods, or all: " + MethodList())
+      ->required();
+  compare_cmd->add_option("--out", compare.filter.out, "summary, one row per method (CSV)")
+      ->required();
+  compare_cmd->add_option("--per-grasp", compare.per_grasp, "one row per grasp and method (CSV)");
+  compare_cmd
+      ->add_option("--reference-refinement", compare.refinement,
+                   "the reference is the discrete search at every step divided by this")
+      ->capture_default_str();
+  compare_cmd->add_option("--mode", compare.filter.mode, "conservative | nominal")
+      ->capture_default_str();
+  compare_cmd->add_option("--d-safe", compare.filter.d_safe, "clearance margin [m]");
+  compare_cmd->add_option("--step-linear", compare.filter.step_linear, "linear step [m]");
+  compare_cmd->add_option("--step-angle", compare.filter.step_angle, "rotation step [rad]");
+  AddSolverOptions(compare_cmd, &compare.filter);
+
   std::string task = "mug-hanging", demo_out = "placegrasp_demo";
   CLI::App* demo_cmd = app.add_subcommand("demo", "run a built-in task end to end");
   demo_cmd->add_option("--task", task, "built-in task")->capture_default_str();
@@ -169,6 +327,7 @@ int Main(int argc, char** argv) {
   }
   try {
     if (*filter_cmd) return RunFilter(filter);
+    if (*compare_cmd) return RunCompare(compare);
     if (*demo_cmd) return RunDemo(task, demo_out);
     if (*inspect_cmd) {
       if (!(scale > 0)) throw std::invalid_argument("--scale must be positive");

@@ -44,6 +44,10 @@ void PlacementProblemOptions::Validate(int dimension) const {
                                 " parameters");
   }
   if (!preferred.allFinite()) throw std::invalid_argument("preferred θ must be finite");
+  if (!(prune_beyond >= 0)) {
+    throw std::invalid_argument("prune_beyond must be a non-negative length in metres (or "
+                                "infinity), got " + std::to_string(prune_beyond));
+  }
   if (!(buffer >= 0) || !std::isfinite(buffer)) {
     throw std::invalid_argument("buffer must be a non-negative length in metres, got " +
                                 std::to_string(buffer));
@@ -76,10 +80,49 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
   options_.Validate(set_.dimension());
   if (!field_) throw std::invalid_argument("a placement problem needs a signed distance field");
   if (options_.preferred.size() == 0) options_.preferred = CentreTheta();
-  for (const Eigen::Vector3d& p_G : gripper_.samples_G) points_O_.push_back(X_O0G_ * p_G);
-  gripper_points_ = static_cast<int>(points_O_.size());
-  points_O_.insert(points_O_.end(), options_.object_samples_O.begin(),
-                   options_.object_samples_O.end());
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3d& p_G : gripper_.samples_G) points.push_back(X_O0G_ * p_G);
+  const size_t gripper_count = points.size();
+  points.insert(points.end(), options_.object_samples_O.begin(), options_.object_samples_O.end());
+  total_points_ = static_cast<int>(points.size());
+  // Pruning (class comment): keep a point unless it clears by more than `keep` everywhere.
+  const double keep = options_.prune_beyond + (epigraph() ? options_.margin_cap : 0.0);
+  const std::vector<double> motion =
+      std::isfinite(keep) ? MotionBounds(points) : std::vector<double>();
+  const Eigen::Isometry3d X_WOc = set_.Pose(CentreTheta());
+  for (size_t j = 0; j < points.size(); ++j) {
+    const bool object_point = j >= gripper_count;
+    if (std::isfinite(keep)) {
+      const Eigen::Vector3d q = X_WOc * points[j];
+      if (field_->Distance(q) - Threshold(object_point, q) - motion[j] > keep) continue;
+    }
+    points_O_.push_back(points[j]);
+    gripper_points_ += !object_point;
+  }
+  evaluations_ = 0;  // pruning is set-up, not search
+}
+
+std::vector<double> PlacementProblem::MotionBounds(
+    const std::vector<Eigen::Vector3d>& points_O) const {
+  const Eigen::VectorXd centre = CentreTheta();
+  const Eigen::VectorXd half = 0.5 * (set_.UpperBounds() - set_.LowerBounds());
+  std::vector<double> bounds;
+  for (const Eigen::Vector3d& p_O : points_O) {
+    Eigen::Vector3d y = set_.nominal() * p_O;  // y_0 = N p_O, at the centre from here on
+    double D = 0;
+    for (int l = 0; l < set_.dimension(); ++l) {
+      const PlacingFactor& f = set_.factors()[l];
+      double speed = 1;
+      if (f.kind == PlacingFactor::Kind::kRotation) {
+        const Eigen::Vector3d r = y - f.point;
+        speed = (r - r.dot(f.axis) * f.axis).norm() + D;
+      }
+      D += half[l] * speed;
+      y = f.Motion(centre[l]) * y;
+    }
+    bounds.push_back(D);
+  }
+  return bounds;
 }
 
 Eigen::VectorXd PlacementProblem::CentreTheta() const {
@@ -125,8 +168,8 @@ double PlacementProblem::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gr
   return 0;
 }
 
-double PlacementProblem::Threshold(int j, const Eigen::Vector3d& q_W) const {
-  if (j >= gripper_points_) return options_.object_margin + options_.buffer;
+double PlacementProblem::Threshold(bool object_point, const Eigen::Vector3d& q_W) const {
+  if (object_point) return options_.object_margin + options_.buffer;
   double threshold = checker_.d_safe() + checker_.covering_radius() + options_.buffer;
   if (checker_.mode() == ClearanceMode::kConservative)
     threshold += checker_.field().ErrorBound(q_W);
@@ -149,7 +192,7 @@ void PlacementProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* va
   for (int j = 0; j < m; ++j) {
     const Eigen::Vector3d q = X_WOf * points_O_[j];
     const double f = jacobian ? field_->DistanceAndGradient(q, &g) : field_->Distance(q);
-    (*values)[j] = f - Threshold(j, q) - t;
+    (*values)[j] = f - Threshold(j >= gripper_points_, q) - t;
     if (!jacobian) continue;
     const Eigen::Vector3d q_cross_g = q.cross(g);
     for (int i = 0; i < n; ++i) {
@@ -165,7 +208,7 @@ double PlacementProblem::SmallestConstraint(const Eigen::VectorXd& theta) const 
   double smallest = std::numeric_limits<double>::infinity();
   for (int j = 0; j < num_constraints(); ++j) {
     const Eigen::Vector3d q = X_WOf * points_O_[j];
-    smallest = std::min(smallest, field_->Distance(q) - Threshold(j, q));
+    smallest = std::min(smallest, field_->Distance(q) - Threshold(j >= gripper_points_, q));
   }
   evaluations_ += num_constraints();
   return smallest;

@@ -29,6 +29,10 @@ struct PlacementProblemOptions {
   /// field and the checker's trilinear one differ by their interpolation errors, so an answer
   /// on the constraint boundary could fail verification by a hair.
   double buffer = 5e-4;
+  /// Constraints that stay more than this [m] above where they could matter (0, or t's cap for
+  /// kMaxMargin) everywhere in the ranges, by the motion bound in the class comment, are
+  /// dropped; infinity keeps every point. Verification still checks every sample.
+  double prune_beyond = 0.01;
   /// θ* for kClosestToPreferred; empty means the centre of every range.
   Eigen::VectorXd preferred;
   /// Optional object–environment clearance at x_f (DESIGN §1, off by default): points on the
@@ -58,6 +62,14 @@ struct PlacementProblemOptions {
 /// world twist [ω_i; v_i] = J.col(i) of the set (placing_set.h), so
 /// ∂c_j/∂θ_i = ∇f(q)ᵀ(ω_i × q + v_i) = (q × ∇f(q))ᵀ ω_i + ∇f(q)ᵀ v_i.
 ///
+/// Pruning. Over the ranges, a point moves at most D from where it is at the centre θ_c:
+/// with y_l = M_l ⋯ M_1 N p_O, factor l moves it at speed |ω_l × y_l + v_l|, which is 1 for
+/// a slide and the distance to the axis for a rotation (kept by the rotation itself), so
+/// S_l ≤ dist_l(y_{l−1}(θ_c)) + D_{l−1} and D_l = D_{l−1} + (range_l / 2)·S_l. For a
+/// 1-Lipschitz f, c_j(θ) ≥ c_j(θ_c) − D, so a point with c_j(θ_c) − D > prune_beyond +
+/// (margin cap) can never bind and is left out. The C1 field is Lipschitz only up to its
+/// interpolation error, far below the default 1 cm; the verification sees every sample.
+///
 /// Not thread-safe (it counts evaluations); use one problem per thread.
 class PlacementProblem {
  public:
@@ -71,6 +83,8 @@ class PlacementProblem {
   int num_parameters() const { return set_.dimension(); }
   int num_variables() const { return num_parameters() + (epigraph() ? 1 : 0); }
   int num_constraints() const { return static_cast<int>(points_O_.size()); }
+  /// Gripper and object sample points before pruning.
+  int num_points() const { return total_points_; }
   bool epigraph() const { return options_.objective == PlacementObjective::kMaxMargin; }
   const PlacementProblemOptions& options() const { return options_; }
   const PlacingSet& placing_set() const { return set_; }
@@ -116,7 +130,9 @@ class PlacementProblem {
   long sdf_evaluations() const { return evaluations_; }
 
  private:
-  double Threshold(int j, const Eigen::Vector3d& q_W) const;
+  double Threshold(bool object_point, const Eigen::Vector3d& q_W) const;
+  /// How far each point can move from its place at the centre of the ranges (D above).
+  std::vector<double> MotionBounds(const std::vector<Eigen::Vector3d>& points_O) const;
 
   PlacingSet set_;
   Eigen::Isometry3d X_O0G_;
@@ -125,7 +141,7 @@ class PlacementProblem {
   std::shared_ptr<const SignedDistanceField> field_;
   PlacementProblemOptions options_;
   std::vector<Eigen::Vector3d> points_O_;  // gripper samples first, then object samples
-  int gripper_points_ = 0;
+  int gripper_points_ = 0, total_points_ = 0;
   mutable long evaluations_ = 0;
 };
 

@@ -94,6 +94,7 @@ TaskFilterRun PrepareTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
       GripperReach(run.grasps, run.placements, scene.object.X_WO0, gripper)
           .intersection(near_environment);
   std::shared_ptr<const SignedDistanceField> field = environment.field();
+  run.exact_field = field;
   const auto grid_start = std::chrono::steady_clock::now();
   if (!region.isEmpty()) {
     run.grid = GridSdf::Build(field, region, scene.sdf.voxel,

@@ -34,6 +34,8 @@ struct TaskFilterRun {
   double covering_radius = 0;
   std::vector<double> steps;            ///< per placing-set factor
   std::shared_ptr<const GridSdf> grid;  ///< null when no query region met the environment
+  /// The environment's exact field (the grid's source).
+  std::shared_ptr<const SignedDistanceField> exact_field;
   /// The clearance decision over the grid (or the exact field when there is no grid).
   std::shared_ptr<const ClearanceChecker> checker;
   double grid_seconds = 0, total_seconds = 0;

@@ -5,6 +5,7 @@ add_library(placegrasp_solvers
   discrete_search_solver.cc
   hybrid_solver.cc
   placement_solver.cc
+  solver_comparison.cc
   solver_filter.cc
   solver_registry.cc
 )

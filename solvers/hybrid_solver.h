@@ -17,6 +17,7 @@ class HybridSolver final : public PlacementSolver {
   std::string name() const override { return "hybrid"; }
   bool available() const override;
   std::string unavailable_reason() const override;
+  bool thread_safe() const override { return local_->thread_safe(); }
 
  protected:
   SolverResult Search(const PlacementProblem& problem, const Eigen::VectorXd& start) const override;

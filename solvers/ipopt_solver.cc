@@ -85,8 +85,14 @@ class PlacementTnlp final : public Ipopt::TNLP {
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
                              Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
+    if (NothingLeftToGain(problem_, best_smallest_)) {
+      stopped_done_ = true;
+      return false;
+    }
     return std::chrono::steady_clock::now() < deadline_;
   }
+
+  bool stopped_done() const { return stopped_done_; }
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number,
@@ -118,6 +124,7 @@ class PlacementTnlp final : public Ipopt::TNLP {
   Eigen::VectorXd values_, final_theta_, best_theta_;
   Eigen::MatrixXd jacobian_;
   double best_smallest_ = -std::numeric_limits<double>::infinity();
+  bool stopped_done_ = false;
 };
 
 const char* Describe(Ipopt::ApplicationReturnStatus status) {
@@ -173,13 +180,16 @@ SolverResult IpoptSolver::Search(const PlacementProblem& problem,
       Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
   const bool hit_limit = status == Ipopt::Maximum_Iterations_Exceeded ||
                          status == Ipopt::Maximum_CpuTime_Exceeded ||
-                         status == Ipopt::User_Requested_Stop;
+                         (status == Ipopt::User_Requested_Stop && !tnlp->stopped_done());
   Eigen::VectorXd theta = tnlp->final_theta();
-  if (theta.size() == 0 || (tnlp->best_smallest() >= 0 && problem.SmallestConstraint(theta) < 0)) {
+  if (tnlp->stopped_done() || theta.size() == 0 ||
+      (tnlp->best_smallest() >= 0 && problem.SmallestConstraint(theta) < 0)) {
     theta = tnlp->best_theta();
   }
+  const char* description =
+      tnlp->stopped_done() ? "Ipopt stopped: nothing left to gain" : Describe(status);
   if (theta.size() == 0) theta = start;
-  SolverResult result = ClassifyPoint(problem, theta, iterations, hit_limit, Describe(status));
+  SolverResult result = ClassifyPoint(problem, theta, iterations, hit_limit, description);
   if (status < 0 && !hit_limit && !result.feasible()) result.status = SolverStatus::kFailed;
   return result;
 }

@@ -15,6 +15,8 @@ namespace {
 struct Callbacks {
   explicit Callbacks(const PlacementProblem* p) : problem(p) {}
   const PlacementProblem* problem;
+  nlopt::opt* opt = nullptr;  // stopped once nothing is left to gain
+  bool done = false;
   int evaluations = 0;
   Eigen::VectorXd best_theta;
   double best_smallest = -std::numeric_limits<double>::infinity();
@@ -23,6 +25,10 @@ struct Callbacks {
 
   void Track(const Eigen::VectorXd& x, double smallest) {
     if (smallest > best_smallest) best_smallest = smallest, best_theta = problem->Theta(x);
+    if (opt && !done && NothingLeftToGain(*problem, best_smallest)) {
+      done = true;
+      opt->force_stop();
+    }
   }
 };
 
@@ -121,6 +127,11 @@ std::string NloptSolver::name() const {
   return "nlopt";
 }
 
+bool NloptSolver::thread_safe() const {
+  return algorithm_ != NloptAlgorithm::kDirect || options_.local.empty() ||
+         options_.local == name() || MakePlacementSolver(options_.local, options_)->thread_safe();
+}
+
 SolverResult NloptSolver::Search(const PlacementProblem& problem,
                                  const Eigen::VectorXd& start) const {
   return algorithm_ == NloptAlgorithm::kDirect ? Direct(problem, start) : Local(problem, start);
@@ -147,6 +158,7 @@ SolverResult NloptSolver::Local(const PlacementProblem& problem,
     opt.set_local_optimizer(local);
   }
   Callbacks callbacks(&problem);
+  callbacks.opt = &opt;
   opt.set_lower_bounds(ToStd(lower));
   opt.set_upper_bounds(ToStd(upper));
   opt.set_initial_step(ToStd(step));
@@ -168,13 +180,15 @@ SolverResult NloptSolver::Local(const PlacementProblem& problem,
   try {
     r = opt.optimize(x, f);
     message = Describe(r);
+  } catch (const nlopt::forced_stop&) {
+    message = "NLopt stopped: nothing left to gain";
   } catch (const nlopt::roundoff_limited&) {
     message = "NLopt stopped by round-off";
   } catch (const std::exception& e) {
     message = std::string("NLopt failed: ") + e.what();
   }
   Eigen::VectorXd theta = problem.Theta(Eigen::Map<const Eigen::VectorXd>(x.data(), n));
-  if (callbacks.best_smallest >= 0 && problem.SmallestConstraint(theta) < 0) {
+  if (callbacks.done || (callbacks.best_smallest >= 0 && problem.SmallestConstraint(theta) < 0)) {
     theta = callbacks.best_theta;
   }
   return ClassifyPoint(problem, theta, callbacks.evaluations,

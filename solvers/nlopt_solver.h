@@ -17,6 +17,8 @@ class NloptSolver final : public PlacementSolver {
  public:
   NloptSolver(NloptAlgorithm algorithm, SolverOptions options);
   std::string name() const override;
+  /// DIRECT's polish may use a local solver that is not thread-safe.
+  bool thread_safe() const override;
 
  protected:
   SolverResult Search(const PlacementProblem& problem, const Eigen::VectorXd& start) const override;

@@ -56,6 +56,18 @@ std::string FormatTheta(const Eigen::VectorXd& theta) {
   return s.str();
 }
 
+bool NothingLeftToGain(const PlacementProblem& problem, double smallest_constraint) {
+  switch (problem.options().objective) {
+    case PlacementObjective::kFeasibility:
+      return smallest_constraint >= 0;
+    case PlacementObjective::kMaxMargin:
+      return smallest_constraint >= problem.options().margin_cap;
+    case PlacementObjective::kClosestToPreferred:
+      return false;
+  }
+  return false;
+}
+
 double TargetMargin(const PlacementProblem& problem) {
   const double cap = problem.options().margin_cap;
   return std::isfinite(cap) ? cap : 1e-3;

@@ -59,6 +59,9 @@ class PlacementSolver {
   /// says what to install.
   virtual bool available() const { return true; }
   virtual std::string unavailable_reason() const { return {}; }
+  /// False when solves must not run concurrently (Ipopt's MUMPS); RunSolverFilter then decides
+  /// grasps one after another, so per-grasp times do not include waiting.
+  virtual bool thread_safe() const { return true; }
 
   /// Searches from `start` (local backends; empty: the centre of the ranges) and verifies.
   SolverResult Solve(const PlacementProblem& problem, const Eigen::VectorXd& start = {}) const;
@@ -81,6 +84,11 @@ inline constexpr double kConstraintTolerance = 1e-6;
 /// kLimitReached when `hit_limit`, else kInfeasible; `message` carries the backend's words.
 SolverResult ClassifyPoint(const PlacementProblem& problem, const Eigen::VectorXd& theta,
                            int iterations, bool hit_limit, const std::string& message);
+
+/// True once θ's smallest constraint reaches what the objective can still gain from: 0 for
+/// kFeasibility, the margin cap for kMaxMargin (t cannot exceed it); never for
+/// kClosestToPreferred. Backends stop there (the paper's first-feasible semantics).
+bool NothingLeftToGain(const PlacementProblem& problem, double smallest_constraint);
 
 /// The margin the feasibility-style backends (ceres, nlopt-direct) aim for: the problem's
 /// margin_cap, or 1 mm when it is uncapped. A target above 0 leaves room for the difference

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/cubic_grid_sdf.h"
+
 namespace placegrasp {
 namespace {
 
@@ -21,6 +23,7 @@ SolvedGrasp DecideGrasp(const Grasp& grasp, const PlacingSet& set, const Eigen::
     out.result.message = "pick collision: the search did not run";
     return out;
   }
+  out.searched = true;
   const PlacementProblem problem(set, X_WO0, grasp.X_WG, checker, gripper, field, options);
   out.result = solver.Solve(problem);
   const SolverResult& r = out.result;
@@ -54,9 +57,14 @@ DiscreteFilterResult RunSolverFilter(const std::vector<Grasp>& grasps, const Pla
   problem_options.Validate(set.dimension());
   const auto start = std::chrono::steady_clock::now();
   std::vector<SolvedGrasp> results(grasps.size());
-  tbb::parallel_for(size_t{0}, grasps.size(), [&](size_t i) {
+  const auto decide = [&](size_t i) {
     results[i] = DecideGrasp(grasps[i], set, X_WO0, checker, field, solver, problem_options);
-  });
+  };
+  if (solver.thread_safe()) {
+    tbb::parallel_for(size_t{0}, grasps.size(), decide);
+  } else {
+    for (size_t i = 0; i < grasps.size(); ++i) decide(i);
+  }
   DiscreteFilterResult filter;
   for (size_t i = 0; i < grasps.size(); ++i) {
     filter.decisions.push_back(results[i].decision);
@@ -68,6 +76,43 @@ DiscreteFilterResult RunSolverFilter(const std::vector<Grasp>& grasps, const Pla
   filter.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (solved) *solved = std::move(results);
   return filter;
+}
+
+const char* ToString(SolverField field) {
+  switch (field) {
+    case SolverField::kCubic:
+      return "cubic";
+    case SolverField::kTrilinear:
+      return "trilinear";
+    case SolverField::kExact:
+      return "exact";
+  }
+  return "?";
+}
+
+SolverField SolverFieldFromString(const std::string& name) {
+  for (auto f : {SolverField::kCubic, SolverField::kTrilinear, SolverField::kExact}) {
+    if (name == ToString(f)) return f;
+  }
+  throw std::invalid_argument("unknown --solver-field '" + name +
+                              "'; use cubic, trilinear or exact");
+}
+
+std::shared_ptr<const SignedDistanceField> SolverFieldFor(const TaskFilterRun& run,
+                                                          SolverField field) {
+  if (!run.grid || field == SolverField::kExact) return run.exact_field;
+  if (field == SolverField::kTrilinear) return run.grid;
+  return std::make_shared<CubicGridSdf>(run.grid);
+}
+
+SolverOptions OptionsForRun(const std::string& method, SolverOptions options,
+                            const std::vector<double>& steps) {
+  if (!options.discrete_steps.empty()) return options;
+  if (method == "discrete") options.discrete_steps = steps;
+  if (method == "hybrid") {
+    for (double s : steps) options.discrete_steps.push_back(2 * s);
+  }
+  return options;
 }
 
 }  // namespace placegrasp

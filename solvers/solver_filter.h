@@ -1,10 +1,12 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/discrete_filter.h"
 #include "core/grasp.h"
+#include "core/task_filter.h"
 #include "solvers/placement_solver.h"
 
 namespace placegrasp {
@@ -16,9 +18,11 @@ namespace placegrasp {
 struct SolvedGrasp {
   GraspDecision decision;
   SolverResult result;  ///< status kFailed with "pick collision" when the search did not run
+  bool searched = false;
 };
 
-/// Every grasp decided by `solver`, in parallel over grasps, with the max-quality feasible one
+/// Every grasp decided by `solver`, in parallel over grasps (one after another for a solver
+/// that is not thread_safe()), with the max-quality feasible one
 /// selected (Eq. 1a) as in RunDiscreteFilter. `solved` (optional) receives the raw results.
 /// @throws std::invalid_argument when the placing set is not parametrised or the solver is not
 /// available (the message says what to install).
@@ -29,5 +33,21 @@ DiscreteFilterResult RunSolverFilter(const std::vector<Grasp>& grasps, const Pla
                                      const PlacementSolver& solver,
                                      const PlacementProblemOptions& problem_options = {},
                                      std::vector<SolvedGrasp>* solved = nullptr);
+
+/// The field a solver's constraints read: the C1 cubic interpolant of the run's grid (default),
+/// the trilinear grid itself (gradients jump at cell faces), or the exact environment field
+/// (slow for meshes). Without a grid, all three are the exact field.
+enum class SolverField { kCubic, kTrilinear, kExact };
+const char* ToString(SolverField field);
+/// @throws std::invalid_argument for a name other than cubic, trilinear, exact.
+SolverField SolverFieldFromString(const std::string& name);
+std::shared_ptr<const SignedDistanceField> SolverFieldFor(const TaskFilterRun& run,
+                                                          SolverField field);
+
+/// `options` as `method` should see them in a run at `steps` (one per factor): the discrete
+/// search samples at those steps and the hybrid seeds at twice them, unless discrete_steps
+/// was given.
+SolverOptions OptionsForRun(const std::string& method, SolverOptions options,
+                            const std::vector<double>& steps);
 
 }  // namespace placegrasp

@@ -74,6 +74,7 @@ TEST(PlacementProblem, ConstraintJacobianMatchesFiniteDifferencesForEveryObjecti
       PlacementProblemOptions options;
       options.objective = objective;
       options.object_samples_O = {{0.01, 0.0, 0.0}, {-0.02, 0.01, 0.03}};
+      options.prune_beyond = std::numeric_limits<double>::infinity();
       const PlacementProblem problem(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
                                      f.environment.field(), options);
       ASSERT_EQ(problem.num_constraints(), static_cast<int>(f.gripper.samples_G.size()) + 2);
@@ -150,6 +151,43 @@ TEST(PlacementProblem, ConstraintsAreTheCheckersSampleBound) {
     EXPECT_TRUE(problem.GripperPose(theta).isApprox(X_WGf, 1e-12));
     EXPECT_DOUBLE_EQ(problem.VerifiedClearance(theta), f.checker.Clearance(f.gripper, X_WGf));
     EXPECT_EQ(problem.VerifiedFeasible(theta), f.checker.IsClear(f.gripper, X_WGf));
+  }
+}
+
+// Pruned points can never bind: wherever the smallest constraint over every point is within
+// the pruning distance, the pruned problem's smallest constraint is the same.
+TEST(PlacementProblem, PruningDropsOnlyConstraintsThatCannotBind) {
+  Fixture f;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const auto& factors : FactorLists()) {
+    const PlacingSet set = PlacingSet::Parametrised(Translation(0, 0, 0.01), factors);
+    PlacementProblemOptions all, pruned;
+    all.objective = pruned.objective = PlacementObjective::kFeasibility;
+    all.prune_beyond = std::numeric_limits<double>::infinity();
+    pruned.prune_beyond = 0.005;
+    const PlacementProblem full(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
+                                f.environment.field(), all);
+    const PlacementProblem lean(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
+                                f.environment.field(), pruned);
+    EXPECT_LE(lean.num_constraints(), full.num_constraints());
+    // A single slide or turn leaves part of this gripper far from the environment; with a
+    // turn of 1.7 rad on top, every point may come close.
+    if (factors.size() == 1) {
+      EXPECT_LT(lean.num_constraints(), full.num_constraints());
+    }
+    EXPECT_EQ(lean.num_points(), full.num_constraints());
+    for (int s = 0; s < 200; ++s) {
+      Eigen::VectorXd theta(set.dimension());
+      for (int i = 0; i < theta.size(); ++i) theta[i] = u(rng);
+      theta = set.LowerBounds() + theta.cwiseProduct(set.UpperBounds() - set.LowerBounds());
+      const double smallest = full.SmallestConstraint(theta);
+      if (smallest <= pruned.prune_beyond) {
+        EXPECT_DOUBLE_EQ(lean.SmallestConstraint(theta), smallest);
+      } else {
+        EXPECT_GT(lean.SmallestConstraint(theta), pruned.prune_beyond);
+      }
+    }
   }
 }
 

@@ -1,0 +1,160 @@
+#include "solvers/solver_comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "solvers/solver_registry.h"
+
+namespace placegrasp {
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The conservative (or nominal, as the run says) decision at g_f(θ), recomputed from θ alone.
+bool RecheckFeasible(const TaskFilterRun& run, const Scene& scene, const Grasp& grasp,
+                     const Eigen::VectorXd& theta) {
+  const PreparedGripper gripper = run.checker->Prepare(grasp.width);
+  if (!run.checker->IsClear(gripper, grasp.X_WG)) return false;
+  const PlacingSet& set = scene.placing_set;
+  if (theta.size() != set.dimension() || !theta.allFinite()) return false;
+  if ((theta.array() < set.LowerBounds().array()).any() ||
+      (theta.array() > set.UpperBounds().array()).any()) {
+    return false;
+  }
+  const Eigen::Isometry3d X_WGf = set.Pose(theta) * scene.object.X_WO0.inverse() * grasp.X_WG;
+  return run.checker->IsClear(gripper, X_WGf);
+}
+
+}  // namespace
+
+void ComparisonOptions::Validate() const {
+  if (methods.empty()) throw std::invalid_argument("--methods names no method");
+  const std::vector<std::string> known = PlacementSolverNames();
+  for (const std::string& m : methods) {
+    if (std::find(known.begin(), known.end(), m) == known.end()) MakePlacementSolver(m);  // throws
+  }
+  if (!(reference_refinement >= 1) || !std::isfinite(reference_refinement)) {
+    throw std::invalid_argument("the reference refinement must be at least 1, got " +
+                                std::to_string(reference_refinement));
+  }
+  solver.Validate();
+}
+
+ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
+                                const ComparisonOptions& options) {
+  options.Validate();
+  ComparisonResult out;
+  for (double s : run.steps) out.reference_steps.push_back(s / options.reference_refinement);
+  const std::vector<Placement> reference_placements =
+      scene.placing_set.Sample(out.reference_steps);
+  out.reference_placements = static_cast<long>(reference_placements.size());
+  const DiscreteFilterResult reference =
+      RunDiscreteFilter(run.grasps, reference_placements, scene.object.X_WO0, *run.checker);
+  out.reference_s = reference.seconds;
+  for (const GraspDecision& d : reference.decisions) out.reference_feasible += d.feasible();
+
+  const auto field = SolverFieldFor(run, options.field);
+  for (const std::string& method : options.methods) {
+    MethodSummary summary;
+    summary.method = method;
+    summary.grasps = static_cast<long>(run.grasps.size());
+    const auto solver =
+        MakePlacementSolver(method, OptionsForRun(method, options.solver, run.steps));
+    if (!solver->available()) {
+      summary.available = false;
+      summary.note = solver->unavailable_reason();
+      out.summaries.push_back(summary);
+      continue;
+    }
+    std::vector<SolvedGrasp> solved;
+    const DiscreteFilterResult filter =
+        RunSolverFilter(run.grasps, scene.placing_set, scene.object.X_WO0, *run.checker, field,
+                        *solver, options.problem, &solved);
+    summary.total_s = filter.seconds;
+    std::vector<double> ms;
+    long evaluations = 0;
+    for (size_t i = 0; i < run.grasps.size(); ++i) {
+      const SolvedGrasp& s = solved[i];
+      const bool feasible = s.decision.feasible();
+      const bool reference_feasible = reference.decisions[i].feasible();
+      summary.feasible += feasible;
+      summary.agree_with_reference += feasible == reference_feasible;
+      summary.missed += reference_feasible && !feasible;
+      summary.extra += feasible && !reference_feasible;
+      summary.rejected_by_verification +=
+          s.result.status == SolverStatus::kRejectedByVerification;
+      if (feasible && !RecheckFeasible(run, scene, run.grasps[i], s.result.theta)) {
+        ++summary.false_feasible;
+      }
+      if (s.searched) {
+        ++summary.searched;
+        ms.push_back(1e3 * s.result.seconds);
+        evaluations += s.result.sdf_evaluations;
+      }
+      GraspComparison row;
+      row.grasp_id = run.grasps[i].id;
+      row.method = method;
+      row.status = s.searched ? ToString(s.result.status) : "pick_collision";
+      row.searched = s.searched;
+      row.feasible = feasible;
+      row.reference_feasible = reference_feasible;
+      row.clearance = s.result.clearance;
+      row.theta = s.result.theta;
+      row.iterations = s.result.iterations;
+      row.sdf_evaluations = s.result.sdf_evaluations;
+      row.ms = s.searched ? 1e3 * s.result.seconds : 0;
+      out.per_grasp.push_back(row);
+    }
+    summary.median_ms_per_grasp = Median(ms);
+    if (!ms.empty()) {
+      double sum = 0;
+      for (double m : ms) sum += m;
+      summary.mean_ms_per_grasp = sum / ms.size();
+      summary.sdf_evals_per_grasp = static_cast<double>(evaluations) / ms.size();
+    }
+    out.summaries.push_back(summary);
+  }
+  return out;
+}
+
+std::string SummaryCsv(const ComparisonResult& result) {
+  std::ostringstream s;
+  s << "method,available,grasps,searched,feasible,agree_with_reference,false_feasible,missed,"
+       "extra,rejected_by_verification,median_ms_per_grasp,mean_ms_per_grasp,"
+       "sdf_evals_per_grasp,total_s,reference_feasible,reference_placements\n";
+  for (const MethodSummary& m : result.summaries) {
+    s << m.method << "," << (m.available ? 1 : 0) << "," << m.grasps << "," << m.searched << ","
+      << m.feasible << "," << m.agree_with_reference << "," << m.false_feasible << ","
+      << m.missed << "," << m.extra << "," << m.rejected_by_verification << ","
+      << m.median_ms_per_grasp << "," << m.mean_ms_per_grasp << "," << m.sdf_evals_per_grasp
+      << "," << m.total_s << "," << result.reference_feasible << ","
+      << result.reference_placements << "\n";
+  }
+  return s.str();
+}
+
+std::string PerGraspCsv(const ComparisonResult& result) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "grasp_id,method,status,feasible,reference_feasible,clearance,theta,iterations,"
+       "sdf_evaluations,ms\n";
+  for (const GraspComparison& r : result.per_grasp) {
+    std::ostringstream theta;
+    theta.precision(12);
+    for (int i = 0; i < r.theta.size(); ++i) theta << (i ? ";" : "") << r.theta[i];
+    s << r.grasp_id << "," << r.method << "," << r.status << "," << (r.feasible ? 1 : 0) << ","
+      << (r.reference_feasible ? 1 : 0) << ",";
+    if (std::isfinite(r.clearance) && r.searched) s << r.clearance;
+    s << "," << theta.str() << "," << r.iterations << "," << r.sdf_evaluations << "," << r.ms << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+#include "core/task_filter.h"
+#include "solvers/solver_filter.h"
+
+namespace placegrasp {
+
+struct ComparisonOptions {
+  std::vector<std::string> methods;
+  SolverOptions solver;
+  PlacementProblemOptions problem;
+  SolverField field = SolverField::kCubic;
+  /// The reference is the discrete search at every step divided by this.
+  double reference_refinement = 10;
+  /// @throws std::invalid_argument for no or unknown methods or a refinement below 1.
+  void Validate() const;
+};
+
+/// One method's row of summary.csv. Counts are over every grasp; times and evaluations are
+/// per grasp over those that passed the pick check (the others never reach a search).
+struct MethodSummary {
+  std::string method;
+  bool available = true;
+  std::string note;  ///< what to install when not available
+  long grasps = 0, searched = 0, feasible = 0;
+  long agree_with_reference = 0;
+  long false_feasible = 0;  ///< claimed feasible, but the conservative check fails at its θ
+  long missed = 0;          ///< the reference found a placement, the method did not
+  long extra = 0;           ///< found a placement the reference's samples do not contain
+  long rejected_by_verification = 0;
+  double median_ms_per_grasp = 0, mean_ms_per_grasp = 0, sdf_evals_per_grasp = 0;
+  double total_s = 0;
+};
+
+/// One grasp × method row of per_grasp.csv.
+struct GraspComparison {
+  int grasp_id = 0;
+  std::string method, status;
+  bool searched = false, feasible = false, reference_feasible = false;
+  double clearance = 0, ms = 0;
+  Eigen::VectorXd theta;
+  int iterations = 0;
+  long sdf_evaluations = 0;
+};
+
+struct ComparisonResult {
+  std::vector<double> reference_steps;
+  long reference_placements = 0, reference_feasible = 0;
+  double reference_s = 0;
+  std::vector<MethodSummary> summaries;
+  std::vector<GraspComparison> per_grasp;
+};
+
+/// Runs every method on the prepared run's grasps and compares each with the discrete search
+/// at steps / reference_refinement. A method's feasible answers are re-checked here, from its
+/// θ alone, by the run's conservative-or-nominal checker (false_feasible).
+/// @throws std::invalid_argument when the placing set is a pose list and a continuous method is
+/// asked for, or for invalid options.
+ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
+                                const ComparisonOptions& options);
+
+std::string SummaryCsv(const ComparisonResult& result);
+std::string PerGraspCsv(const ComparisonResult& result);
+
+}  // namespace placegrasp
