@@ -245,9 +245,10 @@ int RunCompare(const CompareArguments& a) {
   outputs.AddText(a.filter.out, SummaryCsv(result));
   if (!a.per_grasp.empty()) outputs.AddText(a.per_grasp, PerGraspCsv(result));
   outputs.Commit();
-  std::printf("%zu grasps; reference: discrete at steps / %g (%ld placements), %ld feasible, %.2f s\n",
-              run.grasps.size(), a.refinement, result.reference_placements,
-              result.reference_feasible, result.reference_s);
+  std::printf(
+      "%zu grasps; reference: discrete at steps / %g (%ld placements), %ld feasible, %.2f s\n",
+      run.grasps.size(), a.refinement, result.reference_placements, result.reference_feasible,
+      result.reference_s);
   std::printf("%-14s %8s %6s %8s %6s %6s %9s %11s %8s\n", "method", "feasible", "agree", "false_f",
               "missed", "extra", "median_ms", "sdf/grasp", "total_s");
   for (const MethodSummary& m : result.summaries) {
@@ -256,8 +257,8 @@ int RunCompare(const CompareArguments& a) {
       continue;
     }
     std::printf("%-14s %8ld %6ld %8ld %6ld %6ld %9.3f %11.0f %8.2f\n", m.method.c_str(), m.feasible,
-                m.agree_with_reference, m.false_feasible, m.missed, m.extra,
-                m.median_ms_per_grasp, m.sdf_evals_per_grasp, m.total_s);
+                m.agree_with_reference, m.false_feasible, m.missed, m.extra, m.median_ms_per_grasp,
+                m.sdf_evals_per_grasp, m.total_s);
   }
   std::printf("wrote %s%s%s\n", a.filter.out.c_str(), a.per_grasp.empty() ? "" : " and ",
               a.per_grasp.c_str());
@@ -292,8 +293,7 @@ int Main(int argc, char** argv) {
       app.add_subcommand("compare", "run several placement methods on the same grasps");
   compare_cmd->add_option("scene", compare.filter.scene, "scene file (YAML)")->required();
   compare_cmd
-      ->add_option("--methods", compare.methods,
-                   "comma-separated methods, or all: " + MethodList())
+      ->add_option("--methods", compare.methods, "comma-separated methods, or all: " + MethodList())
       ->required();
   compare_cmd->add_option("--out", compare.filter.out, "summary, one row per method (CSV)")
       ->required();

@@ -52,8 +52,7 @@ ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
   options.Validate();
   ComparisonResult out;
   for (double s : run.steps) out.reference_steps.push_back(s / options.reference_refinement);
-  const std::vector<Placement> reference_placements =
-      scene.placing_set.Sample(out.reference_steps);
+  const std::vector<Placement> reference_placements = scene.placing_set.Sample(out.reference_steps);
   out.reference_placements = static_cast<long>(reference_placements.size());
   const DiscreteFilterResult reference =
       RunDiscreteFilter(run.grasps, reference_placements, scene.object.X_WO0, *run.checker);
@@ -88,8 +87,7 @@ ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
       summary.agree_with_reference += feasible == reference_feasible;
       summary.missed += reference_feasible && !feasible;
       summary.extra += feasible && !reference_feasible;
-      summary.rejected_by_verification +=
-          s.result.status == SolverStatus::kRejectedByVerification;
+      summary.rejected_by_verification += s.result.status == SolverStatus::kRejectedByVerification;
       if (feasible && !RecheckFeasible(run, scene, run.grasps[i], s.result.theta)) {
         ++summary.false_feasible;
       }
@@ -131,11 +129,10 @@ std::string SummaryCsv(const ComparisonResult& result) {
        "sdf_evals_per_grasp,total_s,reference_feasible,reference_placements\n";
   for (const MethodSummary& m : result.summaries) {
     s << m.method << "," << (m.available ? 1 : 0) << "," << m.grasps << "," << m.searched << ","
-      << m.feasible << "," << m.agree_with_reference << "," << m.false_feasible << ","
-      << m.missed << "," << m.extra << "," << m.rejected_by_verification << ","
-      << m.median_ms_per_grasp << "," << m.mean_ms_per_grasp << "," << m.sdf_evals_per_grasp
-      << "," << m.total_s << "," << result.reference_feasible << ","
-      << result.reference_placements << "\n";
+      << m.feasible << "," << m.agree_with_reference << "," << m.false_feasible << "," << m.missed
+      << "," << m.extra << "," << m.rejected_by_verification << "," << m.median_ms_per_grasp << ","
+      << m.mean_ms_per_grasp << "," << m.sdf_evals_per_grasp << "," << m.total_s << ","
+      << result.reference_feasible << "," << result.reference_placements << "\n";
   }
   return s.str();
 }
@@ -152,7 +149,8 @@ std::string PerGraspCsv(const ComparisonResult& result) {
     s << r.grasp_id << "," << r.method << "," << r.status << "," << (r.feasible ? 1 : 0) << ","
       << (r.reference_feasible ? 1 : 0) << ",";
     if (std::isfinite(r.clearance) && r.searched) s << r.clearance;
-    s << "," << theta.str() << "," << r.iterations << "," << r.sdf_evaluations << "," << r.ms << "\n";
+    s << "," << theta.str() << "," << r.iterations << "," << r.sdf_evaluations << "," << r.ms
+      << "\n";
   }
   return s.str();
 }

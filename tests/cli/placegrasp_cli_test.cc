@@ -94,7 +94,22 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
       {"filter " + dir.File("missing.yaml"),
        "scene file '" + dir.File("missing.yaml") + "' does not exist or is not a file"},
       {"filter " + scene + " --method simplex",
-       "unknown --method 'simplex'; the methods in this build are: discrete"},
+       "unknown --method 'simplex'; the methods are: discrete, ipopt, nlopt-slsqp, nlopt-mma, "
+       "nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, ceres, hybrid"},
+      {"filter " + scene + " --method ipopt --all-placements",
+       "--all-placements applies to --method discrete only"},
+      {"filter " + scene + " --method ceres --objective best",
+       "unknown objective 'best'; use feasibility, max-margin or closest"},
+      {"filter " + scene + " --method ceres --margin-cap 0",
+       "margin_cap must be a positive length in metres (or infinity), got 0.000000"},
+      {"filter " + scene + " --method ceres --solver-field quadratic",
+       "unknown --solver-field 'quadratic'; use cubic, trilinear or exact"},
+      {"filter " + scene + " --method hybrid --max-iterations 0",
+       "solver max_iterations must be at least 1, got 0"},
+      {"compare " + scene + " --methods discrete,simplex", "unknown --method 'simplex'"},
+      {"compare " + scene + " --methods ,", "--methods names no method"},
+      {"compare " + scene + " --methods discrete --reference-refinement 0.5",
+       "the reference refinement must be at least 1, got 0.500000"},
       {"filter " + scene + " --d-safe -0.01",
        "--d-safe must be a non-negative length in metres, got -0.010000"},
       {"filter " + scene + " --step-linear 0", "--step-linear must be positive, got 0.000000"},
@@ -127,6 +142,58 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
   for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
     EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
   }
+}
+
+TEST(PlacegraspCli, FilterRunsAContinuousSolver) {
+  test::TemporaryDirectory dir;
+  ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
+  const CliRun run = Cli(
+      "filter " + dir.File("demo") + "/scene.yaml --method nlopt-slsqp --out " + dir.File("r.json"),
+      dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto result = nlohmann::json::parse(ReadFile(dir.File("r.json")));
+  EXPECT_EQ(result["method"], "nlopt-slsqp");
+  EXPECT_GT(result["counts"]["feasible"].get<int>(), 0);
+  for (const auto& g : result["grasps"]) {
+    if (g["reason"] == "pick_collision") continue;
+    EXPECT_TRUE(g.contains("solver")) << g;
+    if (g["feasible"]) {
+      EXPECT_EQ(g["solver"]["status"], "feasible");
+      EXPECT_EQ(g["witness"]["placement_index"], -1);
+      EXPECT_GE(g["witness"]["place_clearance"].get<double>(), result["d_safe"].get<double>());
+    }
+  }
+}
+
+TEST(PlacegraspCli, CompareWritesOneRowPerMethodAndNoFalseFeasible) {
+  test::TemporaryDirectory dir;
+  ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
+  const CliRun run = Cli("compare " + dir.File("demo") +
+                             "/scene.yaml --methods discrete,nlopt-slsqp,hybrid --out " +
+                             dir.File("summary.csv") + " --per-grasp " + dir.File("per.csv"),
+                         dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::istringstream summary(ReadFile(dir.File("summary.csv")));
+  std::string header, line;
+  std::getline(summary, header);
+  for (const char* column :
+       {"method", "grasps", "feasible", "agree_with_reference", "false_feasible", "missed",
+        "median_ms_per_grasp", "sdf_evals_per_grasp"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+  std::vector<std::string> methods;
+  while (std::getline(summary, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 8u) << line;
+    methods.push_back(cells[0]);
+    EXPECT_EQ(cells[2], "200") << line;  // grasps
+    EXPECT_EQ(cells[6], "0") << line;    // false_feasible
+  }
+  EXPECT_EQ(methods, (std::vector<std::string>{"discrete", "nlopt-slsqp", "hybrid"}));
+  const std::string per_grasp = ReadFile(dir.File("per.csv"));
+  EXPECT_EQ(std::count(per_grasp.begin(), per_grasp.end(), '\n'), 1 + 3 * 200);
 }
 
 TEST(PlacegraspCli, InspectReportsAMesh) {
