@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
 	-DPython3_EXECUTABLE=/usr/bin/python3
 
-.PHONY: deps configure build demo test clean format
+.PHONY: deps configure build demo test clean format experiment-solvers
 
 deps:
 	@scripts/install-deps
@@ -22,6 +22,11 @@ demo: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+
+# The solver comparison of notebooks_data/solver_comparison (about 15 minutes on 2 cores).
+experiment-solvers: build
+	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/solver_comparison.yaml \
+	  --out-dir notebooks_data/solver_comparison --commit $$(git rev-parse --short HEAD)
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')

@@ -15,6 +15,7 @@
 #include "core/scene.h"
 #include "core/task_filter.h"
 #include "experiments/default_tasks.h"
+#include "experiments/solver_experiment.h"
 #include "solvers/solver_comparison.h"
 #include "solvers/solver_filter.h"
 #include "solvers/solver_registry.h"
@@ -247,8 +248,8 @@ int RunCompare(const CompareArguments& a) {
   outputs.Commit();
   std::printf(
       "%zu grasps; reference: discrete at steps / %g (%ld placements), %ld feasible, %.2f s\n",
-      run.grasps.size(), a.refinement, result.reference_placements, result.reference_feasible,
-      result.reference_s);
+      run.grasps.size(), a.refinement, result.reference.placements, result.reference.feasible_count,
+      result.reference.seconds);
   std::printf("%-14s %8s %6s %8s %6s %6s %9s %11s %8s\n", "method", "feasible", "agree", "false_f",
               "missed", "extra", "median_ms", "sdf/grasp", "total_s");
   for (const MethodSummary& m : result.summaries) {
@@ -309,6 +310,14 @@ int Main(int argc, char** argv) {
   compare_cmd->add_option("--step-angle", compare.filter.step_angle, "rotation step [rad]");
   AddSolverOptions(compare_cmd, &compare.filter);
 
+  std::string experiment_config, experiment_out, commit = "unknown";
+  CLI::App* experiment_cmd =
+      app.add_subcommand("experiment", "run a published experiment from its config");
+  experiment_cmd->add_option("config", experiment_config, "experiment file (YAML)")->required();
+  experiment_cmd->add_option("--out-dir", experiment_out, "output folder")->required();
+  experiment_cmd->add_option("--commit", commit, "code version recorded in the manifest")
+      ->capture_default_str();
+
   std::string task = "mug-hanging", demo_out = "placegrasp_demo";
   CLI::App* demo_cmd = app.add_subcommand("demo", "run a built-in task end to end");
   demo_cmd->add_option("--task", task, "built-in task")->capture_default_str();
@@ -328,6 +337,11 @@ int Main(int argc, char** argv) {
   try {
     if (*filter_cmd) return RunFilter(filter);
     if (*compare_cmd) return RunCompare(compare);
+    if (*experiment_cmd) {
+      RunSolverExperiment(LoadSolverExperimentConfig(experiment_config), experiment_out, commit);
+      std::printf("wrote %s/{summary.csv, per_grasp.csv, manifest.json}\n", experiment_out.c_str());
+      return 0;
+    }
     if (*demo_cmd) return RunDemo(task, demo_out);
     if (*inspect_cmd) {
       if (!(scale > 0)) throw std::invalid_argument("--scale must be positive");

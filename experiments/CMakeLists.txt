@@ -1,3 +1,4 @@
-# placegrasp_experiments: task scene generators (more experiments land here in later issues).
-add_library(placegrasp_experiments default_tasks.cc)
-target_link_libraries(placegrasp_experiments PUBLIC placegrasp_core)
+# placegrasp_experiments: task scene generators and the published experiments' runners.
+add_library(placegrasp_experiments default_tasks.cc solver_experiment.cc)
+target_link_libraries(placegrasp_experiments PUBLIC placegrasp_solvers placegrasp_core
+  PRIVATE yaml-cpp)

@@ -47,17 +47,39 @@ void ComparisonOptions::Validate() const {
   solver.Validate();
 }
 
+ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run,
+                                   double refinement) {
+  if (!(refinement >= 1) || !std::isfinite(refinement)) {
+    throw std::invalid_argument("the reference refinement must be at least 1, got " +
+                                std::to_string(refinement));
+  }
+  ReferenceSearch reference;
+  for (double s : run.steps) reference.steps.push_back(s / refinement);
+  const std::vector<Placement> placements = scene.placing_set.Sample(reference.steps);
+  reference.placements = static_cast<long>(placements.size());
+  const DiscreteFilterResult filter =
+      RunDiscreteFilter(run.grasps, placements, scene.object.X_WO0, *run.checker);
+  reference.seconds = filter.seconds;
+  for (const GraspDecision& d : filter.decisions) {
+    reference.feasible.push_back(d.feasible());
+    reference.feasible_count += d.feasible();
+  }
+  return reference;
+}
+
 ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
                                 const ComparisonOptions& options) {
   options.Validate();
+  return CompareMethods(scene, run, RunReferenceSearch(scene, run, options.reference_refinement),
+                        options);
+}
+
+ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
+                                const ReferenceSearch& reference,
+                                const ComparisonOptions& options) {
+  options.Validate();
   ComparisonResult out;
-  for (double s : run.steps) out.reference_steps.push_back(s / options.reference_refinement);
-  const std::vector<Placement> reference_placements = scene.placing_set.Sample(out.reference_steps);
-  out.reference_placements = static_cast<long>(reference_placements.size());
-  const DiscreteFilterResult reference =
-      RunDiscreteFilter(run.grasps, reference_placements, scene.object.X_WO0, *run.checker);
-  out.reference_s = reference.seconds;
-  for (const GraspDecision& d : reference.decisions) out.reference_feasible += d.feasible();
+  out.reference = reference;
 
   const auto field = SolverFieldFor(run, options.field);
   for (const std::string& method : options.methods) {
@@ -82,7 +104,7 @@ ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
     for (size_t i = 0; i < run.grasps.size(); ++i) {
       const SolvedGrasp& s = solved[i];
       const bool feasible = s.decision.feasible();
-      const bool reference_feasible = reference.decisions[i].feasible();
+      const bool reference_feasible = reference.feasible[i];
       summary.feasible += feasible;
       summary.agree_with_reference += feasible == reference_feasible;
       summary.missed += reference_feasible && !feasible;
@@ -122,37 +144,51 @@ ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
   return out;
 }
 
-std::string SummaryCsv(const ComparisonResult& result) {
+std::string SummaryCsvHeader() {
+  return "method,available,grasps,searched,feasible,agree_with_reference,false_feasible,missed,"
+         "extra,rejected_by_verification,median_ms_per_grasp,mean_ms_per_grasp,"
+         "sdf_evals_per_grasp,total_s,reference_feasible,reference_placements";
+}
+
+std::string SummaryCsvRow(const MethodSummary& m, const ReferenceSearch& reference) {
   std::ostringstream s;
-  s << "method,available,grasps,searched,feasible,agree_with_reference,false_feasible,missed,"
-       "extra,rejected_by_verification,median_ms_per_grasp,mean_ms_per_grasp,"
-       "sdf_evals_per_grasp,total_s,reference_feasible,reference_placements\n";
+  s << m.method << "," << (m.available ? 1 : 0) << "," << m.grasps << "," << m.searched << ","
+    << m.feasible << "," << m.agree_with_reference << "," << m.false_feasible << "," << m.missed
+    << "," << m.extra << "," << m.rejected_by_verification << "," << m.median_ms_per_grasp << ","
+    << m.mean_ms_per_grasp << "," << m.sdf_evals_per_grasp << "," << m.total_s << ","
+    << reference.feasible_count << "," << reference.placements;
+  return s.str();
+}
+
+std::string SummaryCsv(const ComparisonResult& result) {
+  std::string csv = SummaryCsvHeader() + "\n";
   for (const MethodSummary& m : result.summaries) {
-    s << m.method << "," << (m.available ? 1 : 0) << "," << m.grasps << "," << m.searched << ","
-      << m.feasible << "," << m.agree_with_reference << "," << m.false_feasible << "," << m.missed
-      << "," << m.extra << "," << m.rejected_by_verification << "," << m.median_ms_per_grasp << ","
-      << m.mean_ms_per_grasp << "," << m.sdf_evals_per_grasp << "," << m.total_s << ","
-      << result.reference_feasible << "," << result.reference_placements << "\n";
+    csv += SummaryCsvRow(m, result.reference) + "\n";
   }
+  return csv;
+}
+
+std::string PerGraspCsvHeader() {
+  return "grasp_id,method,status,feasible,reference_feasible,clearance,theta,iterations,"
+         "sdf_evaluations,ms";
+}
+
+std::string PerGraspCsvRow(const GraspComparison& r) {
+  std::ostringstream s, theta;
+  s.precision(10);
+  theta.precision(12);
+  for (int i = 0; i < r.theta.size(); ++i) theta << (i ? ";" : "") << r.theta[i];
+  s << r.grasp_id << "," << r.method << "," << r.status << "," << (r.feasible ? 1 : 0) << ","
+    << (r.reference_feasible ? 1 : 0) << ",";
+  if (std::isfinite(r.clearance) && r.searched) s << r.clearance;
+  s << "," << theta.str() << "," << r.iterations << "," << r.sdf_evaluations << "," << r.ms;
   return s.str();
 }
 
 std::string PerGraspCsv(const ComparisonResult& result) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "grasp_id,method,status,feasible,reference_feasible,clearance,theta,iterations,"
-       "sdf_evaluations,ms\n";
-  for (const GraspComparison& r : result.per_grasp) {
-    std::ostringstream theta;
-    theta.precision(12);
-    for (int i = 0; i < r.theta.size(); ++i) theta << (i ? ";" : "") << r.theta[i];
-    s << r.grasp_id << "," << r.method << "," << r.status << "," << (r.feasible ? 1 : 0) << ","
-      << (r.reference_feasible ? 1 : 0) << ",";
-    if (std::isfinite(r.clearance) && r.searched) s << r.clearance;
-    s << "," << theta.str() << "," << r.iterations << "," << r.sdf_evaluations << "," << r.ms
-      << "\n";
-  }
-  return s.str();
+  std::string csv = PerGraspCsvHeader() + "\n";
+  for (const GraspComparison& r : result.per_grasp) csv += PerGraspCsvRow(r) + "\n";
+  return csv;
 }
 
 }  // namespace placegrasp

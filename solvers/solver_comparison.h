@@ -47,23 +47,44 @@ struct GraspComparison {
   long sdf_evaluations = 0;
 };
 
+/// The discrete search at finer steps that every method is compared with.
+struct ReferenceSearch {
+  std::vector<double> steps;
+  long placements = 0, feasible_count = 0;
+  std::vector<bool> feasible;  ///< per grasp
+  double seconds = 0;
+};
+
 struct ComparisonResult {
-  std::vector<double> reference_steps;
-  long reference_placements = 0, reference_feasible = 0;
-  double reference_s = 0;
+  ReferenceSearch reference;
   std::vector<MethodSummary> summaries;
   std::vector<GraspComparison> per_grasp;
 };
 
-/// Runs every method on the prepared run's grasps and compares each with the discrete search
-/// at steps / reference_refinement. A method's feasible answers are re-checked here, from its
+/// The discrete search over the run's grasps at every one of its steps / refinement.
+/// @throws std::invalid_argument for a refinement below 1.
+ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run,
+                                   double refinement);
+
+/// Runs every method on the prepared run's grasps and compares each with `reference`. A method's feasible answers are re-checked here, from its
 /// θ alone, by the run's conservative-or-nominal checker (false_feasible).
 /// @throws std::invalid_argument when the placing set is a pose list and a continuous method is
 /// asked for, or for invalid options.
 ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
+                                const ReferenceSearch& reference,
+                                const ComparisonOptions& options);
+/// RunReferenceSearch at options.reference_refinement, then the above.
+ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
                                 const ComparisonOptions& options);
 
+/// summary.csv: SummaryCsvHeader() and one SummaryCsvRow per method (no newline at the end of
+/// either), as `placegrasp compare` writes it.
+std::string SummaryCsvHeader();
+std::string SummaryCsvRow(const MethodSummary& summary, const ReferenceSearch& reference);
 std::string SummaryCsv(const ComparisonResult& result);
+/// per_grasp.csv likewise.
+std::string PerGraspCsvHeader();
+std::string PerGraspCsvRow(const GraspComparison& row);
 std::string PerGraspCsv(const ComparisonResult& result);
 
 }  // namespace placegrasp

@@ -48,7 +48,7 @@ TEST(SolverComparison, NoMethodClaimsAFalseFeasiblePlacement) {
     EXPECT_EQ(m.agree_with_reference + m.missed + m.extra, m.grasps) << m.method;
   }
   EXPECT_EQ(result.summaries[0].extra, 0);  // the reference's samples contain the coarse ones
-  EXPECT_GE(result.reference_feasible, result.summaries[0].feasible);
+  EXPECT_GE(result.reference.feasible_count, result.summaries[0].feasible);
 }
 
 TEST(SolverFilter, AContinuousMethodNeedsAParametrisedSet) {

@@ -1,0 +1,264 @@
+#include "experiments/solver_experiment.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+
+#include "core/atomic_file.h"
+#include "core/scene.h"
+#include "core/task_filter.h"
+#include "experiments/default_tasks.h"
+#include "solvers/solver_comparison.h"
+#include "solvers/solver_registry.h"
+
+namespace placegrasp {
+namespace {
+
+[[noreturn]] void Fail(const std::string& path, const YAML::Node& node, const std::string& key,
+                       const std::string& what) {
+  const int line = node.IsDefined() ? node.Mark().line + 1 : 0;
+  throw std::invalid_argument(path + ":" + (line > 0 ? std::to_string(line) : "?") + ": " + key +
+                              ": " + what);
+}
+
+template <typename T>
+std::vector<T> ReadList(const std::string& path, const YAML::Node& node, const std::string& key) {
+  if (!node.IsSequence() || node.size() == 0) Fail(path, node, key, "needs a non-empty list");
+  std::vector<T> values;
+  for (const YAML::Node& item : node) {
+    try {
+      values.push_back(item.as<T>());
+    } catch (const YAML::Exception&) {
+      Fail(path, item, key, "has an entry of the wrong type");
+    }
+  }
+  return values;
+}
+
+double ReadPositive(const std::string& path, const YAML::Node& node, const std::string& key) {
+  double value = 0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    Fail(path, node, key, "needs a number");
+  }
+  if (!(value > 0) || !std::isfinite(value)) Fail(path, node, key, "must be positive");
+  return value;
+}
+
+std::string Now() {
+  const std::time_t t = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return text;
+}
+
+}  // namespace
+
+SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw std::invalid_argument("experiment file '" + path + "' does not exist or is not a file");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) +
+                                ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw std::invalid_argument(path + ": an experiment file needs a mapping");
+  SolverExperimentConfig config;
+  config.path = path;
+  const char* const known[] = {"experiment",           "scenes",        "methods",
+                               "discrete_step_scales", "tolerances",    "reference_refinement",
+                               "max_seconds",          "max_iterations"};
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(std::begin(known), std::end(known), key) == std::end(known)) {
+      Fail(path, entry.first, key, "unknown key");
+    }
+  }
+  if (!root["experiment"] || root["experiment"].as<std::string>() != "solver_comparison") {
+    Fail(path, root["experiment"], "experiment", "must be solver_comparison");
+  }
+  const YAML::Node scenes = root["scenes"];
+  if (!scenes.IsSequence() || scenes.size() == 0) {
+    Fail(path, scenes, "scenes", "needs a non-empty list");
+  }
+  const std::vector<std::string> tasks = DefaultTaskNames();
+  for (const YAML::Node& s : scenes) {
+    SolverExperimentConfig::SceneEntry entry;
+    if (!s.IsMap() || s.size() != 1 || !(s["task"] || s["file"])) {
+      Fail(path, s, "scenes", "each entry needs exactly one of task, file");
+    }
+    if (s["task"]) {
+      entry.task = s["task"].as<std::string>();
+      if (std::find(tasks.begin(), tasks.end(), entry.task) == tasks.end()) {
+        Fail(path, s["task"], "scenes.task", "unknown built-in task '" + entry.task + "'");
+      }
+    } else {
+      entry.file =
+          (std::filesystem::path(path).parent_path() / s["file"].as<std::string>()).string();
+    }
+    config.scenes.push_back(entry);
+  }
+  config.methods = ReadList<std::string>(path, root["methods"], "methods");
+  for (const std::string& m : config.methods) {
+    try {
+      (void)MakePlacementSolver(m);
+    } catch (const std::invalid_argument& e) {
+      Fail(path, root["methods"], "methods", e.what());
+    }
+  }
+  if (root["discrete_step_scales"]) {
+    config.discrete_step_scales =
+        ReadList<double>(path, root["discrete_step_scales"], "discrete_step_scales");
+  }
+  if (root["tolerances"]) {
+    config.tolerances = ReadList<double>(path, root["tolerances"], "tolerances");
+  }
+  for (double v : config.discrete_step_scales) {
+    if (!(v > 0)) Fail(path, root["discrete_step_scales"], "discrete_step_scales", "must be > 0");
+  }
+  for (double v : config.tolerances) {
+    if (!(v > 0)) Fail(path, root["tolerances"], "tolerances", "must be > 0");
+  }
+  if (root["reference_refinement"]) {
+    config.reference_refinement =
+        ReadPositive(path, root["reference_refinement"], "reference_refinement");
+  }
+  if (root["max_seconds"]) {
+    config.max_seconds = ReadPositive(path, root["max_seconds"], "max_seconds");
+  }
+  if (root["max_iterations"]) {
+    config.max_iterations =
+        static_cast<int>(ReadPositive(path, root["max_iterations"], "max_iterations"));
+  }
+  return config;
+}
+
+void RunSolverExperiment(const SolverExperimentConfig& config, const std::string& out_dir,
+                         const std::string& commit) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string summary = "scene,setting," + SummaryCsvHeader() + "\n";
+  std::string per_grasp = "scene,setting," + PerGraspCsvHeader() + "\n";
+  nlohmann::json scenes = nlohmann::json::array();
+  for (const auto& entry : config.scenes) {
+    const std::string name = entry.task.empty() ? entry.file : entry.task;
+    if (!entry.file.empty() && !std::filesystem::is_regular_file(entry.file)) {
+      throw std::invalid_argument(config.path + ": scene file '" + entry.file +
+                                  "' does not exist or is not a file");
+    }
+    Scene scene;
+    try {
+      scene = entry.task.empty() ? LoadScene(entry.file) : DefaultTask(entry.task);
+    } catch (const std::invalid_argument& e) {
+      if (entry.file.empty() || std::string(e.what()).find("does not exist") == std::string::npos) {
+        throw;
+      }
+      std::printf("skipping %s: %s\n", name.c_str(), e.what());
+      scenes.push_back({{"scene", name}, {"skipped", e.what()}});
+      continue;
+    }
+    const std::string label = std::filesystem::path(name).stem().string();
+    const TaskFilterRun run = PrepareTaskFilter(scene, CandidateGrasps(scene), TaskFilterOptions{});
+    const ReferenceSearch reference = RunReferenceSearch(scene, run, config.reference_refinement);
+    std::printf("%s: %zu grasps, reference %ld placements, %ld feasible (%.1f s)\n", label.c_str(),
+                run.grasps.size(), reference.placements, reference.feasible_count,
+                reference.seconds);
+    scenes.push_back({{"scene", name},
+                      {"grasps", run.grasps.size()},
+                      {"grasp_detector", scene.grasps.file.empty() ? "antipodal" : "file"},
+                      {"grasp_seed", scene.grasps.seed},
+                      {"steps", run.steps},
+                      {"reference_steps", reference.steps},
+                      {"reference_placements", reference.placements},
+                      {"reference_feasible", reference.feasible_count},
+                      {"reference_s", reference.seconds},
+                      {"d_safe", run.d_safe},
+                      {"mode", ToString(run.mode)},
+                      {"voxel", scene.sdf.voxel}});
+    for (const std::string& method : config.methods) {
+      struct Setting {
+        std::string name;
+        SolverOptions options;
+      };
+      std::vector<Setting> settings;
+      SolverOptions base;
+      base.max_seconds = config.max_seconds;
+      base.max_iterations = config.max_iterations;
+      if (method == "discrete") {
+        for (double scale : config.discrete_step_scales) {
+          char name[32];
+          std::snprintf(name, sizeof name, "step_x%g", scale);
+          Setting s{name, base};
+          for (double step : run.steps) s.options.discrete_steps.push_back(scale * step);
+          settings.push_back(s);
+        }
+      } else {
+        for (double tolerance : config.tolerances) {
+          char name[32];
+          std::snprintf(name, sizeof name, "tol_%g", tolerance);
+          Setting s{name, base};
+          s.options.tolerance = tolerance;
+          settings.push_back(s);
+        }
+      }
+      for (const Setting& setting : settings) {
+        ComparisonOptions options;
+        options.methods = {method};
+        options.solver = setting.options;
+        options.reference_refinement = config.reference_refinement;
+        const ComparisonResult result = CompareMethods(scene, run, reference, options);
+        const MethodSummary& m = result.summaries.front();
+        const std::string prefix = label + "," + setting.name + ",";
+        summary += prefix + SummaryCsvRow(m, reference) + "\n";
+        for (const GraspComparison& row : result.per_grasp) {
+          per_grasp += prefix + PerGraspCsvRow(row) + "\n";
+        }
+        if (m.available) {
+          std::printf(
+              "  %-13s %-10s feasible %3ld  missed %3ld  false %ld  median %8.3f ms  %6.1f s\n",
+              method.c_str(), setting.name.c_str(), m.feasible, m.missed, m.false_feasible,
+              m.median_ms_per_grasp, m.total_s);
+        } else {
+          std::printf("  %-13s %s\n", method.c_str(), m.note.c_str());
+        }
+        std::fflush(stdout);
+      }
+    }
+  }
+  const nlohmann::json manifest = {
+      {"experiment", "solver_comparison"},
+      {"config", config.path},
+      {"commit", commit},
+      {"date", Now()},
+      {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
+      {"options",
+       {{"methods", config.methods},
+        {"discrete_step_scales", config.discrete_step_scales},
+        {"tolerances", config.tolerances},
+        {"reference_refinement", config.reference_refinement},
+        {"max_seconds", config.max_seconds},
+        {"max_iterations", config.max_iterations},
+        {"objective", "max-margin"},
+        {"solver_field", "cubic"}}},
+      {"scenes", scenes},
+      {"outputs", {"summary.csv", "per_grasp.csv"}},
+      {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  OutputFiles outputs;
+  outputs.AddText((dir / "summary.csv").string(), summary);
+  outputs.AddText((dir / "per_grasp.csv").string(), per_grasp);
+  outputs.AddText((dir / "manifest.json").string(), manifest.dump(1) + "\n");
+  outputs.Commit();
+}
+
+}  // namespace placegrasp
