@@ -34,14 +34,15 @@ SolverResult HybridSolver::Search(const PlacementProblem& problem,
   SolverResult result;
   for (const Placement& placement : problem.placing_set().Sample(steps)) {
     ++result.iterations;
-    const double smallest = problem.SmallestConstraint(placement.theta);
-    if (smallest >= 0 && problem.VerifiedFeasible(placement.theta)) {
+    // The checker decides each seed exactly as the discrete search would, so the hybrid is
+    // never worse than the discrete search at the seeds' steps.
+    if (problem.VerifiedFeasible(placement.theta)) {
       result.status = SolverStatus::kFeasible;
       result.theta = placement.theta;
       result.message = "seed " + std::to_string(placement.index) + " is clear";
       return result;
     }
-    seeds.push_back({placement.theta, smallest});
+    seeds.push_back({placement.theta, problem.SmallestConstraint(placement.theta)});
   }
   const size_t refined = std::min<size_t>(options_.starts, seeds.size());
   std::partial_sort(seeds.begin(), seeds.begin() + refined, seeds.end(),

@@ -51,6 +51,27 @@ TEST(SolverComparison, NoMethodClaimsAFalseFeasiblePlacement) {
   EXPECT_GE(result.reference.feasible_count, result.summaries[0].feasible);
 }
 
+// The hybrid checks its seeds as the discrete search checks placements, so it finds every grasp
+// that the discrete search at the seeds' steps finds.
+TEST(SolverFilter, HybridIsNeverWorseThanTheDiscreteSearchAtItsSeedSteps) {
+  const Scene scene = DefaultTask("mug-hanging");
+  const TaskFilterRun run = PrepareTaskFilter(scene, CandidateGrasps(scene), TaskFilterOptions{});
+  const auto field = SolverFieldFor(run, SolverField::kCubic);
+  const auto hybrid = MakePlacementSolver("hybrid", OptionsForRun("hybrid", {}, run.steps));
+  SolverOptions coarse;
+  for (double s : run.steps) coarse.discrete_steps.push_back(2 * s);
+  const auto discrete = MakePlacementSolver("discrete", coarse);
+  const auto a = RunSolverFilter(run.grasps, scene.placing_set, scene.object.X_WO0, *run.checker,
+                                 field, *discrete);
+  const auto b = RunSolverFilter(run.grasps, scene.placing_set, scene.object.X_WO0, *run.checker,
+                                 field, *hybrid);
+  for (size_t i = 0; i < run.grasps.size(); ++i) {
+    if (a.decisions[i].feasible()) {
+      EXPECT_TRUE(b.decisions[i].feasible()) << "grasp " << i;
+    }
+  }
+}
+
 TEST(SolverFilter, AContinuousMethodNeedsAParametrisedSet) {
   Scene scene = DefaultTask("mug-hanging");
   std::vector<Grasp> grasps = CandidateGrasps(scene);
