@@ -25,6 +25,7 @@ add_library(placegrasp_core
   signed_distance_field.cc
   task_filter.cc
   triangle_mesh.cc
+  yaml_file.cc
 )
 target_include_directories(placegrasp_core PUBLIC ${PROJECT_SOURCE_DIR})
 

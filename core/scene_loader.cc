@@ -13,6 +13,7 @@
 #include "core/pose.h"
 #include "core/procedural_meshes.h"
 #include "core/scene.h"
+#include "core/yaml_file.h"
 
 namespace placegrasp {
 namespace {
@@ -425,17 +426,7 @@ void SdfOptions::Validate() const {
 }
 
 Scene LoadScene(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw std::invalid_argument("scene file '" + path + "' does not exist or is not a file");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) +
-                                ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = LoadYamlFile(path, "scene");
   const SceneReader in(path, std::filesystem::path(path).parent_path());
   if (!root.IsMap()) {
     throw std::invalid_argument(path +

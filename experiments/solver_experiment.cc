@@ -13,6 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/scene.h"
 #include "core/task_filter.h"
+#include "core/yaml_file.h"
 #include "experiments/default_tasks.h"
 #include "solvers/solver_comparison.h"
 #include "solvers/solver_registry.h"
@@ -62,16 +63,7 @@ std::string Now() {
 }  // namespace
 
 SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::invalid_argument("experiment file '" + path + "' does not exist or is not a file");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) +
-                                ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = LoadYamlFile(path, "experiment");
   if (!root.IsMap()) throw std::invalid_argument(path + ": an experiment file needs a mapping");
   SolverExperimentConfig config;
   config.path = path;

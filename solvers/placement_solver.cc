@@ -113,7 +113,13 @@ SolverResult PlacementSolver::Solve(const PlacementProblem& problem,
   result.clearance = std::numeric_limits<double>::quiet_NaN();
   if (result.theta.size() == problem.num_parameters() && result.theta.allFinite()) {
     result.clearance = problem.VerifiedClearance(result.theta);
-    if (result.feasible() && !problem.VerifiedFeasible(result.theta)) {
+    const bool verified = problem.VerifiedFeasible(result.theta);
+    if (!result.feasible() && verified) {
+      // The backend stopped short of its own constraints (which ask for a buffer beyond the
+      // check), yet the check accepts its point: the check decides.
+      result.status = SolverStatus::kFeasible;
+      result.message += "; the verifying check accepts this θ";
+    } else if (result.feasible() && !verified) {
       std::ostringstream m;
       m.precision(17);
       m << name() << " ended at θ = " << FormatTheta(result.theta)

@@ -50,7 +50,9 @@ struct [[nodiscard]] SolverResult {
 /// One interface for every placement search (DESIGN §7): the paper's discrete search, the
 /// continuous backends and the hybrid. Solve() wraps the backend's Search() and re-verifies:
 /// a backend's kFeasible stands only when PlacementProblem::VerifiedFeasible(θ) holds, else it
-/// becomes kRejectedByVerification. So no backend can report an unverified placement.
+/// becomes kRejectedByVerification. So no backend can report an unverified placement. A point
+/// the backend did not claim but the check accepts (the constraints' buffer asks for more than
+/// the check) is reported feasible: the check decides either way.
 class PlacementSolver {
  public:
   virtual ~PlacementSolver() = default;

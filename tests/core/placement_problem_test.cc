@@ -61,6 +61,23 @@ std::vector<std::vector<PlacingFactor>> FactorLists() {
   return {{slide}, {turn}, {slide, turn}, {turn, slide, lift}};
 }
 
+// The constraint Jacobian at x against central differences of the constraint values.
+::testing::AssertionResult ConstraintJacobianMatches(const PlacementProblem& problem,
+                                                     const Eigen::VectorXd& x,
+                                                     double tolerance = test::kGradientTolerance) {
+  Eigen::VectorXd values;
+  Eigen::MatrixXd jacobian;
+  problem.Constraints(x, &values, &jacobian);
+  const Eigen::MatrixXd numerical = test::NumericalJacobian(
+      [&](const Eigen::VectorXd& y) {
+        Eigen::VectorXd c;
+        problem.Constraints(y, &c);
+        return c;
+      },
+      x);
+  return test::DerivativesMatch(jacobian, numerical, tolerance);
+}
+
 Eigen::VectorXd ThetaAt(const PlacingSet& set, double fraction) {
   return set.LowerBounds() + fraction * (set.UpperBounds() - set.LowerBounds());
 }
@@ -82,17 +99,7 @@ TEST(PlacementProblem, ConstraintJacobianMatchesFiniteDifferencesForEveryObjecti
       for (double fraction : {0.0, 0.37, 1.0}) {
         Eigen::VectorXd x = problem.InitialPoint(ThetaAt(set, fraction));
         if (problem.epigraph()) x[problem.num_parameters()] = -0.01;
-        Eigen::VectorXd values;
-        Eigen::MatrixXd jacobian;
-        problem.Constraints(x, &values, &jacobian);
-        const Eigen::MatrixXd numerical = test::NumericalJacobian(
-            [&](const Eigen::VectorXd& y) {
-              Eigen::VectorXd c;
-              problem.Constraints(y, &c);
-              return c;
-            },
-            x);
-        EXPECT_TRUE(test::DerivativesMatch(jacobian, numerical))
+        EXPECT_TRUE(ConstraintJacobianMatches(problem, x))
             << factors.size() << " factors, " << ToString(objective) << ", at " << fraction;
         Eigen::VectorXd gradient;
         problem.Objective(x, &gradient);
@@ -114,19 +121,9 @@ TEST(PlacementProblem, ConstraintJacobianOverTheCubicGridMatchesFiniteDifference
   std::uniform_real_distribution<double> u(0, 1);
   for (int s = 0; s < 5; ++s) {
     const Eigen::VectorXd x = problem.InitialPoint(ThetaAt(problem.placing_set(), u(rng)));
-    Eigen::VectorXd values;
-    Eigen::MatrixXd jacobian;
-    problem.Constraints(x, &values, &jacobian);
-    const Eigen::MatrixXd numerical = test::NumericalJacobian(
-        [&](const Eigen::VectorXd& y) {
-          Eigen::VectorXd c;
-          problem.Constraints(y, &c);
-          return c;
-        },
-        x);
     // Cubic-grid derivatives carry O(step · jump of the second derivative) finite-difference
     // error (cubic_grid_sdf_test); a wrong Jacobian term is off by O(1).
-    EXPECT_TRUE(test::DerivativesMatch(jacobian, numerical, 1e-3));
+    EXPECT_TRUE(ConstraintJacobianMatches(problem, x, 1e-3));
   }
 }
 
@@ -166,10 +163,10 @@ TEST(PlacementProblem, PruningDropsOnlyConstraintsThatCannotBind) {
     all.objective = pruned.objective = PlacementObjective::kFeasibility;
     all.prune_beyond = std::numeric_limits<double>::infinity();
     pruned.prune_beyond = 0.005;
-    const PlacementProblem full(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
-                                f.environment.field(), all);
-    const PlacementProblem lean(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
-                                f.environment.field(), pruned);
+    const PlacementProblem full(set, f.X_WO0, f.X_WG0, f.checker, f.gripper, f.environment.field(),
+                                all);
+    const PlacementProblem lean(set, f.X_WO0, f.X_WG0, f.checker, f.gripper, f.environment.field(),
+                                pruned);
     EXPECT_LE(lean.num_constraints(), full.num_constraints());
     // A single slide or turn leaves part of this gripper far from the environment; with a
     // turn of 1.7 rad on top, every point may come close.

@@ -9,37 +9,54 @@
 namespace placegrasp {
 namespace {
 
-// A backend that claims whatever θ it is given is feasible.
-class Overconfident final : public PlacementSolver {
+// A backend that ends at a given θ with a given claim.
+class Fixed final : public PlacementSolver {
  public:
-  explicit Overconfident(Eigen::VectorXd theta) : theta_(std::move(theta)) {}
-  std::string name() const override { return "overconfident"; }
+  Fixed(Eigen::VectorXd theta, SolverStatus claim) : theta_(std::move(theta)), claim_(claim) {}
+  std::string name() const override { return "fixed"; }
 
  protected:
   SolverResult Search(const PlacementProblem&, const Eigen::VectorXd&) const override {
     SolverResult r;
-    r.status = SolverStatus::kFeasible;
+    r.status = claim_;
     r.theta = theta_;
     return r;
   }
 
  private:
   Eigen::VectorXd theta_;
+  SolverStatus claim_;
 };
+
+Fixed Overconfident(double theta) {
+  return Fixed(Eigen::VectorXd::Constant(1, theta), SolverStatus::kFeasible);
+}
 
 TEST(PlacementSolver, AClaimThatFailsVerificationIsRejected) {
   const auto reference = test::MakeSlotProblem("slot", 0.06, false);
   const PlacementProblem problem = reference->Problem();
-  const SolverResult wrong = Overconfident(Eigen::VectorXd::Constant(1, 0.0)).Solve(problem);
+  const SolverResult wrong = Overconfident(0.0).Solve(problem);
   EXPECT_EQ(wrong.status, SolverStatus::kRejectedByVerification);
   EXPECT_FALSE(wrong.feasible());
   EXPECT_NE(wrong.message.find("verifying check gives clearance"), std::string::npos);
   EXPECT_LT(wrong.clearance, 0.0);
-  const SolverResult right = Overconfident(Eigen::VectorXd::Constant(1, 0.05)).Solve(problem);
+  const SolverResult right = Overconfident(0.05).Solve(problem);
   EXPECT_TRUE(right.feasible()) << right.message;
   EXPECT_GE(right.clearance, reference->d_safe);
   // A claim outside the ranges is rejected too.
-  EXPECT_FALSE(Overconfident(Eigen::VectorXd::Constant(1, 0.5)).Solve(problem).feasible());
+  EXPECT_FALSE(Overconfident(0.5).Solve(problem).feasible());
+}
+
+// The check decides both ways: a point the backend gave up on but the check accepts is feasible.
+TEST(PlacementSolver, APointTheCheckAcceptsIsFeasibleWhateverTheBackendClaimed) {
+  const auto reference = test::MakeSlotProblem("slot", 0.06, false);
+  const PlacementProblem problem = reference->Problem();
+  const SolverResult r =
+      Fixed(Eigen::VectorXd::Constant(1, 0.05), SolverStatus::kInfeasible).Solve(problem);
+  EXPECT_TRUE(r.feasible()) << r.message;
+  EXPECT_FALSE(Fixed(Eigen::VectorXd::Constant(1, 0.0), SolverStatus::kInfeasible)
+                   .Solve(problem)
+                   .feasible());
 }
 
 TEST(PlacementSolver, AnUnbuiltBackendSaysWhatToInstall) {
