@@ -23,7 +23,7 @@ demo: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
-# The solver comparison of notebooks_data/solver_comparison (about 15 minutes on 2 cores).
+# The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores).
 experiment-solvers: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/solver_comparison.yaml \
 	  --out-dir notebooks_data/solver_comparison --commit $$(git rev-parse --short HEAD)
