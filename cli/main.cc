@@ -32,10 +32,10 @@ struct FilterArguments {
   std::optional<double> d_safe, step_linear, step_angle;
   bool all_placements = false;
   std::string out, export_ply;
-  // Continuous solvers.
-  std::string objective = "max-margin", solver_field = "cubic", local = "nlopt-slsqp";
-  double margin_cap = 0.002, buffer = 5e-4, max_seconds = 2.0, tolerance = 1e-6;
-  int max_iterations = 200, starts = 3;
+  // Continuous solvers: the options bind straight to the structs, whose defaults stand.
+  SolverOptions solver;
+  PlacementProblemOptions problem;
+  std::string objective = ToString(PlacementProblemOptions{}.objective), solver_field = "cubic";
 };
 
 std::string MethodList() {
@@ -50,51 +50,43 @@ void AddSolverOptions(CLI::App* command, FilterArguments* a) {
       ->capture_default_str()
       ->group(group);
   command
-      ->add_option("--margin-cap", a->margin_cap,
+      ->add_option("--margin-cap", a->problem.margin_cap,
                    "max-margin: stop improving once every constraint clears by this [m]")
       ->capture_default_str()
       ->group(group);
   command
-      ->add_option("--buffer", a->buffer,
+      ->add_option("--buffer", a->problem.buffer,
                    "clearance asked beyond the checker's bound, against interpolation error [m]")
       ->capture_default_str()
       ->group(group);
   command->add_option("--solver-field", a->solver_field, "cubic | trilinear | exact")
       ->capture_default_str()
       ->group(group);
-  command->add_option("--max-iterations", a->max_iterations, "per local solve")
+  command->add_option("--max-iterations", a->solver.max_iterations, "per local solve")
       ->capture_default_str()
       ->group(group);
-  command->add_option("--max-seconds", a->max_seconds, "per grasp")
+  command->add_option("--max-seconds", a->solver.max_seconds, "per grasp")
       ->capture_default_str()
       ->group(group);
-  command->add_option("--tolerance", a->tolerance, "convergence tolerance")
+  command->add_option("--tolerance", a->solver.tolerance, "convergence tolerance")
       ->capture_default_str()
       ->group(group);
-  command->add_option("--starts", a->starts, "hybrid: seeds refined")
+  command->add_option("--starts", a->solver.starts, "hybrid: seeds refined")
       ->capture_default_str()
       ->group(group);
-  command->add_option("--local", a->local, "hybrid and nlopt-direct: the local refiner")
+  command->add_option("--local", a->solver.local, "hybrid and nlopt-direct: the local refiner")
       ->capture_default_str()
       ->group(group);
 }
 
 SolverOptions ToSolverOptions(const FilterArguments& a) {
-  SolverOptions options;
-  options.max_iterations = a.max_iterations;
-  options.max_seconds = a.max_seconds;
-  options.tolerance = a.tolerance;
-  options.starts = a.starts;
-  options.local = a.local;
-  options.Validate();
-  return options;
+  a.solver.Validate();
+  return a.solver;
 }
 
 PlacementProblemOptions ToProblemOptions(const FilterArguments& a) {
-  PlacementProblemOptions options;
+  PlacementProblemOptions options = a.problem;
   options.objective = PlacementObjectiveFromString(a.objective);
-  options.margin_cap = a.margin_cap;
-  options.buffer = a.buffer;
   return options;
 }
 

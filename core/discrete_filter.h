@@ -31,7 +31,7 @@ struct GraspDecision {
   long feasible_placements = -1;  ///< counted only with all_placements
   long sdf_queries = 0;
   /// Set when a continuous solver decided: its status (solvers/placement_solver.h) and
-  /// iterations; placements_checked then counts the θ it evaluated.
+  /// iterations; placements_checked then counts its iterations.
   std::string solver_status;
   int iterations = 0;
   bool feasible() const { return verdict == GraspVerdict::kOk; }
