@@ -106,26 +106,8 @@ nlopt::algorithm ToNlopt(NloptAlgorithm a) {
 
 }  // namespace
 
-NloptSolver::NloptSolver(NloptAlgorithm algorithm, SolverOptions options)
-    : algorithm_(algorithm), options_(std::move(options)) {}
-
-std::string NloptSolver::name() const {
-  switch (algorithm_) {
-    case NloptAlgorithm::kSlsqp:
-      return "nlopt-slsqp";
-    case NloptAlgorithm::kMma:
-      return "nlopt-mma";
-    case NloptAlgorithm::kCcsaq:
-      return "nlopt-ccsaq";
-    case NloptAlgorithm::kCobyla:
-      return "nlopt-cobyla";
-    case NloptAlgorithm::kAuglag:
-      return "nlopt-auglag";
-    case NloptAlgorithm::kDirect:
-      return "nlopt-direct";
-  }
-  return "nlopt";
-}
+NloptSolver::NloptSolver(NloptAlgorithm algorithm, std::string name, SolverOptions options)
+    : algorithm_(algorithm), name_(std::move(name)), options_(std::move(options)) {}
 
 bool NloptSolver::thread_safe() const {
   return algorithm_ != NloptAlgorithm::kDirect || options_.local.empty() ||

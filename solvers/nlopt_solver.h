@@ -15,8 +15,9 @@ enum class NloptAlgorithm { kSlsqp, kMma, kCcsaq, kCobyla, kAuglag, kDirect };
 
 class NloptSolver final : public PlacementSolver {
  public:
-  NloptSolver(NloptAlgorithm algorithm, SolverOptions options);
-  std::string name() const override;
+  /// `name` is the method name the registry lists (nlopt-<algorithm>).
+  NloptSolver(NloptAlgorithm algorithm, std::string name, SolverOptions options);
+  std::string name() const override { return name_; }
   /// DIRECT's polish may use a local solver that is not thread-safe.
   bool thread_safe() const override;
 
@@ -28,6 +29,7 @@ class NloptSolver final : public PlacementSolver {
   SolverResult Direct(const PlacementProblem& problem, const Eigen::VectorXd& start) const;
 
   NloptAlgorithm algorithm_;
+  std::string name_;
   SolverOptions options_;
 };
 

@@ -63,16 +63,15 @@ struct ComparisonResult {
 
 /// The discrete search over the run's grasps at every one of its steps / refinement.
 /// @throws std::invalid_argument for a refinement below 1.
-ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run,
-                                   double refinement);
+ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run, double refinement);
 
-/// Runs every method on the prepared run's grasps and compares each with `reference`. A method's feasible answers are re-checked here, from its
-/// θ alone, by the run's conservative-or-nominal checker (false_feasible).
+/// Runs every method on the prepared run's grasps and compares each with `reference`. A method's
+/// feasible answers are re-checked here, from its θ alone, by the run's conservative-or-nominal
+/// checker (false_feasible).
 /// @throws std::invalid_argument when the placing set is a pose list and a continuous method is
 /// asked for, or for invalid options.
 ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
-                                const ReferenceSearch& reference,
-                                const ComparisonOptions& options);
+                                const ReferenceSearch& reference, const ComparisonOptions& options);
 /// RunReferenceSearch at options.reference_refinement, then the above.
 ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
                                 const ComparisonOptions& options);

@@ -53,7 +53,7 @@ std::unique_ptr<PlacementSolver> MakePlacementSolver(const std::string& method,
   for (int i = 0; i < 6; ++i) {
     if (method != std::string("nlopt-") + kNloptNames[i]) continue;
 #if PLACEGRASP_WITH_NLOPT
-    return std::make_unique<NloptSolver>(static_cast<NloptAlgorithm>(i), options);
+    return std::make_unique<NloptSolver>(static_cast<NloptAlgorithm>(i), method, options);
 #else
     return std::make_unique<UnavailableSolver>(method, "libnlopt-cxx-dev");
 #endif
