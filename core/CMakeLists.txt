@@ -9,12 +9,14 @@ add_library(placegrasp_core
   discrete_filter.cc
   environment.cc
   exact_clearance.cc
+  grasp_importers.cc
   grasp_io.cc
   grid_sdf.cc
   gripper.cc
   json_pose.cc
   mesh_io.cc
   mesh_report.cc
+  npy_array.cc
   placement_problem.cc
   placing_set.cc
   pose.cc

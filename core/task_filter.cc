@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/antipodal_sampler.h"
+#include "core/grasp_importers.h"
 
 namespace placegrasp {
 namespace {
@@ -33,7 +34,7 @@ void TaskFilterOptions::Validate() const {
 
 std::vector<Grasp> CandidateGrasps(const Scene& scene) {
   if (!scene.grasps.file.empty()) {
-    return LoadGrasps(scene.grasps.file, scene.object.X_WO0, scene.gripper.max_opening);
+    return ImportGrasps(scene.grasps.file, scene.object.X_WO0, scene.gripper);
   }
   AntipodalOptions options;
   options.count = scene.grasps.count;

@@ -1,0 +1,209 @@
+#include "core/grasp_importers.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/npy_array.h"
+#include "core/pose.h"
+
+namespace placegrasp {
+namespace {
+
+// The checks every imported grasp passes; `row` names it in the error.
+Grasp Checked(const std::string& path, const std::string& row, int id,
+              const Eigen::Isometry3d& X_WG, double width, double quality,
+              const GripperGeometry& gripper) {
+  try {
+    CheckRigidTransform(X_WG, "its pose");
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + row + ": " + e.what());
+  }
+  if (!(width >= 0) || !(width <= gripper.max_opening)) {
+    std::ostringstream m;
+    m << path << ": " << row << ": width " << width << " m is outside the gripper's opening [0, "
+      << gripper.max_opening << "]";
+    throw std::invalid_argument(m.str());
+  }
+  if (!(quality >= 0) || !(quality <= 1)) {
+    std::ostringstream m;
+    m << path << ": " << row << ": score " << quality
+      << " is outside [0, 1]; rescale the scores before importing";
+    throw std::invalid_argument(m.str());
+  }
+  Grasp grasp;
+  grasp.id = id;
+  grasp.X_WG = X_WG;
+  grasp.width = width;
+  grasp.quality = quality;
+  return grasp;
+}
+
+// Our frame from a foreign one whose approach axis is `approach` (a column of R_F), closing
+// axis `closing`, with the fingertips `tip_depth` ahead of its origin along the approach.
+Eigen::Isometry3d ToGripperFrame(const Eigen::Matrix3d& R_WF, const Eigen::Vector3d& p_WF,
+                                 int approach, int closing, double tip_depth,
+                                 const GripperGeometry& gripper) {
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d z = R_WF.col(approach), y = R_WF.col(closing);
+  X_WG.linear().col(0) = y.cross(z);
+  X_WG.linear().col(1) = y;
+  X_WG.linear().col(2) = z;
+  X_WG.translation() = p_WF + (tip_depth - 0.5 * gripper.finger_length) * z;
+  return X_WG;
+}
+
+}  // namespace
+
+std::vector<Grasp> ImportGraspNetNpy(const std::string& path, const GripperGeometry& gripper) {
+  const NpyArray array = ReadNpy(path);
+  if (array.shape.size() != 2 || array.shape[1] != 17) {
+    std::string shape;
+    for (size_t d : array.shape) shape += (shape.empty() ? "" : ", ") + std::to_string(d);
+    throw std::invalid_argument(path + ": a graspnetAPI GraspGroup array is N x 17, this one is (" +
+                                shape + ")");
+  }
+  std::vector<Grasp> grasps;
+  for (size_t i = 0; i < array.shape[0]; ++i) {
+    const double* r = array.values.data() + 17 * i;
+    const std::string row = "row " + std::to_string(i);
+    for (int k = 0; k < 17; ++k) {
+      if (!std::isfinite(r[k])) throw std::invalid_argument(path + ": " + row + ": not finite");
+    }
+    Eigen::Matrix3d R;
+    R << r[4], r[5], r[6], r[7], r[8], r[9], r[10], r[11], r[12];
+    Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+    X_WF.linear() = R;
+    X_WF.translation() = Eigen::Vector3d(r[13], r[14], r[15]);
+    try {
+      CheckRigidTransform(X_WF, "its rotation");
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(path + ": " + row + ": " + e.what());
+    }
+    const Eigen::Isometry3d X_WG = ToGripperFrame(R, X_WF.translation(), 0, 1, r[3], gripper);
+    Grasp grasp = Checked(path, row, static_cast<int>(i), X_WG, r[1], r[0], gripper);
+    grasp.source = "graspnet object " + std::to_string(static_cast<long>(r[16]));
+    grasps.push_back(grasp);
+  }
+  return grasps;
+}
+
+std::vector<Grasp> ImportContactGraspNetJson(const std::string& path,
+                                             const GripperGeometry& gripper,
+                                             double fingertip_depth) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("grasps file '" + path + "' cannot be opened");
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument("grasps file '" + path + "' is not valid JSON (" + e.what() + ")");
+  }
+  for (const char* key : {"poses", "widths", "scores"}) {
+    if (!root.contains(key) || !root[key].is_array()) {
+      throw std::invalid_argument(path + ": " + key + ": expected a list");
+    }
+  }
+  const size_t n = root["poses"].size();
+  if (root["widths"].size() != n || root["scores"].size() != n) {
+    throw std::invalid_argument(path + ": poses, widths and scores must have the same length (" +
+                                std::to_string(n) + ", " + std::to_string(root["widths"].size()) +
+                                ", " + std::to_string(root["scores"].size()) + ")");
+  }
+  std::vector<Grasp> grasps;
+  for (size_t i = 0; i < n; ++i) {
+    const std::string row = "poses[" + std::to_string(i) + "]";
+    const nlohmann::json& m = root["poses"][i];
+    Eigen::Matrix4d M;
+    bool ok = m.is_array() && m.size() == 4;
+    for (int r = 0; ok && r < 4; ++r) {
+      ok = m[r].is_array() && m[r].size() == 4;
+      for (int c = 0; ok && c < 4; ++c) {
+        ok = m[r][c].is_number();
+        if (ok) M(r, c) = m[r][c].get<double>();
+      }
+    }
+    if (!ok) throw std::invalid_argument(path + ": " + row + ": expected 4 rows of 4 numbers");
+    if (!M.allFinite() || (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) {
+      throw std::invalid_argument(path + ": " + row +
+                                  ": not a rigid transform (NaN, or last row not 0 0 0 1)");
+    }
+    if (!root["widths"][i].is_number() || !root["scores"][i].is_number()) {
+      throw std::invalid_argument(path + ": widths/scores[" + std::to_string(i) +
+                                  "]: expected a number");
+    }
+    Eigen::Isometry3d X_WF(M);
+    try {
+      CheckRigidTransform(X_WF, "its rotation");
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(path + ": " + row + ": " + e.what());
+    }
+    const Eigen::Isometry3d X_WG =
+        ToGripperFrame(X_WF.linear(), X_WF.translation(), 2, 0, fingertip_depth, gripper);
+    grasps.push_back(Checked(path, row, static_cast<int>(i), X_WG, root["widths"][i].get<double>(),
+                             root["scores"][i].get<double>(), gripper));
+  }
+  return grasps;
+}
+
+std::vector<Grasp> ImportGraspCsv(const std::string& path, const GripperGeometry& gripper) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("grasps file '" + path + "' cannot be opened");
+  std::vector<Grasp> grasps;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string row = "line " + std::to_string(number);
+    std::vector<double> cells;
+    std::stringstream stream(line);
+    bool numeric = true;
+    for (std::string cell; std::getline(stream, cell, ',');) {
+      try {
+        size_t used = 0;
+        cells.push_back(std::stod(cell, &used));
+        numeric &= cell.find_first_not_of(" \t\r", used) == std::string::npos;
+      } catch (const std::exception&) {
+        numeric = false;
+      }
+    }
+    if (!numeric && number == 1 && grasps.empty()) continue;  // header
+    if (!numeric || cells.size() != 18) {
+      throw std::invalid_argument(path + ": " + row +
+                                  ": expected 18 numbers (4 x 4 pose row-major, width, quality)");
+    }
+    Eigen::Matrix4d M;
+    for (int k = 0; k < 16; ++k) M(k / 4, k % 4) = cells[k];
+    if (!M.allFinite() || (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) {
+      throw std::invalid_argument(path + ": " + row +
+                                  ": not a rigid transform (NaN, or last row not 0 0 0 1)");
+    }
+    grasps.push_back(Checked(path, row, static_cast<int>(grasps.size()), Eigen::Isometry3d(M),
+                             cells[16], cells[17], gripper));
+  }
+  return grasps;
+}
+
+std::vector<Grasp> ImportGrasps(const std::string& path, const Eigen::Isometry3d& X_WO0,
+                                const GripperGeometry& gripper) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".npy") return ImportGraspNetNpy(path, gripper);
+  if (extension == ".csv") return ImportGraspCsv(path, gripper);
+  if (extension != ".json") {
+    throw std::invalid_argument("grasps file '" + path +
+                                "' has an unknown extension; use .json, .npy or .csv");
+  }
+  std::ifstream in(path);
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error&) {
+    return LoadGrasps(path, X_WO0, gripper.max_opening);  // reports the error in full
+  }
+  if (root.is_object() && root.contains("poses")) return ImportContactGraspNetJson(path, gripper);
+  return LoadGrasps(path, X_WO0, gripper.max_opening);
+}
+
+}  // namespace placegrasp
