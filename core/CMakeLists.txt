@@ -6,6 +6,7 @@ add_library(placegrasp_core
   clearance.cc
   composite_sdf.cc
   cubic_grid_sdf.cc
+  depth_camera.cc
   discrete_filter.cc
   environment.cc
   exact_clearance.cc
