@@ -18,6 +18,7 @@ add_library(placegrasp_core
   mesh_io.cc
   mesh_report.cc
   npy_array.cc
+  part_labels.cc
   placement_problem.cc
   placing_set.cc
   pose.cc
