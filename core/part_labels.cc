@@ -16,6 +16,7 @@ constexpr double kTopConeDegrees = 30.0;  // connector approach vs insertion axi
 
 // The value below which `q` of the total weight lies.
 double WeightedQuantile(std::vector<std::pair<double, double>> value_weight, double q) {
+  if (value_weight.empty()) throw std::invalid_argument("the mug mesh has no body to measure");
   std::sort(value_weight.begin(), value_weight.end());
   double total = 0;
   for (const auto& vw : value_weight) total += vw.second;
