@@ -32,27 +32,25 @@ bool RecheckFeasible(const TaskFilterRun& run, const Scene& scene, const Grasp& 
   return run.checker->IsClear(gripper, X_WGf);
 }
 
+void CheckRefinement(double refinement) {
+  if (!(refinement >= 1) || !std::isfinite(refinement)) {
+    throw std::invalid_argument("the reference refinement must be at least 1, got " +
+                                std::to_string(refinement));
+  }
+}
+
 }  // namespace
 
 void ComparisonOptions::Validate() const {
   if (methods.empty()) throw std::invalid_argument("--methods names no method");
-  const std::vector<std::string> known = PlacementSolverNames();
-  for (const std::string& m : methods) {
-    if (std::find(known.begin(), known.end(), m) == known.end()) MakePlacementSolver(m);  // throws
-  }
-  if (!(reference_refinement >= 1) || !std::isfinite(reference_refinement)) {
-    throw std::invalid_argument("the reference refinement must be at least 1, got " +
-                                std::to_string(reference_refinement));
-  }
+  for (const std::string& m : methods) (void)MakePlacementSolver(m);  // names unknown ones
+  CheckRefinement(reference_refinement);
   solver.Validate();
 }
 
 ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run,
                                    double refinement) {
-  if (!(refinement >= 1) || !std::isfinite(refinement)) {
-    throw std::invalid_argument("the reference refinement must be at least 1, got " +
-                                std::to_string(refinement));
-  }
+  CheckRefinement(refinement);
   ReferenceSearch reference;
   for (double s : run.steps) reference.steps.push_back(s / refinement);
   const std::vector<Placement> placements = scene.placing_set.Sample(reference.steps);
@@ -69,7 +67,7 @@ ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run,
 
 ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
                                 const ComparisonOptions& options) {
-  options.Validate();
+  options.Validate();  // before the reference search, which is the expensive part
   return CompareMethods(scene, run, RunReferenceSearch(scene, run, options.reference_refinement),
                         options);
 }
