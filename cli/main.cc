@@ -1,16 +1,24 @@
 // The `placegrasp` command line: parse, call the libraries, print. Errors are one sentence on
 // stderr and a non-zero exit; outputs appear whole or not at all.
+#include <tbb/parallel_for.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
 
+#include "core/antipodal_check.h"
 #include "core/atomic_file.h"
+#include "core/grasp_proposals.h"
 #include "core/mesh_io.h"
 #include "core/mesh_report.h"
+#include "core/mesh_sdf.h"
 #include "core/result_output.h"
 #include "core/scene.h"
 #include "core/task_filter.h"
@@ -258,6 +266,101 @@ int RunCompare(const CompareArguments& a) {
   return 0;
 }
 
+struct GraspsArguments {
+  std::string input, out, export_ply;
+  std::optional<std::string> detector;
+  std::optional<int> count, views;
+  std::optional<long> seed;
+  std::optional<double> friction;
+  std::string gripper = "generic", kind = "auto";
+  double scale = 1.0;
+};
+
+bool IsSceneFile(const std::string& path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  return extension == ".yaml" || extension == ".yml";
+}
+
+ObjectKind ObjectKindFromString(const std::string& kind, const TriangleMesh& mesh) {
+  if (kind == "mug") return ObjectKind::kMug;
+  if (kind == "connector") return ObjectKind::kConnector;
+  if (kind == "none") return ObjectKind::kNone;
+  if (kind == "auto") return LooksLikeMug(mesh) ? ObjectKind::kMug : ObjectKind::kNone;
+  throw std::invalid_argument("--kind '" + kind + "' is unknown; use auto, mug, connector or none");
+}
+
+// `placegrasp grasps`: propose grasps on a scene's object or a bare mesh (frame O = world).
+int RunGrasps(const GraspsArguments& a) {
+  Scene scene;
+  if (IsSceneFile(a.input)) {
+    scene = LoadScene(a.input);
+  } else {
+    if (!(a.scale > 0)) throw std::invalid_argument("--scale must be positive");
+    scene.object.mesh_O = LoadMesh(a.input).Scaled(a.scale);
+    CheckMeshPlausible(AnalyseMesh(scene.object.mesh_O), MeshRole::kObject,
+                       "object mesh '" + a.input + "'");
+    scene.object.mesh_path = a.input;
+    scene.gripper = GripperGeometry::FromPreset(a.gripper);
+    scene.grasps.detector = "multiview";
+  }
+  if (a.kind != "auto" || !IsSceneFile(a.input)) {
+    scene.object.kind = ObjectKindFromString(a.kind, scene.object.mesh_O);
+  }
+  GraspSource& source = scene.grasps;
+  if (a.detector) source.file.clear(), source.detector = *a.detector;
+  if (a.count) source.count = *a.count;
+  if (a.seed) source.seed = static_cast<std::uint64_t>(*a.seed);
+  if (a.friction) source.friction = *a.friction;
+  if (a.views) source.views = *a.views;
+  if (source.count <= 0) throw std::invalid_argument("--count must be positive");
+  if (a.seed && *a.seed < 0) throw std::invalid_argument("--seed must be ≥ 0");
+  if (!(source.friction > 0 && std::isfinite(source.friction))) {
+    throw std::invalid_argument("--friction must be positive");
+  }
+  const std::vector<Grasp> grasps =
+      ProposeGrasps(scene.object, scene.gripper, source, scene.sdf.sample_spacing);
+
+  // The independent check on the exact mesh, and what came from where.
+  const MeshSdf object(scene.object.mesh_O, "the object mesh");
+  const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
+  AntipodalCheckOptions check;
+  check.friction = source.friction;
+  std::vector<std::string> verdicts(grasps.size());
+  const Eigen::Isometry3d X_O0W = scene.object.X_WO0.inverse();
+  tbb::parallel_for(size_t{0}, grasps.size(), [&](size_t i) {
+    verdicts[i] =
+        CheckAntipodal(object, gripper, X_O0W * grasps[i].X_WG, grasps[i].width, check).reason;
+  });
+  std::map<std::string, int> by_source, by_part, by_verdict;
+  for (const Grasp& g : grasps) ++by_source[g.source], ++by_part[g.part.empty() ? "-" : g.part];
+  for (const std::string& v : verdicts) ++by_verdict[v];
+  std::printf("%-28s %zu of %d requested (%s)\n", "grasps", grasps.size(), source.count,
+              source.file.empty() ? source.detector.c_str() : source.file.c_str());
+  for (const auto& [name, n] : by_source) std::printf("  %-26s %d\n", name.c_str(), n);
+  std::printf("%-28s", "parts");
+  for (const auto& [name, n] : by_part) std::printf(" %s %d", name.c_str(), n);
+  std::printf("\n%-28s %d of %zu pass (exact mesh, friction %.2f)", "antipodal check",
+              by_verdict["ok"], grasps.size(), source.friction);
+  for (const auto& [name, n] : by_verdict) {
+    if (name != "ok") std::printf(", %s %d", name.c_str(), n);
+  }
+  std::printf("\n");
+
+  OutputFiles outputs;
+  outputs.AddText(a.out, GraspsToJson(grasps));
+  if (!a.export_ply.empty()) {
+    outputs.Add(a.export_ply, [&](const std::string& temporary) {
+      WritePly(
+          GraspsVisualisation(scene.object.mesh_O.Transformed(scene.object.X_WO0), grasps, gripper),
+          temporary);
+    });
+  }
+  outputs.Commit();
+  std::printf("wrote %s%s%s\n", a.out.c_str(), a.export_ply.empty() ? "" : " and ",
+              a.export_ply.c_str());
+  return 0;
+}
+
 int RunInspect(const std::string& path, double scale) {
   const TriangleMesh mesh = LoadMesh(path).Scaled(scale);
   const MeshReport report = AnalyseMesh(mesh);
@@ -315,6 +418,26 @@ int Main(int argc, char** argv) {
   demo_cmd->add_option("--task", task, "built-in task")->capture_default_str();
   demo_cmd->add_option("--out", demo_out, "output folder")->capture_default_str();
 
+  GraspsArguments grasps;
+  CLI::App* grasps_cmd =
+      app.add_subcommand("grasps", "propose grasp candidates on a scene's object or a mesh");
+  grasps_cmd->add_option("input", grasps.input, "scene file (YAML) or object mesh")->required();
+  grasps_cmd->add_option("--out", grasps.out, "grasps file (JSON, world frame)")->required();
+  grasps_cmd->add_option("--detector", grasps.detector,
+                         "multiview | antipodal (default: the scene's, or multiview for a mesh)");
+  grasps_cmd->add_option("--count", grasps.count, "grasps wanted (default: the scene's, or 200)");
+  grasps_cmd->add_option("--seed", grasps.seed, "random seed (default: the scene's, or 0)");
+  grasps_cmd->add_option("--friction", grasps.friction, "Coulomb friction coefficient (0.5)");
+  grasps_cmd->add_option("--views", grasps.views, "multiview: views, one from the top (3)");
+  grasps_cmd->add_option("--kind", grasps.kind, "part labels: auto | mug | connector | none")
+      ->capture_default_str();
+  grasps_cmd->add_option("--gripper", grasps.gripper, "mesh input: gripper preset")
+      ->capture_default_str();
+  grasps_cmd->add_option("--scale", grasps.scale, "mesh input: scale applied to the vertices")
+      ->capture_default_str();
+  grasps_cmd->add_option("--export-ply", grasps.export_ply,
+                         "also write a PLY of the grippers coloured by view");
+
   std::string mesh_path;
   double scale = 1.0;
   CLI::App* inspect_cmd = app.add_subcommand("inspect", "report on a mesh file");
@@ -335,6 +458,7 @@ int Main(int argc, char** argv) {
       return 0;
     }
     if (*demo_cmd) return RunDemo(task, demo_out);
+    if (*grasps_cmd) return RunGrasps(grasps);
     if (*inspect_cmd) {
       if (!(scale > 0)) throw std::invalid_argument("--scale must be positive");
       return RunInspect(mesh_path, scale);

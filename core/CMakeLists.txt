@@ -1,6 +1,7 @@
 # placegrasp_core: geometry, meshes, SDFs, gripper, placing sets, scene files, grasps,
 # clearance constraints and the discrete filter. No solver headers here (DESIGN §4).
 add_library(placegrasp_core
+  antipodal_check.cc
   antipodal_sampler.cc
   atomic_file.cc
   clearance.cc
@@ -11,12 +12,14 @@ add_library(placegrasp_core
   environment.cc
   exact_clearance.cc
   grasp_importers.cc
+  grasp_proposals.cc
   grasp_io.cc
   grid_sdf.cc
   gripper.cc
   json_pose.cc
   mesh_io.cc
   mesh_report.cc
+  multiview_detector.cc
   npy_array.cc
   part_labels.cc
   placement_problem.cc

@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/antipodal_check.h"
 #include "core/mesh_sdf.h"
 
 namespace placegrasp {
@@ -19,6 +20,8 @@ void AntipodalOptions::Validate() const {
   require(approach_angles > 0, "approach_angles must be positive");
   require(min_width >= 0 && finger_margin >= 0, "min_width and finger_margin must be ≥ 0");
   require(sample_spacing > 0, "sample_spacing must be positive");
+  require(approach_distance >= 0 && std::isfinite(approach_distance),
+          "approach_distance must be ≥ 0");
 }
 
 namespace {
@@ -30,55 +33,6 @@ struct Candidate {
   double width, quality;
 };
 
-// True when some point of the rectangle [u0,u1]×[v0,v1] on a box face lies deeper than
-// `tolerance` inside the object. Lipschitz culling: no point of a patch is deeper than the
-// centre's distance minus the patch's half-diagonal, so most of the palm is dismissed at once;
-// patches are split until they are no larger than `spacing`, then their corners decide.
-bool PatchPenetrates(const MeshSdf& object, const Eigen::Isometry3d& X_OB, int axis, double side,
-                     const Eigen::Vector3d& half, double u0, double u1, double v0, double v1,
-                     double spacing, double tolerance) {
-  const int u_axis = (axis + 1) % 3, v_axis = (axis + 2) % 3;
-  const auto point = [&](double u, double v) {
-    Eigen::Vector3d p_B;
-    p_B[axis] = side * half[axis], p_B[u_axis] = u, p_B[v_axis] = v;
-    return X_OB * p_B;
-  };
-  const double d = object.Distance(point(0.5 * (u0 + u1), 0.5 * (v0 + v1)));
-  if (d < -tolerance) return true;
-  if (d - 0.5 * std::hypot(u1 - u0, v1 - v0) >= -tolerance) return false;
-  if (u1 - u0 <= spacing && v1 - v0 <= spacing) {
-    for (double u : {u0, u1}) {
-      for (double v : {v0, v1}) {
-        if (object.Distance(point(u, v)) < -tolerance) return true;
-      }
-    }
-    return false;
-  }
-  if (u1 - u0 >= v1 - v0) {
-    const double um = 0.5 * (u0 + u1);
-    return PatchPenetrates(object, X_OB, axis, side, half, u0, um, v0, v1, spacing, tolerance) ||
-           PatchPenetrates(object, X_OB, axis, side, half, um, u1, v0, v1, spacing, tolerance);
-  }
-  const double vm = 0.5 * (v0 + v1);
-  return PatchPenetrates(object, X_OB, axis, side, half, u0, u1, v0, vm, spacing, tolerance) ||
-         PatchPenetrates(object, X_OB, axis, side, half, u0, u1, vm, v1, spacing, tolerance);
-}
-
-bool BoxPenetrates(const MeshSdf& object, const Eigen::Isometry3d& X_OB,
-                   const Eigen::Vector3d& size, double spacing, double tolerance) {
-  const Eigen::Vector3d half = 0.5 * size;
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u_axis = (axis + 1) % 3, v_axis = (axis + 2) % 3;
-    for (double side : {1.0, -1.0}) {
-      if (PatchPenetrates(object, X_OB, axis, side, half, -half[u_axis], half[u_axis],
-                          -half[v_axis], half[v_axis], spacing, tolerance)) {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X_WO0,
@@ -88,6 +42,7 @@ std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen
   const MeshSdf object(mesh_O, "the object mesh");
   const TriangleMesh& mesh = object.mesh();
   const GripperModel gripper(geometry, options.sample_spacing);  // for Boxes() only
+  const SupportPlane support = SupportUnder(mesh_O, X_WO0);
   std::vector<double> cumulative_area;
   double total = 0;
   for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
@@ -147,13 +102,11 @@ std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen
     std::vector<char> accepted(candidates.size(), 0);
     tbb::parallel_for(size_t{0}, candidates.size(), [&](size_t i) {
       const Candidate& c = candidates[i];
-      for (const GripperBox& box : gripper.Boxes(c.width)) {
-        if (BoxPenetrates(object, c.X_OG * box.X_GB, box.size, options.sample_spacing,
-                          penetration_tolerance)) {
-          return;
-        }
-      }
-      accepted[i] = 1;
+      accepted[i] = !(options.reject_below_support &&
+                      ReachesBelowSupport(gripper, X_WO0 * c.X_OG, c.width, support,
+                                          options.approach_distance)) &&
+                    !GripperPenetrates(object, gripper, c.X_OG, c.width, options.sample_spacing,
+                                       penetration_tolerance);
     });
     for (size_t i = 0; i < candidates.size() && static_cast<int>(grasps.size()) < options.count;
          ++i) {

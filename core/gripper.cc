@@ -70,7 +70,8 @@ void GripperGeometry::Validate() const {
   RequirePositive(palm_size.y(), "palm_size[1]");
   RequirePositive(palm_size.z(), "palm_size[2]");
   RequirePositive(max_opening, "max_opening");
-  if (palm_size.y() < max_opening + 2 * finger_thickness) {
+  // A tolerance of 1e-9 m: 0.1 + 2·0.01 is 0.12000000000000001 in floating point.
+  if (palm_size.y() < max_opening + 2 * finger_thickness - 1e-9) {
     std::ostringstream m;
     m << "gripper palm_size[1] = " << palm_size.y()
       << " m is narrower than the open fingers (max_opening + 2·finger_thickness = "

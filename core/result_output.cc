@@ -1,5 +1,7 @@
 #include "core/result_output.h"
 
+#include <map>
+
 #include "core/json_pose.h"
 
 namespace placegrasp {
@@ -99,6 +101,23 @@ TriangleMesh ResultVisualisation(const Scene& scene, const TaskFilterRun& run) {
     add(gripper.Mesh(g.width).Transformed(g.X_WG), kSelected);
     add(gripper.Mesh(g.width).Transformed(w.X_WGf), kSelected);
     add(scene.object.mesh_O.Transformed(w.X_WOf), kPlacedObject);
+  }
+  return out;
+}
+
+TriangleMesh GraspsVisualisation(const TriangleMesh& object_W, const std::vector<Grasp>& grasps,
+                                 const GripperModel& gripper) {
+  const std::vector<Eigen::Vector3f> palette = {{0.9f, 0.2f, 0.15f}, {0.15f, 0.7f, 0.2f},
+                                                {0.2f, 0.4f, 0.95f}, {0.95f, 0.75f, 0.1f},
+                                                {0.7f, 0.3f, 0.85f}, {0.1f, 0.75f, 0.8f}};
+  TriangleMesh out = object_W;
+  out.Paint(Eigen::Vector3f(0.6f, 0.6f, 0.6f));
+  std::map<std::string, size_t> colour_of;
+  for (const Grasp& g : grasps) {
+    const size_t colour = colour_of.emplace(g.source, colour_of.size()).first->second;
+    TriangleMesh part = gripper.Mesh(g.width).Transformed(g.X_WG);
+    part.Paint(palette[colour % palette.size()]);
+    out.Append(part);
   }
   return out;
 }

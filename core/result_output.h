@@ -18,4 +18,10 @@ nlohmann::json ResultToJson(const Scene& scene, const TaskFilterRun& run,
 /// g_f yellow with the object at x_f light blue.
 TriangleMesh ResultVisualisation(const Scene& scene, const TaskFilterRun& run);
 
+/// Grasp candidates on their object (Figure 3 of the paper): the object at x0 grey, each
+/// gripper at g0 coloured by its `source` (one colour per view or detector, in order of first
+/// appearance).
+TriangleMesh GraspsVisualisation(const TriangleMesh& object_W, const std::vector<Grasp>& grasps,
+                                 const GripperModel& gripper);
+
 }  // namespace placegrasp

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/gripper.h"
+#include "core/part_labels.h"
 #include "core/placing_set.h"
 #include "core/procedural_meshes.h"
 #include "core/triangle_mesh.h"
@@ -29,8 +30,15 @@ struct EnvironmentPart {
   TriangleMesh WorldMesh() const;
 };
 
+/// What kind of object a scene holds, for part labels: `mug` (handle, rim, body, bottom),
+/// `connector` (top, side) or none.
+enum class ObjectKind { kNone, kMug, kConnector };
+
 struct SceneObject {
   std::optional<MugParameters> procedural_mug;  ///< set when the object is `procedural: {mug}`
+  ObjectKind kind = ObjectKind::kNone;          ///< `kind:`; a procedural mug is a mug
+  std::optional<MugFrame> mug_frame;            ///< `mug_frame:` as stated; else estimated
+  Eigen::Vector3d insertion_axis_O = -Eigen::Vector3d::UnitZ();  ///< connectors, in O
   std::string mesh_path;
   double scale = 1.0;
   TriangleMesh mesh_O;                                      ///< in the object frame, scaled
@@ -40,9 +48,11 @@ struct SceneObject {
 /// Where the grasp candidates come from: a file, or a detector run on the object.
 struct GraspSource {
   std::string file;      ///< resolved path, or empty
-  std::string detector;  ///< "antipodal" (more in later issues), or empty
+  std::string detector;  ///< "antipodal" or "multiview", or empty
   int count = 200;
   std::uint64_t seed = 0;
+  double friction = 0.5;  ///< Coulomb μ of the contacts
+  int views = 3;          ///< multiview: one top view and views − 1 side views
 };
 
 /// Discretisation settings: grid voxel and padding, gripper surface sample spacing, memory cap.

@@ -128,6 +128,17 @@ class SceneReader {
     return {v[0], v[1], v[2]};
   }
 
+  // A unit vector, as written: a direction of another length is an input error, not rescaled.
+  Eigen::Vector3d Direction(const YAML::Node& node, const std::string& key) const {
+    const Eigen::Vector3d v = Vector3(node, key);
+    if (std::abs(v.norm() - 1.0) > 1e-6) {
+      std::ostringstream m;
+      m << "must be a unit vector, got length " << v.norm();
+      Fail(node, key, m.str());
+    }
+    return v;
+  }
+
   std::string String(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar() || node.Scalar().empty()) Fail(node, key, "expected a non-empty string");
     return node.Scalar();
@@ -230,7 +241,8 @@ MugParameters ReadMug(const SceneReader& in, const YAML::Node& node, const std::
 }
 
 SceneObject ReadObject(const SceneReader& in, const YAML::Node& node) {
-  in.ExpectMap(node, "object", {"mesh", "procedural", "scale", "pose"});
+  in.ExpectMap(node, "object",
+               {"mesh", "procedural", "scale", "pose", "kind", "mug_frame", "insertion_axis"});
   SceneObject object;
   if (node["mesh"] && node["procedural"]) {
     in.Fail(node, "object", "give either mesh or procedural, not both");
@@ -247,6 +259,41 @@ SceneObject ReadObject(const SceneReader& in, const YAML::Node& node) {
     in.Fail(node, "object", "needs `mesh: PATH` or `procedural: {type: mug, ...}`");
   }
   object.X_WO0 = in.Pose(in.Required(node, "pose", "object"), "object.pose");
+  if (object.procedural_mug) object.kind = ObjectKind::kMug;
+  if (node["kind"]) {
+    const std::string kind = in.String(node["kind"], "object.kind");
+    if (kind == "mug") {
+      object.kind = ObjectKind::kMug;
+    } else if (kind == "connector") {
+      object.kind = ObjectKind::kConnector;
+    } else if (kind == "none") {
+      object.kind = ObjectKind::kNone;
+    } else {
+      in.Fail(node["kind"], "object.kind",
+              "unknown kind '" + kind + "'; use mug, connector or none");
+    }
+  }
+  if (node["mug_frame"]) {
+    if (object.kind != ObjectKind::kMug) {
+      in.Fail(node["mug_frame"], "object.mug_frame", "applies to `kind: mug` only");
+    }
+    const YAML::Node f = node["mug_frame"];
+    in.ExpectMap(f, "object.mug_frame", {"base", "axis", "height", "body_radius"});
+    MugFrame frame;
+    frame.base = in.Vector3(in.Required(f, "base", "object.mug_frame"), "object.mug_frame.base");
+    frame.axis = in.Direction(in.Required(f, "axis", "object.mug_frame"), "object.mug_frame.axis");
+    frame.height =
+        in.Positive(in.Required(f, "height", "object.mug_frame"), "object.mug_frame.height");
+    frame.body_radius = in.Positive(in.Required(f, "body_radius", "object.mug_frame"),
+                                    "object.mug_frame.body_radius");
+    object.mug_frame = frame;
+  }
+  if (node["insertion_axis"]) {
+    if (object.kind != ObjectKind::kConnector) {
+      in.Fail(node["insertion_axis"], "object.insertion_axis", "applies to `kind: connector` only");
+    }
+    object.insertion_axis_O = in.Direction(node["insertion_axis"], "object.insertion_axis");
+  }
   return object;
 }
 
@@ -384,20 +431,30 @@ GripperGeometry ReadGripper(const SceneReader& in, const YAML::Node& node) {
 }
 
 GraspSource ReadGraspSource(const SceneReader& in, const YAML::Node& node) {
-  in.ExpectMap(node, "grasps", {"file", "detector", "count", "seed"});
+  in.ExpectMap(node, "grasps", {"file", "detector", "count", "seed", "friction", "views"});
   GraspSource source;
   if (node["file"]) {
-    if (node["detector"] || node["count"] || node["seed"]) {
-      in.Fail(node, "grasps", "give either file or detector (with count, seed), not both");
+    if (node["detector"] || node["count"] || node["seed"] || node["friction"] || node["views"]) {
+      in.Fail(node, "grasps",
+              "give either file or detector (with count, seed, friction, views), not both");
     }
     source.file = in.ExistingFile(node["file"], "grasps.file");
     return source;
   }
-  if (!node["detector"]) in.Fail(node, "grasps", "needs `file: PATH` or `detector: antipodal`");
+  if (!node["detector"]) {
+    in.Fail(node, "grasps", "needs `file: PATH` or `detector: antipodal | multiview`");
+  }
   source.detector = in.String(node["detector"], "grasps.detector");
-  if (source.detector != "antipodal") {
+  if (source.detector != "antipodal" && source.detector != "multiview") {
     in.Fail(node["detector"], "grasps.detector",
-            "unknown detector '" + source.detector + "'; the available one is antipodal");
+            "unknown detector '" + source.detector + "'; use antipodal or multiview");
+  }
+  if (node["friction"]) source.friction = in.Positive(node["friction"], "grasps.friction");
+  if (node["views"]) {
+    if (source.detector != "multiview") {
+      in.Fail(node["views"], "grasps.views", "applies to `detector: multiview` only");
+    }
+    source.views = in.Integer(node["views"], "grasps.views", 1, 64);
   }
   if (node["count"]) source.count = in.Integer(node["count"], "grasps.count", 1, 1000000);
   if (node["seed"]) {
@@ -497,6 +554,25 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
   }
   out << YAML::Key << "pose" << YAML::Value;
   EmitPose(out, scene.object.X_WO0);
+  const ObjectKind kind = scene.object.kind;
+  out << YAML::Key << "kind" << YAML::Value
+      << (kind == ObjectKind::kMug         ? "mug"
+          : kind == ObjectKind::kConnector ? "connector"
+                                           : "none");
+  if (scene.object.mug_frame) {
+    const MugFrame& f = *scene.object.mug_frame;
+    out << YAML::Key << "mug_frame" << YAML::Value << YAML::BeginMap << YAML::Key << "base"
+        << YAML::Value;
+    EmitVector(out, f.base);
+    out << YAML::Key << "axis" << YAML::Value;
+    EmitVector(out, f.axis);
+    out << YAML::Key << "height" << YAML::Value << f.height << YAML::Key << "body_radius"
+        << YAML::Value << f.body_radius << YAML::EndMap;
+  }
+  if (kind == ObjectKind::kConnector) {
+    out << YAML::Key << "insertion_axis" << YAML::Value;
+    EmitVector(out, scene.object.insertion_axis_O);
+  }
   out << YAML::EndMap;
 
   out << YAML::Key << "environment" << YAML::Value << YAML::BeginSeq;
@@ -573,7 +649,10 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
   } else {
     out << YAML::Key << "detector" << YAML::Value << scene.grasps.detector << YAML::Key << "count"
         << YAML::Value << scene.grasps.count << YAML::Key << "seed" << YAML::Value
-        << scene.grasps.seed;
+        << scene.grasps.seed << YAML::Key << "friction" << YAML::Value << scene.grasps.friction;
+    if (scene.grasps.detector == "multiview") {
+      out << YAML::Key << "views" << YAML::Value << scene.grasps.views;
+    }
   }
   out << YAML::EndMap;
   out << YAML::Key << "sdf" << YAML::Value << YAML::BeginMap;

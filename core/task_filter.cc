@@ -4,9 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/antipodal_sampler.h"
-#include "core/grasp_importers.h"
-
 namespace placegrasp {
 namespace {
 
@@ -30,17 +27,6 @@ void TaskFilterOptions::Validate() const {
   }
   RequirePositive(step_linear, "--step-linear");
   RequirePositive(step_angle, "--step-angle");
-}
-
-std::vector<Grasp> CandidateGrasps(const Scene& scene) {
-  if (!scene.grasps.file.empty()) {
-    return ImportGrasps(scene.grasps.file, scene.object.X_WO0, scene.gripper);
-  }
-  AntipodalOptions options;
-  options.count = scene.grasps.count;
-  options.seed = scene.grasps.seed;
-  options.sample_spacing = scene.sdf.sample_spacing;
-  return SampleAntipodalGrasps(scene.object.mesh_O, scene.object.X_WO0, scene.gripper, options);
 }
 
 std::vector<double> PlacingSteps(const PlacingSet& set, const TaskFilterOptions& options) {

@@ -41,9 +41,6 @@ struct TaskFilterRun {
   double grid_seconds = 0, total_seconds = 0;
 };
 
-/// The scene's grasp candidates: its grasps file, or its detector run on the object.
-std::vector<Grasp> CandidateGrasps(const Scene& scene);
-
 /// The steps used for each factor of the scene's placing set under the overrides.
 std::vector<double> PlacingSteps(const PlacingSet& set, const TaskFilterOptions& options);
 

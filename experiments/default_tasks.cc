@@ -71,6 +71,7 @@ Scene MugHangingTask() {
   Scene scene;
   const MugParameters mug;
   scene.object.procedural_mug = mug;
+  scene.object.kind = ObjectKind::kMug;
   scene.object.mesh_O = MugMesh(mug);
   // The mug stands on the table (top face z = 0), handle turned 60° from +x.
   scene.object.X_WO0 = Translation(0.0, -0.12, 0.0);

@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/scene.h"
+#include "core/grasp_proposals.h"
 #include "core/task_filter.h"
 #include "core/yaml_file.h"
 #include "experiments/default_tasks.h"

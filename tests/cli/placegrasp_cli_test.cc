@@ -6,8 +6,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
+#include "core/antipodal_check.h"
+#include "core/grasp.h"
+#include "core/mesh_io.h"
+#include "core/mesh_sdf.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -117,6 +122,14 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
        "unknown clearance mode 'exact'; use conservative or "
        "nominal"},
       {"filter " + dir.File("bad.yaml"), dir.File("bad.yaml") + ":"},
+      {"grasps " + dir.File("missing.obj"), "mesh file '" + dir.File("missing.obj")},
+      {"grasps " + scene + " --detector gg-cnn",
+       "unknown grasp detector 'gg-cnn'; use antipodal or multiview"},
+      {"grasps " + scene + " --count 0", "--count must be positive"},
+      {"grasps " + scene + " --kind bottle",
+       "--kind 'bottle' is unknown; use auto, mug, connector or none"},
+      {"grasps " + scene + " --detector multiview --views 0",
+       "multiview detector: views must be between 1 and 64"},
   };
   for (const auto& [arguments, message] : cases) {
     const std::string out = dir.File("out.json");
@@ -194,6 +207,82 @@ TEST(PlacegraspCli, CompareWritesOneRowPerMethodAndNoFalseFeasible) {
   EXPECT_EQ(methods, (std::vector<std::string>{"discrete", "nlopt-slsqp", "hybrid"}));
   const std::string per_grasp = ReadFile(dir.File("per.csv"));
   EXPECT_EQ(std::count(per_grasp.begin(), per_grasp.end(), '\n'), 1 + 3 * 200);
+}
+
+// The grasps command on a scene: the file it writes holds `count` part-labelled grasps named
+// by their view, each passing the antipodal test on the mesh; the PLY is written beside it.
+TEST(PlacegraspCli, GraspsWritesLabelledCandidatesAndAPly) {
+  test::TemporaryDirectory dir;
+  ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
+  const CliRun run =
+      Cli("grasps " + dir.File("demo") + "/scene.yaml --detector multiview " + "--count 40 --out " +
+              dir.File("g.json") + " --export-ply " + dir.File("g.ply"),
+          dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("40 of 40 pass"), std::string::npos) << run.out;
+  EXPECT_TRUE(Exists(dir.File("g.ply")));
+  const auto grasps = nlohmann::json::parse(ReadFile(dir.File("g.json")))["grasps"];
+  ASSERT_EQ(grasps.size(), 40u);
+  for (const auto& g : grasps) {
+    EXPECT_TRUE(g.contains("part"));
+    EXPECT_EQ(g["source"].get<std::string>().rfind("multiview view ", 0), 0u) << g["source"];
+  }
+  // The written file is a grasps file the filter reads.
+  std::string scene = ReadFile(dir.File("demo") + "/scene.yaml");
+  scene = std::regex_replace(scene, std::regex("grasps:\\n(  .*\\n)+"),
+                             "grasps:\n  file: " + dir.File("g.json") + "\n");
+  std::ofstream(dir.File("with_file.yaml")) << scene;
+  const CliRun filter =
+      Cli("filter " + dir.File("with_file.yaml") + " --out " + dir.File("r.json"), dir);
+  ASSERT_EQ(filter.exit_code, 0) << filter.err;
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(dir.File("r.json")))["counts"]["grasps"], 40);
+}
+
+// Issue 4's bar: on each of the three real mugs the multi-view detector returns at least 200 of
+// 300 grasps, with handle and rim among the labels, and every one passes the antipodal test on
+// the exact mesh (checked here again, not taken from the command's report). A body grasp needs
+// an opening wider than these 8 cm mug bodies, so with the default 8 cm gripper there is none;
+// with a 10 cm opening every mug has some.
+TEST(PlacegraspCli, GraspsOnTheThreeRealMugs) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  test::TemporaryDirectory dir;
+  for (const char* file : {"ycb/025_mug/nontextured.ply",
+                           "google_scanned_objects/ACE_Coffee_Mug_Kristen_16_oz_cup/model.obj",
+                           "google_scanned_objects/Room_Essentials_Mug_White_Yellow/model.obj"}) {
+    const std::string mesh_path = data + "/meshes/" + file;
+    const TriangleMesh mesh = LoadMesh(mesh_path);
+    const MeshSdf object(mesh, "mug");
+    for (const double opening : {0.08, 0.1}) {
+      std::string input = mesh_path;
+      if (opening != 0.08) {
+        input = dir.File("wide.yaml");
+        std::ofstream(input) << "object: {mesh: " << mesh_path
+                             << ", kind: mug, pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}}\n"
+                                "environment: [{box: {size: [0.4, 0.4, 0.02]}, pose: {xyz: [0, 0, "
+                                "-0.011], rpy: [0, 0, 0]}}]\n"
+                                "placing_set: {poses: [{xyz: [0, 0, 0.3], rpy: [0, 0, 0]}]}\n"
+                                "gripper: {preset: generic, max_opening: "
+                             << opening << "}\ngrasps: {detector: multiview, count: 300}\n";
+      }
+      const CliRun run = Cli(
+          "grasps " + input + " --detector multiview --count 300 --out " + dir.File("g.json"), dir);
+      ASSERT_EQ(run.exit_code, 0) << run.err;
+      RecordProperty(std::string(file) + " @" + std::to_string(opening), run.out);
+      const std::vector<Grasp> grasps = LoadGrasps(dir.File("g.json"), {}, opening);
+      EXPECT_GE(grasps.size(), 200u) << file << "\n" << run.out;
+      std::set<std::string> parts;
+      GripperGeometry gripper;
+      gripper.max_opening = opening;
+      const GripperModel model(gripper, 0.004);
+      for (const Grasp& g : grasps) {
+        parts.insert(g.part);
+        EXPECT_TRUE(CheckAntipodal(object, model, g.X_WG, g.width, {}).ok) << file << " " << g.id;
+      }
+      EXPECT_TRUE(parts.count("handle")) << file;
+      EXPECT_TRUE(parts.count("rim")) << file;
+      EXPECT_EQ(parts.count("body") > 0, opening > 0.09) << file << "\n" << run.out;
+    }
+  }
 }
 
 TEST(PlacegraspCli, InspectReportsAMesh) {

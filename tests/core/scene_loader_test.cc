@@ -97,6 +97,30 @@ TEST_F(SceneFile, RoundTripsThroughSceneToYaml) {
   EXPECT_EQ(again.grasps.seed, scene.grasps.seed);
 }
 
+TEST_F(SceneFile, ReadsObjectKindMugFrameAndDetectorSettings) {
+  std::string text = kValidScene;
+  const std::string pose = "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}";
+  text.replace(text.find(pose), pose.size(),
+               pose +
+                   "\n  mug_frame: {base: [0, 0, 0.001], axis: [0, 0, 1], height: 0.09, "
+                   "body_radius: 0.041}");
+  const std::string grasps = "grasps: {detector: antipodal, count: 20, seed: 3}";
+  text.replace(text.find(grasps), grasps.size(),
+               "grasps: {detector: multiview, count: 20, seed: 3, friction: 0.3, views: 5}");
+  const Scene scene = LoadScene(Write(text));
+  EXPECT_EQ(scene.object.kind, ObjectKind::kMug);  // procedural mugs are mugs
+  ASSERT_TRUE(scene.object.mug_frame.has_value());
+  EXPECT_DOUBLE_EQ(scene.object.mug_frame->body_radius, 0.041);
+  EXPECT_EQ(scene.grasps.detector, "multiview");
+  EXPECT_DOUBLE_EQ(scene.grasps.friction, 0.3);
+  EXPECT_EQ(scene.grasps.views, 5);
+  const Scene again = LoadScene(Write(SceneToYaml(scene), "again.yaml"));
+  ASSERT_TRUE(again.object.mug_frame.has_value());
+  EXPECT_TRUE(again.object.mug_frame->base.isApprox(scene.object.mug_frame->base));
+  EXPECT_EQ(again.grasps.views, 5);
+  EXPECT_DOUBLE_EQ(again.grasps.friction, 0.3);
+}
+
 struct Malformed {
   const char* name;
   const char* old_line;
@@ -114,8 +138,8 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
       {"unknown pose key", "pose: {xyz: [0.0, 0.0, -0.02]}", "pose: {xyzz: [0.0, 0.0, -0.02]}",
        "environment[0].pose.xyzz: unknown key; expected one of matrix, quat_wxyz, rpy, xyz",
        "xyzz"},
-      {"repeated key", "d_safe: 0.005", "d_safe: 0.005\nd_safe: 0.5", "d_safe: is given twice; keep one",
-       "d_safe: 0.5"},
+      {"repeated key", "d_safe: 0.005", "d_safe: 0.005\nd_safe: 0.5",
+       "d_safe: is given twice; keep one", "d_safe: 0.5"},
       {"wrong type", "d_safe: 0.005", "d_safe: five", "d_safe: expected a number, got 'five'",
        "d_safe"},
       {"NaN", "d_safe: 0.005", "d_safe: .nan", "d_safe: must be a finite number, got .nan",
@@ -161,7 +185,21 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
       {"palm too narrow", "finger_length: 0.05}", "palm_size: [0.06, 0.05, 0.06]}",
        "gripper: gripper palm_size[1] = 0.05 m is narrower than the open fingers", "gripper:"},
       {"unknown detector", "detector: antipodal", "detector: graspnet",
-       "grasps.detector: unknown detector 'graspnet'; the available one is antipodal", "grasps:"},
+       "grasps.detector: unknown detector 'graspnet'; use antipodal or multiview", "grasps:"},
+      {"views for the sampler", "seed: 3}", "seed: 3, views: 2}",
+       "grasps.views: applies to `detector: multiview` only", "grasps:"},
+      {"negative friction", "seed: 3}", "seed: 3, friction: -0.2}",
+       "grasps.friction: must be positive, got -0.2", "grasps:"},
+      {"unknown object kind", "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}",
+       "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}\n  kind: cup",
+       "object.kind: unknown kind 'cup'; use mug, connector or none", "kind: cup"},
+      {"insertion axis on a mug", "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}",
+       "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}\n  insertion_axis: [0, 0, -1]",
+       "object.insertion_axis: applies to `kind: connector` only", "insertion_axis"},
+      {"mug axis not unit", "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}",
+       "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}\n  mug_frame: {base: [0, 0, 0], "
+       "axis: [0, 0, 2], height: 0.1, body_radius: 0.04}",
+       "object.mug_frame.axis: must be a unit vector, got length 2", "mug_frame"},
       {"count not a whole number", "count: 20", "count: 2.5",
        "grasps.count: expected a whole number in [1, 1000000], got 2.5", "grasps:"},
       {"scale on a primitive", "pose: {xyz: [0.0, 0.0, -0.02]}",

@@ -1,3 +1,4 @@
+#include "core/grasp_proposals.h"
 #include "core/task_filter.h"
 
 #include <gtest/gtest.h>

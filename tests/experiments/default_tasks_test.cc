@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/grasp_proposals.h"
 #include "core/task_filter.h"
 
 namespace placegrasp {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/grasp_proposals.h"
 #include "experiments/default_tasks.h"
 #include "solvers/solver_comparison.h"
 #include "solvers/solver_registry.h"
