@@ -317,8 +317,9 @@ int RunGrasps(const GraspsArguments& a) {
   if (!(source.friction > 0 && std::isfinite(source.friction))) {
     throw std::invalid_argument("--friction must be positive");
   }
+  MultiviewReport report;
   const std::vector<Grasp> grasps =
-      ProposeGrasps(scene.object, scene.gripper, source, scene.sdf.sample_spacing);
+      ProposeGrasps(scene.object, scene.gripper, source, scene.sdf.sample_spacing, &report);
 
   // The independent check on the exact mesh, and what came from where.
   const MeshSdf object(scene.object.mesh_O, "the object mesh");
@@ -336,7 +337,16 @@ int RunGrasps(const GraspsArguments& a) {
   for (const std::string& v : verdicts) ++by_verdict[v];
   std::printf("%-28s %zu of %d requested (%s)\n", "grasps", grasps.size(), source.count,
               source.file.empty() ? source.detector.c_str() : source.file.c_str());
-  for (const auto& [name, n] : by_source) std::printf("  %-26s %d\n", name.c_str(), n);
+  if (report.views.empty()) {
+    for (const auto& [name, n] : by_source) std::printf("  %-26s %d\n", name.c_str(), n);
+  }
+  for (const ViewReport& v : report.views) {
+    std::printf(
+        "  %-40s %4d kept; %d planar, %d lifted and examined, dropped: %d under the "
+        "support, %d holding a seen point, %d failing the mesh antipodal test\n",
+        v.name.c_str(), v.chosen, v.planar, v.examined, v.below_support, v.holds_seen_point,
+        v.failed_verification);
+  }
   std::printf("%-28s", "parts");
   for (const auto& [name, n] : by_part) std::printf(" %s %d", name.c_str(), n);
   std::printf("\n%-28s %d of %zu pass (exact mesh, friction %.2f)", "antipodal check",

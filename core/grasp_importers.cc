@@ -56,15 +56,36 @@ Eigen::Isometry3d ToGripperFrame(const Eigen::Matrix3d& R_WF, const Eigen::Vecto
   return X_WG;
 }
 
-}  // namespace
+// One Contact-GraspNet grasp: its 4 × 4 Franka-hand pose M, width and score.
+Grasp ContactGraspNetGrasp(const std::string& path, const std::string& row, int id,
+                           const Eigen::Matrix4d& M, double width, double score,
+                           const GripperGeometry& gripper, double fingertip_depth) {
+  if (!M.allFinite() || (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) {
+    throw std::invalid_argument(path + ": " + row +
+                                ": not a rigid transform (NaN, or last row not 0 0 0 1)");
+  }
+  const Eigen::Isometry3d X_WF(M);
+  try {
+    CheckRigidTransform(X_WF, "its rotation");
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + row + ": " + e.what());
+  }
+  const Eigen::Isometry3d X_WG =
+      ToGripperFrame(X_WF.linear(), X_WF.translation(), 2, 0, fingertip_depth, gripper);
+  return Checked(path, row, id, X_WG, width, score, gripper);
+}
 
-std::vector<Grasp> ImportGraspNetNpy(const std::string& path, const GripperGeometry& gripper) {
-  const NpyArray array = ReadNpy(path);
+std::string ShapeOf(const NpyArray& array) {
+  std::string shape;
+  for (size_t d : array.shape) shape += (shape.empty() ? "" : ", ") + std::to_string(d);
+  return "(" + shape + ")";
+}
+
+std::vector<Grasp> GraspNetRows(const std::string& path, const NpyArray& array,
+                                const GripperGeometry& gripper) {
   if (array.shape.size() != 2 || array.shape[1] != 17) {
-    std::string shape;
-    for (size_t d : array.shape) shape += (shape.empty() ? "" : ", ") + std::to_string(d);
-    throw std::invalid_argument(path + ": a graspnetAPI GraspGroup array is N x 17, this one is (" +
-                                shape + ")");
+    throw std::invalid_argument(path + ": a graspnetAPI GraspGroup array is N x 17, this one is " +
+                                ShapeOf(array));
   }
   std::vector<Grasp> grasps;
   for (size_t i = 0; i < array.shape[0]; ++i) {
@@ -89,6 +110,34 @@ std::vector<Grasp> ImportGraspNetNpy(const std::string& path, const GripperGeome
     grasps.push_back(grasp);
   }
   return grasps;
+}
+
+std::vector<Grasp> ContactGraspNetRows(const std::string& path, const NpyArray& array,
+                                       const GripperGeometry& gripper, double fingertip_depth) {
+  if (array.shape.size() != 2 || array.shape[1] != 18) {
+    throw std::invalid_argument(path + ": a Contact-GraspNet array is N x 18, this one is " +
+                                ShapeOf(array));
+  }
+  std::vector<Grasp> grasps;
+  for (size_t i = 0; i < array.shape[0]; ++i) {
+    const double* r = array.values.data() + 18 * i;
+    Eigen::Matrix4d M;
+    for (int k = 0; k < 16; ++k) M(k / 4, k % 4) = r[k];
+    grasps.push_back(ContactGraspNetGrasp(path, "row " + std::to_string(i), static_cast<int>(i), M,
+                                          r[16], r[17], gripper, fingertip_depth));
+  }
+  return grasps;
+}
+
+}  // namespace
+
+std::vector<Grasp> ImportGraspNetNpy(const std::string& path, const GripperGeometry& gripper) {
+  return GraspNetRows(path, ReadNpy(path), gripper);
+}
+
+std::vector<Grasp> ImportContactGraspNetNpy(const std::string& path, const GripperGeometry& gripper,
+                                            double fingertip_depth) {
+  return ContactGraspNetRows(path, ReadNpy(path), gripper, fingertip_depth);
 }
 
 std::vector<Grasp> ImportContactGraspNetJson(const std::string& path,
@@ -127,24 +176,13 @@ std::vector<Grasp> ImportContactGraspNetJson(const std::string& path,
       }
     }
     if (!ok) throw std::invalid_argument(path + ": " + row + ": expected 4 rows of 4 numbers");
-    if (!M.allFinite() || (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) {
-      throw std::invalid_argument(path + ": " + row +
-                                  ": not a rigid transform (NaN, or last row not 0 0 0 1)");
-    }
     if (!root["widths"][i].is_number() || !root["scores"][i].is_number()) {
       throw std::invalid_argument(path + ": widths/scores[" + std::to_string(i) +
                                   "]: expected a number");
     }
-    Eigen::Isometry3d X_WF(M);
-    try {
-      CheckRigidTransform(X_WF, "its rotation");
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(path + ": " + row + ": " + e.what());
-    }
-    const Eigen::Isometry3d X_WG =
-        ToGripperFrame(X_WF.linear(), X_WF.translation(), 2, 0, fingertip_depth, gripper);
-    grasps.push_back(Checked(path, row, static_cast<int>(i), X_WG, root["widths"][i].get<double>(),
-                             root["scores"][i].get<double>(), gripper));
+    grasps.push_back(
+        ContactGraspNetGrasp(path, row, static_cast<int>(i), M, root["widths"][i].get<double>(),
+                             root["scores"][i].get<double>(), gripper, fingertip_depth));
   }
   return grasps;
 }
@@ -189,7 +227,17 @@ std::vector<Grasp> ImportGraspCsv(const std::string& path, const GripperGeometry
 std::vector<Grasp> ImportGrasps(const std::string& path, const Eigen::Isometry3d& X_WO0,
                                 const GripperGeometry& gripper) {
   const std::string extension = std::filesystem::path(path).extension().string();
-  if (extension == ".npy") return ImportGraspNetNpy(path, gripper);
+  if (extension == ".npy") {
+    const NpyArray array = ReadNpy(path);
+    if (array.shape.size() == 2 && array.shape[1] == 18) {
+      return ContactGraspNetRows(path, array, gripper, kFrankaFingertipDepth);
+    }
+    if (array.shape.size() != 2 || array.shape[1] != 17) {
+      throw std::invalid_argument(path + ": a grasps .npy is N x 17 (graspnetAPI) or N x 18 " +
+                                  "(Contact-GraspNet), this one is " + ShapeOf(array));
+    }
+    return GraspNetRows(path, array, gripper);
+  }
   if (extension == ".csv") return ImportGraspCsv(path, gripper);
   if (extension != ".json") {
     throw std::invalid_argument("grasps file '" + path +

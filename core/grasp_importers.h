@@ -26,15 +26,23 @@ std::vector<Grasp> ImportGraspNetNpy(const std::string& path, const GripperGeome
 /// poses are the Franka hand frame: +z approach, +x closing, fingertips `fingertip_depth`
 /// (0.1053 m for the Franka hand) ahead of the origin. So z_G = z_c, y_G = x_c, x_G = −y_c and
 ///   TCP = origin + (fingertip_depth − finger_length / 2) · z_c.
+constexpr double kFrankaFingertipDepth = 0.1053;  ///< hand origin to fingertips [m]
+
 std::vector<Grasp> ImportContactGraspNetJson(const std::string& path,
                                              const GripperGeometry& gripper,
-                                             double fingertip_depth = 0.1053);
+                                             double fingertip_depth = kFrankaFingertipDepth);
+
+/// Contact-GraspNet as an array (.npy, N × 18 rows: the 4 × 4 pose row-major (16), width,
+/// score), with the frames of ImportContactGraspNetJson.
+std::vector<Grasp> ImportContactGraspNetNpy(const std::string& path, const GripperGeometry& gripper,
+                                            double fingertip_depth = kFrankaFingertipDepth);
 
 /// CSV, one grasp per line: the 4 × 4 pose of G in world, row-major (16 numbers), then width and
 /// quality. A first line that does not start with a number is a header.
 std::vector<Grasp> ImportGraspCsv(const std::string& path, const GripperGeometry& gripper);
 
-/// Any grasps file by its contents: .npy is graspnetAPI, .csv is CSV, JSON with "grasps" is
+/// Any grasps file by its contents: .npy is graspnetAPI (N × 17) or Contact-GraspNet (N × 18),
+/// .csv is CSV, JSON with "grasps" is
 /// ours (LoadGrasps, `frame: object` mapped by X_WO0) and JSON with "poses" is Contact-GraspNet.
 /// @throws std::invalid_argument naming the file for an unknown extension or bad contents.
 std::vector<Grasp> ImportGrasps(const std::string& path, const Eigen::Isometry3d& X_WO0,

@@ -43,7 +43,8 @@ void LabelGraspParts(const SceneObject& object, std::vector<Grasp>* grasps) {
 }
 
 std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometry& gripper,
-                                 const GraspSource& source, double sample_spacing) {
+                                 const GraspSource& source, double sample_spacing,
+                                 MultiviewReport* report) {
   std::vector<Grasp> grasps;
   if (!source.file.empty()) {
     grasps = ImportGrasps(source.file, object.X_WO0, gripper);
@@ -60,7 +61,7 @@ std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometr
     options.seed = source.seed;
     options.friction = source.friction;
     options.views = source.views;
-    grasps = DetectMultiviewGrasps(object.mesh_O, object.X_WO0, gripper, options);
+    grasps = DetectMultiviewGrasps(object.mesh_O, object.X_WO0, gripper, options, report);
   } else {
     throw std::invalid_argument("unknown grasp detector '" + source.detector +
                                 "'; use antipodal or multiview");

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/grasp.h"
+#include "core/multiview_detector.h"
 #include "core/part_labels.h"
 #include "core/scene.h"
 
@@ -26,8 +27,10 @@ void LabelGraspParts(const SceneObject& object, std::vector<Grasp>* grasps);
 /// The grasp candidates a source asks for, part-labelled: the file (any ImportGrasps format), or
 /// the antipodal sampler or the multi-view detector run on the object at x0.
 /// @throws std::invalid_argument from the importer or the detector's options.
+/// `report`, when given, receives the multi-view detector's per-view account (empty otherwise).
 std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometry& gripper,
-                                 const GraspSource& source, double sample_spacing);
+                                 const GraspSource& source, double sample_spacing,
+                                 MultiviewReport* report = nullptr);
 
 /// The scene's grasp candidates: ProposeGrasps with the scene's source and sample spacing.
 std::vector<Grasp> CandidateGrasps(const Scene& scene);

@@ -290,8 +290,8 @@ bool HoldsSeenPointInside(const GripperModel& gripper, const Grasp& grasp,
 std::vector<Grasp> DetectGraspsInViews(const std::vector<DepthImage>& views,
                                        const std::vector<std::string>& view_names,
                                        const GripperGeometry& gripper, const SupportPlane& support,
-                                       const MultiviewOptions& options,
-                                       const GraspVerifier& verify) {
+                                       const MultiviewOptions& options, const GraspVerifier& verify,
+                                       MultiviewReport* report) {
   options.Validate();
   if (views.empty() || view_names.size() != views.size()) {
     throw std::invalid_argument("the detector needs at least one view, each with a name");
@@ -312,8 +312,12 @@ std::vector<Grasp> DetectGraspsInViews(const std::vector<DepthImage>& views,
   constexpr double kSeenPointTolerance = 5e-4;
 
   std::vector<std::vector<Grasp>> accepted(views.size());
+  std::vector<ViewReport> reports(views.size());
   for (size_t k = 0; k < views.size(); ++k) {
     const std::vector<PlanarGrasp> planar = DetectPlanarGrasps(views[k], gripper, options);
+    ViewReport& r = reports[k];
+    r.name = view_names[k];
+    r.planar = static_cast<int>(planar.size());
     std::mt19937_64 rng(options.seed + 0x9E3779B97F4A7C15ull * (k + 1));
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     std::vector<Grasp> lifted;
@@ -331,15 +335,23 @@ std::vector<Grasp> DetectGraspsInViews(const std::vector<DepthImage>& views,
          begin < lifted.size() && static_cast<int>(accepted[k].size()) < options.count;
          begin += kChunk) {
       const size_t end = std::min(lifted.size(), begin + kChunk);
-      std::vector<char> ok(end - begin, 0);
+      enum Verdict : char { kKept, kBelowSupport, kHoldsSeenPoint, kFailsVerification };
+      std::vector<char> verdict(end - begin, kKept);
       tbb::parallel_for(begin, end, [&](size_t i) {
-        ok[i - begin] = !ReachesBelowSupport(model, lifted[i].X_WG, lifted[i].width, support,
-                                             options.approach_distance) &&
-                        !HoldsSeenPointInside(model, lifted[i], seen_W, kSeenPointTolerance) &&
-                        (!verify || verify(lifted[i]));
+        const Grasp& g = lifted[i];
+        verdict[i - begin] =
+            ReachesBelowSupport(model, g.X_WG, g.width, support, options.approach_distance)
+                ? kBelowSupport
+            : HoldsSeenPointInside(model, g, seen_W, kSeenPointTolerance) ? kHoldsSeenPoint
+            : verify && !verify(g)                                        ? kFailsVerification
+                                                                          : kKept;
       });
       for (size_t i = begin; i < end && static_cast<int>(accepted[k].size()) < options.count; ++i) {
-        if (ok[i - begin]) accepted[k].push_back(lifted[i]);
+        ++r.examined;
+        r.below_support += verdict[i - begin] == kBelowSupport;
+        r.holds_seen_point += verdict[i - begin] == kHoldsSeenPoint;
+        r.failed_verification += verdict[i - begin] == kFailsVerification;
+        if (verdict[i - begin] == kKept) accepted[k].push_back(lifted[i]);
       }
     }
   }
@@ -359,12 +371,19 @@ std::vector<Grasp> DetectGraspsInViews(const std::vector<DepthImage>& views,
   std::stable_sort(chosen.begin(), chosen.end(),
                    [](const Grasp& a, const Grasp& b) { return a.quality > b.quality; });
   for (size_t i = 0; i < chosen.size(); ++i) chosen[i].id = static_cast<int>(i);
+  if (report) {
+    for (ViewReport& r : reports) {
+      r.chosen = static_cast<int>(std::count_if(
+          chosen.begin(), chosen.end(), [&](const Grasp& g) { return g.source == r.name; }));
+    }
+    report->views = reports;
+  }
   return chosen;
 }
 
 std::vector<Grasp> DetectMultiviewGrasps(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X_WO0,
                                          const GripperGeometry& gripper,
-                                         const MultiviewOptions& options) {
+                                         const MultiviewOptions& options, MultiviewReport* report) {
   options.Validate();
   TriangleMesh mesh_W = mesh_O;
   for (Eigen::Vector3d& v : mesh_W.vertices) v = X_WO0 * v;
@@ -400,7 +419,8 @@ std::vector<Grasp> DetectMultiviewGrasps(const TriangleMesh& mesh_O, const Eigen
   const GraspVerifier verify = [&](const Grasp& g) {
     return CheckAntipodal(object_O, model, X_O0W * g.X_WG, g.width, check).ok;
   };
-  return DetectGraspsInViews(views, names, gripper, SupportUnder(mesh_O, X_WO0), options, verify);
+  return DetectGraspsInViews(views, names, gripper, SupportUnder(mesh_O, X_WO0), options, verify,
+                             report);
 }
 
 }  // namespace placegrasp

@@ -26,7 +26,7 @@ struct MultiviewOptions {
   double friction = 0.5;            ///< μ of the contact cone in the image plane
   double finger_margin = 0.003;     ///< opening beyond the contact width, each side [m]
   double min_width = 0.002;         ///< thinner contact pairs are noise [m]
-  double min_contact = 0.01;        ///< fingertips reach this far past the deeper contact [m]
+  double min_contact = 0.006;        ///< fingertips reach this far past the deeper contact [m]
   double depth_step = 0.005;        ///< a neighbour this much deeper is free space [m]
   double depth_clearance = 0.003;   ///< fingers and palm stay this far from seen surfaces [m]
   int nms_radius = 1;               ///< a kept grasp is the best within this many pixels
@@ -45,6 +45,19 @@ struct PlanarGrasp {
   Eigen::Vector3d contact_plus_C, contact_minus_C;
   double width = 0, quality = 0;
   double tcp_depth_min = 0, tcp_depth_max = 0;
+};
+
+/// What happened in one view: planar grasps found, 6-DoF grasps lifted from them and examined
+/// (best first, until the view had `count`), why examined ones were dropped, and how many made
+/// the final selection.
+struct ViewReport {
+  std::string name;
+  int planar = 0, examined = 0;
+  int below_support = 0, holds_seen_point = 0, failed_verification = 0;
+  int chosen = 0;
+};
+struct MultiviewReport {
+  std::vector<ViewReport> views;
 };
 
 /// The detector's cameras around an object (world frame): one looking down −z_W, then
@@ -75,14 +88,17 @@ Grasp LiftPlanarGrasp(const DepthImage& image, const PlanarGrasp& planar, double
 
 /// The multi-view detector: renders the object (mesh in O, at X_WO0) from DetectorCameras,
 /// detects planar grasps in each view, lifts each at `depths` TCP depths (one drawn, seeded, from
-/// each equal slice of its admissible interval, shallow first), drops those whose gripper would
-/// hold a surface point seen in any view inside a box or would reach under the support, and returns
-/// up to `count` grasps, the best count/views of each view first and then the best of the rest.
-/// `source` names the view
-/// ("multiview view 1/3 (top)"). The same seed gives the same grasps.
+/// each equal slice of its admissible interval, shallow first), and drops those whose gripper
+/// would hold a surface point seen in any view inside a box, would reach under the support
+/// (SupportUnder) on its way in, or fails CheckAntipodal on the mesh (the depth images cannot
+/// show how a wall continues below its top). Returns up to `count` grasps, the best
+/// count/views of each view first and then the best of the rest; `source` names the view
+/// ("multiview view 1/3 (top)"). The same seed gives the same grasps. `report`, when given,
+/// receives what each view found and dropped.
 std::vector<Grasp> DetectMultiviewGrasps(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X_WO0,
                                          const GripperGeometry& gripper,
-                                         const MultiviewOptions& options);
+                                         const MultiviewOptions& options,
+                                         MultiviewReport* report = nullptr);
 
 /// An extra test a lifted grasp must pass (true = keep); called from several threads at once.
 using GraspVerifier = std::function<bool(const Grasp&)>;
@@ -94,6 +110,7 @@ std::vector<Grasp> DetectGraspsInViews(const std::vector<DepthImage>& views,
                                        const std::vector<std::string>& view_names,
                                        const GripperGeometry& gripper, const SupportPlane& support,
                                        const MultiviewOptions& options,
-                                       const GraspVerifier& verify = nullptr);
+                                       const GraspVerifier& verify = nullptr,
+                                       MultiviewReport* report = nullptr);
 
 }  // namespace placegrasp

@@ -115,6 +115,47 @@ TEST(ImportContactGraspNetJson, ConvertsTheFrankaHandFrame) {
   EXPECT_THROW(ImportContactGraspNetJson(dir.File("short.json"), kGripper), std::invalid_argument);
 }
 
+// Round trip through the array form: our grasp → Franka hand pose (from the convention, written
+// independently) → N × 18 .npy → import, by name and by dispatch on the shape.
+TEST(ImportContactGraspNetNpy, RoundTripsRandomGraspsAndIsFoundByShape) {
+  test::TemporaryDirectory dir;
+  std::mt19937 rng(9);
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<double> rows;
+  for (int i = 0; i < 10; ++i) {
+    const Eigen::Isometry3d X_WG = test::RandomPose(
+        rng, Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1)));
+    poses.push_back(X_WG);
+    Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  // x_c = y_G, y_c = −x_G, z_c = z_G
+    X_WC.linear() << X_WG.linear().col(1), -X_WG.linear().col(0), X_WG.linear().col(2);
+    X_WC.translation() =
+        X_WG.translation() - (kFrankaFingertipDepth - 0.025) * X_WG.linear().col(2);
+    for (int k = 0; k < 16; ++k) rows.push_back(X_WC.matrix()(k / 4, k % 4));
+    rows.insert(rows.end(), {0.02 + 0.001 * i, 0.1 * i});
+  }
+  WriteNpy(dir.File("c.npy"), {10, 18}, rows);
+  const std::vector<Grasp> grasps = ImportContactGraspNetNpy(dir.File("c.npy"), kGripper);
+  const std::vector<Grasp> dispatched =
+      ImportGrasps(dir.File("c.npy"), Eigen::Isometry3d::Identity(), kGripper);
+  ASSERT_EQ(grasps.size(), 10u);
+  ASSERT_EQ(dispatched.size(), 10u);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_TRUE(grasps[i].X_WG.isApprox(poses[i], 1e-12)) << i;
+    EXPECT_TRUE(dispatched[i].X_WG.isApprox(poses[i], 1e-12)) << i;
+    EXPECT_DOUBLE_EQ(grasps[i].quality, 0.1 * i);
+  }
+  WriteNpy(dir.File("wrong.npy"), {3, 4, 4}, std::vector<double>(48, 0.0));
+  try {
+    ImportGrasps(dir.File("wrong.npy"), Eigen::Isometry3d::Identity(), kGripper);
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is N x 17 (graspnetAPI) or N x 18 (Contact-GraspNet), "
+                                         "this one is (3, 4, 4)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ImportGraspCsv, ReadsRowsWithAHeaderAndRefusesBadOnes) {
   test::TemporaryDirectory dir;
   std::ofstream(dir.File("g.csv")) << "m00,m01,m02,m03,m10,m11,m12,m13,m20,m21,m22,m23,m30,m31,"
