@@ -319,7 +319,7 @@ int RunGrasps(const GraspsArguments& a) {
   }
   MultiviewReport report;
   const std::vector<Grasp> grasps =
-      ProposeGrasps(scene.object, scene.gripper, source, scene.sdf.sample_spacing, &report);
+      ProposeGrasps(scene.object, scene.gripper, source, &report);
 
   // The independent check on the exact mesh, and what came from where.
   const MeshSdf object(scene.object.mesh_O, "the object mesh");

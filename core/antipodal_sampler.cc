@@ -19,7 +19,6 @@ void AntipodalOptions::Validate() const {
   require(friction > 0 && std::isfinite(friction), "friction must be positive");
   require(approach_angles > 0, "approach_angles must be positive");
   require(min_width >= 0 && finger_margin >= 0, "min_width and finger_margin must be ≥ 0");
-  require(sample_spacing > 0, "sample_spacing must be positive");
   require(approach_distance >= 0 && std::isfinite(approach_distance),
           "approach_distance must be ≥ 0");
 }
@@ -41,7 +40,7 @@ std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen
   options.Validate();
   const MeshSdf object(mesh_O, "the object mesh");
   const TriangleMesh& mesh = object.mesh();
-  const GripperModel gripper(geometry, options.sample_spacing);  // for Boxes() only
+  const GripperModel gripper(geometry, AntipodalCheckOptions{}.sample_spacing);
   const SupportPlane support = SupportUnder(mesh_O, X_WO0);
   std::vector<double> cumulative_area;
   double total = 0;
@@ -49,7 +48,8 @@ std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen
     cumulative_area.push_back(total += mesh.FaceArea(f));
   }
   const double cos_cone = std::cos(std::atan(options.friction));
-  const double penetration_tolerance = 1e-4;  // samples may touch the surface, not enter it
+  AntipodalCheckOptions check;
+  check.friction = options.friction;
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
 
@@ -105,8 +105,7 @@ std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen
       accepted[i] = !(options.reject_below_support &&
                       ReachesBelowSupport(gripper, X_WO0 * c.X_OG, c.width, support,
                                           options.approach_distance)) &&
-                    !GripperPenetrates(object, gripper, c.X_OG, c.width, options.sample_spacing,
-                                       penetration_tolerance);
+                    CheckAntipodal(object, gripper, c.X_OG, c.width, check).ok;
     });
     for (size_t i = 0; i < candidates.size() && static_cast<int>(grasps.size()) < options.count;
          ++i) {

@@ -12,11 +12,10 @@ namespace placegrasp {
 struct AntipodalOptions {
   int count = 200;
   std::uint64_t seed = 0;
-  double friction = 0.5;          ///< Coulomb μ: contact normals within atan(μ) of the axis
-  int approach_angles = 24;       ///< approach directions tried about each grasp axis
-  double min_width = 0.002;       ///< thinner contact pairs are scan noise
-  double finger_margin = 0.003;   ///< opening beyond the contact width, each side
-  double sample_spacing = 0.004;  ///< resolution of the object-penetration check
+  double friction = 0.5;         ///< Coulomb μ: contact normals within atan(μ) of the axis
+  int approach_angles = 24;      ///< approach directions tried about each grasp axis
+  double min_width = 0.002;      ///< thinner contact pairs are scan noise
+  double finger_margin = 0.003;  ///< opening beyond the contact width, each side
   /// Reject grasps whose gripper, at the grasp or on its pre-grasp approach (approach_distance
   /// back along −z_G), reaches below the support the object stands on (SupportUnder).
   bool reject_below_support = true;
@@ -29,10 +28,10 @@ struct AntipodalOptions {
 /// a surface point p (area-weighted), the opposite contact q where the inward normal ray leaves
 /// the object, width |p − q| + 2·finger_margin within the opening, q's normal within the
 /// friction cone, approach directions about the axis p→q, a random grasp depth (contacts between
-/// the TCP and 80% of the way to the fingertips), and no point of the gripper boxes
-/// (checked down to sample_spacing) deeper than 0.1 mm inside the object, and none reaching under
-/// the support (see AntipodalOptions::reject_below_support). Quality is the
-/// friction-cone alignment mapped to [0, 1]. The same seed gives the same grasps. Returns fewer
+/// the TCP and 80% of the way to the fingertips); kept when the whole gripper passes
+/// CheckAntipodal (no penetration, both pads first touch within the friction cone) and does not
+/// reach under the support (AntipodalOptions::reject_below_support). Quality is q's friction-cone
+/// alignment mapped to [0, 1]. The same seed gives the same grasps. Returns fewer
 /// than `count` when the object offers fewer (attempts are capped).
 std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X_WO0,
                                          const GripperGeometry& gripper,

@@ -4,6 +4,7 @@
 
 #include "core/antipodal_sampler.h"
 #include "core/grasp_importers.h"
+#include "core/mesh_report.h"
 #include "core/mesh_sdf.h"
 #include "core/multiview_detector.h"
 
@@ -43,9 +44,19 @@ void LabelGraspParts(const SceneObject& object, std::vector<Grasp>* grasps) {
 }
 
 std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometry& gripper,
-                                 const GraspSource& source, double sample_spacing,
-                                 MultiviewReport* report) {
+                                 const GraspSource& source, MultiviewReport* report) {
   std::vector<Grasp> grasps;
+  if (source.file.empty()) {
+    // Contacts and penetration need an inside, which only a closed surface has.
+    const MeshReport report = AnalyseMesh(object.mesh_O);
+    if (!report.closed) {
+      throw std::invalid_argument(
+          "the object mesh" + (object.mesh_path.empty() ? "" : " '" + object.mesh_path + "'") +
+          " is not closed (" + std::to_string(report.boundary_edges) +
+          " boundary edges), so grasp contacts are undefined; close its holes, or give grasps "
+          "from a file");
+    }
+  }
   if (!source.file.empty()) {
     grasps = ImportGrasps(source.file, object.X_WO0, gripper);
   } else if (source.detector == "antipodal") {
@@ -53,7 +64,6 @@ std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometr
     options.count = source.count;
     options.seed = source.seed;
     options.friction = source.friction;
-    options.sample_spacing = sample_spacing;
     grasps = SampleAntipodalGrasps(object.mesh_O, object.X_WO0, gripper, options);
   } else if (source.detector == "multiview") {
     MultiviewOptions options;
@@ -71,7 +81,7 @@ std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometr
 }
 
 std::vector<Grasp> CandidateGrasps(const Scene& scene) {
-  return ProposeGrasps(scene.object, scene.gripper, scene.grasps, scene.sdf.sample_spacing);
+  return ProposeGrasps(scene.object, scene.gripper, scene.grasps);
 }
 
 }  // namespace placegrasp

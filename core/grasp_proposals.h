@@ -26,13 +26,13 @@ void LabelGraspParts(const SceneObject& object, std::vector<Grasp>* grasps);
 
 /// The grasp candidates a source asks for, part-labelled: the file (any ImportGrasps format), or
 /// the antipodal sampler or the multi-view detector run on the object at x0.
-/// @throws std::invalid_argument from the importer or the detector's options.
+/// @throws std::invalid_argument from the importer or the detector's options, or when a detector
+/// is asked to run on an object mesh that is not closed.
 /// `report`, when given, receives the multi-view detector's per-view account (empty otherwise).
 std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometry& gripper,
-                                 const GraspSource& source, double sample_spacing,
-                                 MultiviewReport* report = nullptr);
+                                 const GraspSource& source, MultiviewReport* report = nullptr);
 
-/// The scene's grasp candidates: ProposeGrasps with the scene's source and sample spacing.
+/// The scene's grasp candidates: ProposeGrasps with the scene's object, gripper and source.
 std::vector<Grasp> CandidateGrasps(const Scene& scene);
 
 }  // namespace placegrasp

@@ -10,6 +10,7 @@
 # swings it about the peg's axis.
 object:
   mesh: ../../../shared/data/meshes/ycb/025_mug/nontextured.ply
+  kind: mug
   pose: {xyz: [0.0, -0.1, 0.0006], rpy: [0.0, 0.0, -0.523598775598]}
 environment:
   - name: table
@@ -26,5 +27,5 @@ placing_set:
     - rotation: {axis: [0.634637372397231, 0.0, 0.772810070817363], point: [0.268375, 0.150000, 0.119888], range: [-0.4, 0.4], step: 0.1}
 gripper: {preset: franka_panda}
 d_safe: 0.005
-grasps: {detector: antipodal, count: 200, seed: 1}
+grasps: {detector: multiview, count: 200, seed: 1}
 sdf: {voxel: 0.002, padding: 0.03}

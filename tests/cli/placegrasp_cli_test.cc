@@ -95,6 +95,8 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
   ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
   const std::string scene = dir.File("demo") + "/scene.yaml";
   std::ofstream(dir.File("bad.yaml")) << ReadFile(scene) + "colour: red\n";
+  std::ofstream(dir.File("open.obj"))  // a tetrahedron without its fourth face
+      << "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\nf 1 3 2\nf 1 2 4\nf 1 4 3\n";
   const std::pair<std::string, std::string> cases[] = {
       {"filter " + dir.File("missing.yaml"),
        "scene file '" + dir.File("missing.yaml") + "' does not exist or is not a file"},
@@ -130,6 +132,9 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
        "--kind 'bottle' is unknown; use auto, mug, connector or none"},
       {"grasps " + scene + " --detector multiview --views 0",
        "multiview detector: views must be between 1 and 64"},
+      {"grasps " + dir.File("open.obj"),
+       "the object mesh '" + dir.File("open.obj") +
+           "' is not closed (3 boundary edges), so grasp contacts are undefined"},
   };
   for (const auto& [arguments, message] : cases) {
     const std::string out = dir.File("out.json");

@@ -33,7 +33,7 @@ TEST(ProposeGrasps, LabelsEveryGraspOfAMug) {
     GraspSource source;
     source.detector = detector;
     source.count = 150;
-    const auto grasps = ProposeGrasps(mug, GripperGeometry{}, source, 0.004);
+    const auto grasps = ProposeGrasps(mug, GripperGeometry{}, source);
     ASSERT_FALSE(grasps.empty()) << detector;
     const MugFrame frame = ProceduralMugFrame(*mug.procedural_mug);
     std::set<std::string> parts;
