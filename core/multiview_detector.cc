@@ -20,7 +20,7 @@ void MultiviewOptions::Validate() const {
   const auto finite_non_negative = [](double x) { return std::isfinite(x) && x >= 0; };
   require(count > 0, "count must be positive");
   require(views >= 1 && views <= 64, "views must be between 1 and 64");
-  require(resolution >= 16 && resolution <= 4096, "resolution must be between 16 and 4096 pixels");
+  require(resolution >= 16 && resolution <= 1024, "resolution must be between 16 and 1024 pixels");
   require(std::isfinite(side_azimuth), "side_azimuth must be finite");
   require(std::isfinite(side_elevation) && std::abs(side_elevation) < 1.5,
           "side_elevation must lie within ±1.5 rad (the top view looks straight down)");
@@ -70,6 +70,14 @@ std::vector<std::pair<CameraIntrinsics, Eigen::Isometry3d>> DetectorCameras(
 namespace {
 
 constexpr float kFree = std::numeric_limits<float>::infinity();
+
+void CheckImageSize(const DepthImage& image) {
+  const size_t pixels = static_cast<size_t>(image.intrinsics.width) * image.intrinsics.height;
+  if (image.intrinsics.width <= 0 || image.intrinsics.height <= 0 || image.depth.size() != pixels ||
+      image.mask.size() != pixels) {
+    throw std::invalid_argument("the depth image's size does not match its intrinsics");
+  }
+}
 
 // Read access to one depth image in pixel terms.
 class ImageView {
@@ -208,10 +216,8 @@ std::vector<PlanarGrasp> DetectPlanarGrasps(const DepthImage& image, const Gripp
                                             const MultiviewOptions& options) {
   options.Validate();
   gripper.Validate();
+  CheckImageSize(image);
   const int w = image.intrinsics.width, h = image.intrinsics.height;
-  if (image.depth.size() != static_cast<size_t>(w) * h || image.mask.size() != image.depth.size()) {
-    throw std::invalid_argument("the depth image's size does not match its intrinsics");
-  }
   const ImageView view(image);
   // The quality map: the best line per midpoint pixel over all angles.
   std::vector<PlanarGrasp> best(static_cast<size_t>(w) * h);
@@ -299,6 +305,7 @@ std::vector<Grasp> DetectGraspsInViews(const std::vector<DepthImage>& views,
   const GripperModel model(gripper, 0.004);  // for its boxes and bounding sphere only
   std::vector<Eigen::Vector3d> seen_W;
   for (const DepthImage& image : views) {
+    CheckImageSize(image);
     for (int v = 0; v < image.intrinsics.height; ++v) {
       for (int u = 0; u < image.intrinsics.width; ++u) {
         if (image.mask[static_cast<size_t>(v) * image.intrinsics.width + u] &&
