@@ -291,6 +291,17 @@ ObjectKind ObjectKindFromString(const std::string& kind, const TriangleMesh& mes
 
 // `placegrasp grasps`: propose grasps on a scene's object or a bare mesh (frame O = world).
 int RunGrasps(const GraspsArguments& a) {
+  // The command's own options are checked before anything is loaded.
+  if (a.count && (*a.count < 1 || *a.count > 1000000)) {
+    throw std::invalid_argument("--count must be between 1 and 1000000");
+  }
+  if (a.seed && *a.seed < 0) throw std::invalid_argument("--seed must be ≥ 0");
+  if (a.friction && !(*a.friction > 0 && std::isfinite(*a.friction))) {
+    throw std::invalid_argument("--friction must be positive");
+  }
+  if (a.views && a.detector && *a.detector != "multiview") {
+    throw std::invalid_argument("--views applies to --detector multiview only");
+  }
   Scene scene;
   if (IsSceneFile(a.input)) {
     scene = LoadScene(a.input);
@@ -312,14 +323,8 @@ int RunGrasps(const GraspsArguments& a) {
   if (a.seed) source.seed = static_cast<std::uint64_t>(*a.seed);
   if (a.friction) source.friction = *a.friction;
   if (a.views) source.views = *a.views;
-  if (source.count <= 0) throw std::invalid_argument("--count must be positive");
-  if (a.seed && *a.seed < 0) throw std::invalid_argument("--seed must be ≥ 0");
-  if (!(source.friction > 0 && std::isfinite(source.friction))) {
-    throw std::invalid_argument("--friction must be positive");
-  }
   MultiviewReport report;
-  const std::vector<Grasp> grasps =
-      ProposeGrasps(scene.object, scene.gripper, source, &report);
+  const std::vector<Grasp> grasps = ProposeGrasps(scene.object, scene.gripper, source, &report);
 
   // The independent check on the exact mesh, and what came from where.
   const MeshSdf object(scene.object.mesh_O, "the object mesh");
