@@ -53,6 +53,7 @@ add_subdirectory(core)
 add_subdirectory(solvers)
 add_subdirectory(experiments)
 add_subdirectory(cli)
+add_subdirectory(bench)
 
 if(PLACEGRASP_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,290 @@
+// The standard benchmark (issue 6): the default mug-hanging task with 1,000 grasp candidates and
+// about 1,000 placements. The SDF filter is timed against FCL's exact distances over the same
+// grasp × placement pairs, in the same run, and against the raw trilinear kernel on a grid block
+// held in cache (the practical upper bound of a lookup). Prints a table and writes JSON.
+#include <tbb/parallel_for.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/cubic_grid_sdf.h"
+#include "core/exact_clearance.h"
+#include "core/grasp_proposals.h"
+#include "core/task_filter.h"
+#include "experiments/default_tasks.h"
+
+namespace placegrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Every grasp × placement pair at g_f (Eq. 1d), decided by one checker.
+struct PairMap {
+  std::vector<char> clear;  // grasp-major
+  long queries = 0;
+  double seconds = 0;
+};
+
+PairMap FullMap(const std::vector<Grasp>& grasps, const std::vector<Placement>& placements,
+                const Eigen::Isometry3d& X_WO0, const ClearanceChecker& checker) {
+  PairMap map;
+  map.clear.assign(grasps.size() * placements.size(), 0);
+  std::vector<long> queries(grasps.size(), 0);
+  const auto start = Clock::now();
+  tbb::parallel_for(size_t{0}, grasps.size(), [&](size_t g) {
+    const PreparedGripper gripper = checker.Prepare(grasps[g].width);
+    const Eigen::Isometry3d X_O0G = X_WO0.inverse() * grasps[g].X_WG;
+    for (size_t p = 0; p < placements.size(); ++p) {
+      map.clear[g * placements.size() + p] =
+          checker.IsClear(gripper, placements[p].X_WOf * X_O0G, &queries[g]);
+    }
+  });
+  map.seconds = SecondsSince(start);
+  map.queries = std::accumulate(queries.begin(), queries.end(), 0L);
+  return map;
+}
+
+// Queries per second of a field at `points`, in parallel.
+double QueriesPerSecond(const SignedDistanceField& field, const std::vector<Eigen::Vector3d>& points) {
+  std::vector<double> sink(points.size());
+  const auto start = Clock::now();
+  tbb::parallel_for(size_t{0}, points.size(), [&](size_t i) { sink[i] = field.Distance(points[i]); });
+  const double seconds = SecondsSince(start);
+  volatile double keep = std::accumulate(sink.begin(), sink.end(), 0.0);
+  (void)keep;
+  return points.size() / seconds;
+}
+
+// The raw trilinear kernel over a 32³ block of the grid's values (128 KB, held in cache), one
+// thread per core: what a lookup costs when nothing else does.
+double KernelLookupsPerSecond(const GridSdf& grid, long lookups_per_thread) {
+  constexpr int kBlock = 32;
+  const GridLattice& lattice = grid.lattice();
+  std::vector<float> block(kBlock * kBlock * kBlock);
+  for (int k = 0; k < kBlock; ++k) {
+    for (int j = 0; j < kBlock; ++j) {
+      for (int i = 0; i < kBlock; ++i) {
+        block[i + kBlock * (j + kBlock * k)] =
+            grid.values()[lattice.Index(std::min(i, lattice.dims.x() - 1),
+                                        std::min(j, lattice.dims.y() - 1),
+                                        std::min(k, lattice.dims.z() - 1))];
+      }
+    }
+  }
+  // Independent lookups at 64k random points (768 KB, streamed in order), as a gripper's samples
+  // are independent of one another.
+  constexpr int kPoints = 1 << 16;
+  std::vector<Eigen::Vector3f> points(kPoints);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(0.0f, kBlock - 1.001f);
+  for (Eigen::Vector3f& q : points) q = Eigen::Vector3f(u(rng), u(rng), u(rng));
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  const long rounds = std::max(1L, lookups_per_thread / kPoints);
+  std::vector<double> sums(threads, 0);
+  const auto start = Clock::now();
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) {
+    pool.emplace_back([&, t] {
+      float sum = 0;
+      for (long r = 0; r < rounds; ++r) {
+        for (const Eigen::Vector3f& q : points) {
+          const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y()),
+                    k = static_cast<int>(q.z());
+          const float fx = q.x() - i, fy = q.y() - j, fz = q.z() - k;
+          const float* c = &block[i + kBlock * (j + kBlock * k)];
+          constexpr int dy = kBlock, dz = kBlock * kBlock;
+          const float c00 = c[0] + fx * (c[1] - c[0]);
+          const float c10 = c[dy] + fx * (c[dy + 1] - c[dy]);
+          const float c01 = c[dz] + fx * (c[dz + 1] - c[dz]);
+          const float c11 = c[dz + dy] + fx * (c[dz + dy + 1] - c[dz + dy]);
+          const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+          sum += c0 + fz * (c1 - c0);
+        }
+      }
+      sums[t] = sum;
+    });
+  }
+  for (std::thread& t : pool) t.join();
+  const double seconds = SecondsSince(start);
+  volatile double keep = std::accumulate(sums.begin(), sums.end(), 0.0);
+  (void)keep;
+  return static_cast<double>(threads) * rounds * kPoints / seconds;
+}
+
+std::string CpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
+struct Arguments {
+  int grasps = 1000;
+  double step_linear = 0.002, step_angle = 0.025;  // 31 × 33 = 1,023 placements
+  long fcl_pairs = 0;                              // 0: every pair
+  std::string out = "notebooks_data/bench/latest.json", commit = "unknown";
+};
+
+int Run(const Arguments& a) {
+  Scene scene = MugHangingTask();
+  scene.grasps.count = a.grasps;
+  auto start = Clock::now();
+  const std::vector<Grasp> grasps = CandidateGrasps(scene);
+  const double grasp_seconds = SecondsSince(start);
+
+  TaskFilterOptions options;
+  options.step_linear = a.step_linear;
+  options.step_angle = a.step_angle;
+  const TaskFilterRun run = PrepareTaskFilter(scene, grasps, options);
+  options.mode = ClearanceMode::kNominal;
+  const TaskFilterRun nominal_run = PrepareTaskFilter(scene, grasps, options);
+  const std::vector<Placement>& placements = run.placements;
+  const size_t pairs = grasps.size() * placements.size();
+  std::fprintf(stderr, "%zu grasps (%.1f s) x %zu placements = %zu pairs; grid %.2f s\n",
+               grasps.size(), grasp_seconds, placements.size(), pairs, run.grid_seconds);
+
+  const PairMap conservative = FullMap(grasps, placements, scene.object.X_WO0, *run.checker);
+  const PairMap nominal = FullMap(grasps, placements, scene.object.X_WO0, *nominal_run.checker);
+  start = Clock::now();
+  const DiscreteFilterResult first =
+      RunDiscreteFilter(grasps, placements, scene.object.X_WO0, *run.checker);
+  const double first_feasible_seconds = SecondsSince(start);
+
+  // FCL over the same pairs (all of them, or an evenly spread subset).
+  const size_t fcl_count = a.fcl_pairs > 0 ? std::min<size_t>(a.fcl_pairs, pairs) : pairs;
+  const ExactClearance fcl(scene.environment);
+  const GripperModel& gripper = run.checker->gripper();
+  std::vector<double> exact(fcl_count);
+  start = Clock::now();
+  tbb::parallel_for(size_t{0}, fcl_count, [&](size_t n) {
+    const size_t pair = n * pairs / fcl_count;
+    const Grasp& g = grasps[pair / placements.size()];
+    const Placement& p = placements[pair % placements.size()];
+    exact[n] = fcl.Distance(gripper, g.width,
+                            p.X_WOf * scene.object.X_WO0.inverse() * g.X_WG);
+  });
+  const double fcl_seconds = SecondsSince(start);
+  long agree = 0, false_feasible = 0, fcl_clear = 0;
+  double tightest = std::numeric_limits<double>::infinity();
+  for (size_t n = 0; n < fcl_count; ++n) {
+    const size_t pair = n * pairs / fcl_count;
+    const bool truth = exact[n] >= run.d_safe;
+    fcl_clear += truth;
+    agree += static_cast<bool>(nominal.clear[pair]) == truth;
+    if (conservative.clear[pair]) {
+      false_feasible += !truth;
+      tightest = std::min(tightest, exact[n] - run.d_safe);
+    }
+  }
+  const double fcl_full_map_seconds = fcl_seconds * pairs / fcl_count;
+
+  // Field throughput at points where the gripper goes: the samples of the first grasps at g_f.
+  std::vector<Eigen::Vector3d> points;
+  {
+    const PreparedGripper prepared = run.checker->Prepare(grasps[0].width);
+    for (size_t n = 0; points.size() < 400000; ++n) {
+      const Grasp& g = grasps[n % grasps.size()];
+      const Placement& p = placements[(n * 7919) % placements.size()];
+      const Eigen::Isometry3d X_WG = p.X_WOf * scene.object.X_WO0.inverse() * g.X_WG;
+      for (const Eigen::Vector3d& q : prepared.samples_G) points.push_back(X_WG * q);
+    }
+  }
+  const CubicGridSdf cubic(run.grid);
+  const double grid_qps = QueriesPerSecond(*run.grid, points);
+  const double cubic_qps = QueriesPerSecond(cubic, points);
+  const std::vector<Eigen::Vector3d> few(points.begin(), points.begin() + 20000);
+  const double exact_qps = QueriesPerSecond(*run.exact_field, few);
+  const double kernel = KernelLookupsPerSecond(*run.grid, 200000000);
+
+  const double pair_rate = pairs / conservative.seconds;
+  const double lookups_per_pair = static_cast<double>(conservative.queries) / pairs;
+  nlohmann::json j = {
+      {"commit", a.commit},
+      {"scene", "mug-hanging (built in), antipodal grasps seed 7"},
+      {"grasps", grasps.size()},
+      {"placements", placements.size()},
+      {"pairs", pairs},
+      {"d_safe", run.d_safe},
+      {"voxel", run.grid->lattice().voxel},
+      {"sdf_build_s", run.grid_seconds},
+      {"full_map_s", conservative.seconds},
+      {"full_map_nominal_s", nominal.seconds},
+      {"first_feasible_s", first_feasible_seconds},
+      {"fcl_pairs_measured", fcl_count},
+      {"fcl_full_map_s", fcl_full_map_seconds},
+      {"speedup_vs_fcl", fcl_full_map_seconds / conservative.seconds},
+      {"speedup_vs_fcl_nominal", fcl_full_map_seconds / nominal.seconds},
+      {"agreement_nominal", static_cast<double>(agree) / fcl_count},
+      {"false_feasible_conservative", false_feasible},
+      {"tightest_conservative_margin_m", std::isfinite(tightest) ? tightest : -1.0},
+      {"fcl_clear_fraction", static_cast<double>(fcl_clear) / fcl_count},
+      {"conservative_clear_pairs", std::count(conservative.clear.begin(), conservative.clear.end(), 1)},
+      {"nominal_clear_pairs", std::count(nominal.clear.begin(), nominal.clear.end(), 1)},
+      {"pair_checks_per_s", pair_rate},
+      {"sdf_lookups_per_pair", lookups_per_pair},
+      {"grid_queries_per_s", grid_qps},
+      {"cubic_queries_per_s", cubic_qps},
+      {"exact_field_queries_per_s", exact_qps},
+      {"kernel_lookups_per_s", kernel},
+      {"pair_lookups_fraction_of_kernel", pair_rate * lookups_per_pair / kernel},
+      {"first_feasible_selected", first.selected},
+      {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu", CpuModel()}}}};
+
+  std::printf("%-34s %zu x %zu = %zu pairs\n", "grasps x placements", grasps.size(),
+              placements.size(), pairs);
+  std::printf("%-34s %.3f s\n", "sdf grid build", run.grid_seconds);
+  std::printf("%-34s %.3f s (nominal %.3f s)\n", "full map, conservative", conservative.seconds,
+              nominal.seconds);
+  std::printf("%-34s %.3f s\n", "first-feasible filter", first_feasible_seconds);
+  std::printf("%-34s %.1f s (%zu pairs measured)\n", "FCL full map", fcl_full_map_seconds,
+              fcl_count);
+  std::printf("%-34s %.0fx (nominal %.0fx)\n", "speedup vs FCL",
+              fcl_full_map_seconds / conservative.seconds, fcl_full_map_seconds / nominal.seconds);
+  std::printf("%-34s %.5f\n", "agreement nominal vs FCL", static_cast<double>(agree) / fcl_count);
+  std::printf("%-34s %ld\n", "false feasible (conservative)", false_feasible);
+  std::printf("%-34s %.3g /s (%.1f lookups a pair)\n", "pair checks", pair_rate, lookups_per_pair);
+  std::printf("%-34s %.3g /s (pairs use %.1f%% of it)\n", "raw trilinear kernel (in cache)",
+              kernel, 100 * pair_rate * lookups_per_pair / kernel);
+  std::printf("%-34s grid %.3g, cubic %.3g, exact %.3g /s\n", "field queries", grid_qps,
+              cubic_qps, exact_qps);
+  OutputFiles outputs;
+  outputs.AddText(a.out, j.dump(1) + "\n");
+  outputs.Commit();
+  std::printf("wrote %s\n", a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+}  // namespace placegrasp
+
+int main(int argc, char** argv) {
+  placegrasp::Arguments a;
+  CLI::App app{"placegrasp_bench: the SDF filter against FCL on the standard scene"};
+  app.add_option("--grasps", a.grasps, "grasp candidates")->capture_default_str();
+  app.add_option("--step-linear", a.step_linear, "linear step [m]")->capture_default_str();
+  app.add_option("--step-angle", a.step_angle, "rotation step [rad]")->capture_default_str();
+  app.add_option("--fcl-pairs", a.fcl_pairs, "pairs FCL decides (0: all)")->capture_default_str();
+  app.add_option("--out", a.out, "JSON output")->capture_default_str();
+  app.add_option("--commit", a.commit, "code version recorded")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return placegrasp::Run(a);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "placegrasp_bench: error: %s\n", e.what());
+    return 2;
+  }
+}
