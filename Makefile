@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
 	-DPython3_EXECUTABLE=/usr/bin/python3
 
-.PHONY: deps configure build demo test clean format experiment-solvers
+.PHONY: deps configure build demo test clean format experiment-solvers bench
 
 deps:
 	@scripts/install-deps
@@ -24,6 +24,10 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
 # The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores).
+bench: build
+	$(BUILD_DIR)/bench/placegrasp_bench --out notebooks_data/bench/latest.json \
+	  --commit $$(git rev-parse --short HEAD)
+
 experiment-solvers: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/solver_comparison.yaml \
 	  --out-dir notebooks_data/solver_comparison --commit $$(git rev-parse --short HEAD)

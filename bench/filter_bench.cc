@@ -58,10 +58,12 @@ PairMap FullMap(const std::vector<Grasp>& grasps, const std::vector<Placement>& 
 }
 
 // Queries per second of a field at `points`, in parallel.
-double QueriesPerSecond(const SignedDistanceField& field, const std::vector<Eigen::Vector3d>& points) {
+double QueriesPerSecond(const SignedDistanceField& field,
+                        const std::vector<Eigen::Vector3d>& points) {
   std::vector<double> sink(points.size());
   const auto start = Clock::now();
-  tbb::parallel_for(size_t{0}, points.size(), [&](size_t i) { sink[i] = field.Distance(points[i]); });
+  tbb::parallel_for(size_t{0}, points.size(),
+                    [&](size_t i) { sink[i] = field.Distance(points[i]); });
   const double seconds = SecondsSince(start);
   volatile double keep = std::accumulate(sink.begin(), sink.end(), 0.0);
   (void)keep;
@@ -77,10 +79,9 @@ double KernelLookupsPerSecond(const GridSdf& grid, long lookups_per_thread) {
   for (int k = 0; k < kBlock; ++k) {
     for (int j = 0; j < kBlock; ++j) {
       for (int i = 0; i < kBlock; ++i) {
-        block[i + kBlock * (j + kBlock * k)] =
-            grid.values()[lattice.Index(std::min(i, lattice.dims.x() - 1),
-                                        std::min(j, lattice.dims.y() - 1),
-                                        std::min(k, lattice.dims.z() - 1))];
+        block[i + kBlock * (j + kBlock * k)] = grid.values()[lattice.Index(
+            std::min(i, lattice.dims.x() - 1), std::min(j, lattice.dims.y() - 1),
+            std::min(k, lattice.dims.z() - 1))];
       }
     }
   }
@@ -174,8 +175,7 @@ int Run(const Arguments& a) {
     const size_t pair = n * pairs / fcl_count;
     const Grasp& g = grasps[pair / placements.size()];
     const Placement& p = placements[pair % placements.size()];
-    exact[n] = fcl.Distance(gripper, g.width,
-                            p.X_WOf * scene.object.X_WO0.inverse() * g.X_WG);
+    exact[n] = fcl.Distance(gripper, g.width, p.X_WOf * scene.object.X_WO0.inverse() * g.X_WG);
   });
   const double fcl_seconds = SecondsSince(start);
   long agree = 0, false_feasible = 0, fcl_clear = 0;
@@ -232,7 +232,8 @@ int Run(const Arguments& a) {
       {"false_feasible_conservative", false_feasible},
       {"tightest_conservative_margin_m", std::isfinite(tightest) ? tightest : -1.0},
       {"fcl_clear_fraction", static_cast<double>(fcl_clear) / fcl_count},
-      {"conservative_clear_pairs", std::count(conservative.clear.begin(), conservative.clear.end(), 1)},
+      {"conservative_clear_pairs",
+       std::count(conservative.clear.begin(), conservative.clear.end(), 1)},
       {"nominal_clear_pairs", std::count(nominal.clear.begin(), nominal.clear.end(), 1)},
       {"pair_checks_per_s", pair_rate},
       {"sdf_lookups_per_pair", lookups_per_pair},
@@ -257,10 +258,10 @@ int Run(const Arguments& a) {
   std::printf("%-34s %.5f\n", "agreement nominal vs FCL", static_cast<double>(agree) / fcl_count);
   std::printf("%-34s %ld\n", "false feasible (conservative)", false_feasible);
   std::printf("%-34s %.3g /s (%.1f lookups a pair)\n", "pair checks", pair_rate, lookups_per_pair);
-  std::printf("%-34s %.3g /s (pairs use %.1f%% of it)\n", "raw trilinear kernel (in cache)",
-              kernel, 100 * pair_rate * lookups_per_pair / kernel);
-  std::printf("%-34s grid %.3g, cubic %.3g, exact %.3g /s\n", "field queries", grid_qps,
-              cubic_qps, exact_qps);
+  std::printf("%-34s %.3g /s (pairs use %.1f%% of it)\n", "raw trilinear kernel (in cache)", kernel,
+              100 * pair_rate * lookups_per_pair / kernel);
+  std::printf("%-34s grid %.3g, cubic %.3g, exact %.3g /s\n", "field queries", grid_qps, cubic_qps,
+              exact_qps);
   OutputFiles outputs;
   outputs.AddText(a.out, j.dump(1) + "\n");
   outputs.Commit();

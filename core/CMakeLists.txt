@@ -28,6 +28,7 @@ add_library(placegrasp_core
   primitive_sdf.cc
   procedural_meshes.cc
   result_output.cc
+  sample_tree.cc
   scene_loader.cc
   signed_distance_field.cc
   task_filter.cc

@@ -4,8 +4,12 @@
 #include <limits>
 #include <stdexcept>
 
-
 namespace placegrasp {
+namespace {
+// Samples per leaf of the tree: smaller leaves cull more finely but cost more node lookups
+// (bench/ measures the trade).
+constexpr int kLeafSize = 8;
+}  // namespace
 
 const char* ToString(ClearanceMode mode) {
   return mode == ClearanceMode::kConservative ? "conservative" : "nominal";
@@ -30,10 +34,67 @@ ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> fi
     throw std::invalid_argument("d_safe must be a non-negative length in metres, got " +
                                 std::to_string(d_safe));
   }
+  boxes_at_zero_ = gripper_.Boxes(0);
+  for (const GripperBox& box : boxes_at_zero_) {
+    box_trees_.emplace_back(gripper_.BoxSurfaceSamples(box), kLeafSize);
+  }
 }
 
 PreparedGripper ClearanceChecker::Prepare(double width) const {
-  return {width, gripper_.SurfaceSamples(width), GripperBoxesSdf(gripper_.Boxes(width))};
+  const std::vector<GripperBox> boxes = gripper_.Boxes(width);
+  SampleTree tree;
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    // Jaws only slide: each box keeps its orientation, so its tree just moves.
+    if (!boxes[b].X_GB.linear().isApprox(boxes_at_zero_[b].X_GB.linear(), 0.0)) {
+      throw std::logic_error("gripper box '" + boxes[b].name + "' turns with the opening width");
+    }
+    tree = SampleTree::Join(tree, box_trees_[b].Translated(boxes[b].X_GB.translation() -
+                                                           boxes_at_zero_[b].X_GB.translation()));
+  }
+  return {width, gripper_.SurfaceSamples(width), std::move(tree), GripperBoxesSdf(boxes)};
+}
+
+double ClearanceChecker::NodeBound(const SampleTree::Node& node,
+                                   const Eigen::Isometry3d& X_WG) const {
+  return SampleValue(X_WG * node.centre) - node.radius - covering_radius_;
+}
+
+double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double bound,
+                                       const Eigen::Isometry3d& X_WG, long* count) const {
+  const SampleTree::Node& node = tree.nodes()[index];
+  if (node.leaf()) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int i = node.begin; i < node.end; ++i) {
+      lowest = std::min(lowest, SampleValue(X_WG * tree.samples()[i]));
+    }
+    *count += node.end - node.begin;
+    return std::max(bound, lowest - covering_radius_);
+  }
+  const double left = NodeBound(tree.nodes()[node.left], X_WG);
+  const double right = NodeBound(tree.nodes()[node.right], X_WG);
+  *count += 2;
+  return std::max(bound, std::min(NodeClearance(tree, node.left, left, X_WG, count),
+                                  NodeClearance(tree, node.right, right, X_WG, count)));
+}
+
+bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound,
+                                 const Eigen::Isometry3d& X_WG, long* count) const {
+  if (bound >= d_safe_) return true;
+  const SampleTree::Node& node = tree.nodes()[index];
+  if (node.leaf()) {
+    const double threshold = d_safe_ + covering_radius_;
+    for (int i = node.begin; i < node.end; ++i) {
+      ++*count;
+      if (SampleValue(X_WG * tree.samples()[i]) < threshold) return false;
+    }
+    return true;
+  }
+  double left = NodeBound(tree.nodes()[node.left], X_WG);
+  double right = NodeBound(tree.nodes()[node.right], X_WG);
+  *count += 2;
+  int first = node.left, second = node.right;
+  if (right < left) std::swap(first, second), std::swap(left, right);
+  return NodeClear(tree, first, left, X_WG, count) && NodeClear(tree, second, right, X_WG, count);
 }
 
 double ClearanceChecker::SampleValue(const Eigen::Vector3d& p_W) const {
@@ -54,16 +115,18 @@ double ClearanceChecker::DeepestEnvironmentPoint(const PreparedGripper& gripper,
 
 double ClearanceChecker::Clearance(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
                                    long* queries) const {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p_G : gripper.samples_G) {
-    lowest = std::min(lowest, SampleValue(X_WG * p_G));
-  }
   const double sphere_bound =
       SampleValue(X_WG * gripper_.BoundingSphereCentre()) - gripper_.BoundingSphereRadius();
-  if (queries) *queries += static_cast<long>(gripper.samples_G.size()) + 1;
+  long count = 1;
+  double tree_bound = std::numeric_limits<double>::infinity();
+  if (!gripper.tree.nodes().empty()) {
+    ++count;
+    tree_bound =
+        NodeClearance(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count);
+  }
+  if (queries) *queries += count;
   // Both are lower bounds of the clearance, so is the larger; IsClear uses the same two.
-  return std::min(std::max(lowest - covering_radius_, sphere_bound),
-                  DeepestEnvironmentPoint(gripper, X_WG));
+  return std::min(std::max(tree_bound, sphere_bound), DeepestEnvironmentPoint(gripper, X_WG));
 }
 
 bool ClearanceChecker::IsClear(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
@@ -72,17 +135,12 @@ bool ClearanceChecker::IsClear(const PreparedGripper& gripper, const Eigen::Isom
   long count = 1;
   const bool sphere_clear = SampleValue(centre) - gripper_.BoundingSphereRadius() >= d_safe_;
   bool clear = true;
-  if (!sphere_clear) {
-    const double threshold = d_safe_ + covering_radius_;
-    for (const Eigen::Vector3d& p_G : gripper.samples_G) {
-      ++count;
-      if (SampleValue(X_WG * p_G) < threshold) {
-        clear = false;
-        break;
-      }
-    }
-    if (clear)
-      clear = DeepestEnvironmentPoint(gripper, X_WG) == std::numeric_limits<double>::infinity();
+  if (!sphere_clear && !gripper.tree.nodes().empty()) {
+    ++count;
+    clear = NodeClear(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count);
+  }
+  if (!sphere_clear && clear) {
+    clear = DeepestEnvironmentPoint(gripper, X_WG) == std::numeric_limits<double>::infinity();
   }
   if (queries) *queries += count;
   return clear;

@@ -6,6 +6,7 @@
 
 #include "core/environment.h"
 #include "core/gripper.h"
+#include "core/sample_tree.h"
 #include "core/signed_distance_field.h"
 
 namespace placegrasp {
@@ -19,11 +20,12 @@ const char* ToString(ClearanceMode mode);
 /// @throws std::invalid_argument for anything but "conservative" or "nominal".
 ClearanceMode ClearanceModeFromString(const std::string& name);
 
-/// The gripper at one grasp's width, prepared once per grasp: surface samples p_Gj and the
-/// boxes' own SDF.
+/// The gripper at one grasp's width, prepared once per grasp: surface samples p_Gj (fingertips
+/// first), the same samples in a bounding-ball hierarchy, and the boxes' own SDF.
 struct PreparedGripper {
   double width = 0;
   std::vector<Eigen::Vector3d> samples_G;
+  SampleTree tree;
   GripperBoxesSdf boxes;
 };
 
@@ -43,6 +45,15 @@ struct PreparedGripper {
 ///
 /// Early out (both modes): the gripper lies in a sphere (c, R); if f(c) − ErrorBound(c) − R ≥
 /// d_safe the whole sphere, hence the gripper, is clear and no sample is evaluated.
+///
+/// Hierarchy (bound H). Each node of the samples' tree (sample_tree.h) holds samples within ρ
+/// of its centre c, so every surface point q they cover has |q − c| ≤ ρ + r_c, and by
+/// 1-Lipschitz d*(q) ≥ f(c) − ErrorBound(c) − ρ − r_c =: L(node). A node's clearance is
+/// max(L(node), min over its children), a leaf's max(L, min_j [f(p_j) − ErrorBound(p_j)] − r_c):
+/// each term a lower bound of the clearance of the points it covers, and every surface point is
+/// covered by some leaf. IsClear stops at the first node whose L reaches d_safe, visiting the
+/// child with the lower L first (collisions are found sooner). Nominal mode uses the same
+/// recursion with raw values and r_c = 0.
 class ClearanceChecker {
  public:
   /// @throws std::invalid_argument when d_safe is negative or not finite.
@@ -52,14 +63,15 @@ class ClearanceChecker {
 
   PreparedGripper Prepare(double width) const;
 
-  /// The clearance estimate: max(B, sphere bound) in conservative mode, max(B', sphere value)
-  /// in nominal mode; when an environment point lies inside the gripper, the (negative) depth
-  /// of the deepest one. IsClear(...) == (Clearance(...) ≥ d_safe). Evaluates every
-  /// sample. `queries` (optional) is incremented by the number of field queries.
+  /// The clearance estimate: max(sphere bound, bound H over the tree), which is ≥ B (B' in
+  /// nominal mode); when an environment point lies inside the gripper, the (negative) depth of
+  /// the deepest one. IsClear(...) == (Clearance(...) ≥ d_safe). Evaluates every sample and
+  /// node. `queries` (optional) is incremented by the number of field queries.
   double Clearance(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
                    long* queries = nullptr) const;
 
-  /// Clearance(...) ≥ d_safe, with early outs (sphere test; first failing sample).
+  /// Clearance(...) ≥ d_safe, with early outs (sphere test; tree nodes clear as a whole; first
+  /// failing sample).
   bool IsClear(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
                long* queries = nullptr) const;
 
@@ -71,6 +83,12 @@ class ClearanceChecker {
 
  private:
   double SampleValue(const Eigen::Vector3d& p_W) const;
+  /// L(node) of bound H at the gripper pose.
+  double NodeBound(const SampleTree::Node& node, const Eigen::Isometry3d& X_WG) const;
+  double NodeClearance(const SampleTree& tree, int node, double bound,
+                       const Eigen::Isometry3d& X_WG, long* count) const;
+  bool NodeClear(const SampleTree& tree, int node, double bound, const Eigen::Isometry3d& X_WG,
+                 long* count) const;
   /// Most negative distance of an environment point inside the gripper boxes, or +inf.
   double DeepestEnvironmentPoint(const PreparedGripper& gripper,
                                  const Eigen::Isometry3d& X_WG) const;
@@ -78,6 +96,9 @@ class ClearanceChecker {
   std::shared_ptr<const SignedDistanceField> field_;
   std::vector<Eigen::Vector3d> environment_points_;
   GripperModel gripper_;
+  // Each box's sample tree at width 0; a width only translates the boxes.
+  std::vector<GripperBox> boxes_at_zero_;
+  std::vector<SampleTree> box_trees_;
   ClearanceMode mode_;
   double d_safe_;
   double covering_radius_;  // r_c in conservative mode, 0 in nominal mode

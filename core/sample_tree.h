@@ -1,0 +1,44 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace placegrasp {
+
+/// A bounding-ball hierarchy over a gripper's surface samples (frame G), for Lipschitz early
+/// outs: a node holds the samples [begin, end) of samples() in a ball of `radius` about
+/// `centre`. If the clearance field's lower bound at the centre exceeds the radius (plus the
+/// samples' covering radius) by d_safe, no point the node covers can be closer than d_safe, and
+/// none of its samples need be looked at. Built by median splits along the longest extent.
+class SampleTree {
+ public:
+  struct Node {
+    Eigen::Vector3d centre;
+    double radius = 0;
+    int begin = 0, end = 0;
+    int left = -1, right = -1;  ///< children, or −1 for a leaf
+    bool leaf() const { return left < 0; }
+  };
+
+  SampleTree() = default;
+  /// @param leaf_size at most this many samples in a leaf (≥ 1).
+  SampleTree(std::vector<Eigen::Vector3d> samples, int leaf_size);
+
+  /// The same tree moved by `offset` (centres and samples; radii unchanged).
+  SampleTree Translated(const Eigen::Vector3d& offset) const;
+  /// One tree over both: a root whose ball encloses the two roots' balls, and `a` and `b` as its
+  /// children (samples of `a` first). An empty side gives the other tree back.
+  static SampleTree Join(const SampleTree& a, const SampleTree& b);
+
+  const std::vector<Node>& nodes() const { return nodes_; }  ///< nodes()[0] is the root
+  /// The samples, reordered so that every node's are contiguous.
+  const std::vector<Eigen::Vector3d>& samples() const { return samples_; }
+
+ private:
+  int Build(int begin, int end, int leaf_size);
+
+  std::vector<Node> nodes_;
+  std::vector<Eigen::Vector3d> samples_;
+};
+
+}  // namespace placegrasp
