@@ -25,6 +25,7 @@ test: build
 
 # The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores).
 bench: build
+	@mkdir -p notebooks_data/bench
 	$(BUILD_DIR)/bench/placegrasp_bench --out notebooks_data/bench/latest.json \
 	  --commit $$(git rev-parse --short HEAD)
 

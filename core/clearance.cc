@@ -98,8 +98,7 @@ bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound
 }
 
 double ClearanceChecker::SampleValue(const Eigen::Vector3d& p_W) const {
-  const double value = field_->Distance(p_W);
-  return mode_ == ClearanceMode::kConservative ? value - field_->ErrorBound(p_W) : value;
+  return mode_ == ClearanceMode::kConservative ? field_->LowerBound(p_W) : field_->Distance(p_W);
 }
 
 double ClearanceChecker::DeepestEnvironmentPoint(const PreparedGripper& gripper,

@@ -55,6 +55,9 @@ class GridSdf final : public SignedDistanceField {
   double ErrorBound(const Eigen::Vector3d& p) const override {
     return Contains(p) ? error_bound_ : source_->ErrorBound(p);
   }
+  double LowerBound(const Eigen::Vector3d& p) const override {
+    return Contains(p) ? Interpolate(p, nullptr) - error_bound_ : source_->LowerBound(p);
+  }
   const GridLattice& lattice() const { return lattice_; }
   const SignedDistanceField& source() const { return *source_; }
   double exact_band() const { return exact_band_; }

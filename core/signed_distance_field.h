@@ -27,6 +27,10 @@ class SignedDistanceField {
   /// conservative clearance of clearance.h subtracts it.
   virtual double ErrorBound(const Eigen::Vector3d& /*p*/) const { return 0.0; }
 
+  /// Distance(p) − ErrorBound(p), a lower bound of the true distance, in one call (the
+  /// conservative checker's hot loop asks for nothing else).
+  virtual double LowerBound(const Eigen::Vector3d& p) const { return Distance(p) - ErrorBound(p); }
+
   /// Values at every lattice node that never exceed the field (floats rounded toward −∞): exact
   /// at nodes within `band` of the surface (|f| ≤ band), Lipschitz lower bounds f(c) − |n − c|
   /// from a block centre c elsewhere. Exact values far from the surface buy nothing for
