@@ -125,6 +125,34 @@ double KernelLookupsPerSecond(const GridSdf& grid, long lookups_per_thread) {
   return static_cast<double>(threads) * rounds * kPoints / seconds;
 }
 
+// One row of a scaling table: the conservative full map and the first-feasible filter of the
+// first `grasp_count` grasps at the given steps, sample spacing and voxel.
+nlohmann::json ScalingRow(Scene scene, const std::vector<Grasp>& all_grasps, size_t grasp_count,
+                          double step_linear, double step_angle, double spacing, double voxel) {
+  scene.sdf.sample_spacing = spacing;
+  scene.sdf.voxel = voxel;
+  const std::vector<Grasp> grasps(all_grasps.begin(),
+                                  all_grasps.begin() + std::min(grasp_count, all_grasps.size()));
+  TaskFilterOptions options;
+  options.step_linear = step_linear;
+  options.step_angle = step_angle;
+  const TaskFilterRun run = PrepareTaskFilter(scene, grasps, options);
+  const PairMap map = FullMap(grasps, run.placements, scene.object.X_WO0, *run.checker);
+  const auto start = Clock::now();
+  RunDiscreteFilter(grasps, run.placements, scene.object.X_WO0, *run.checker);
+  const double first = SecondsSince(start);
+  return {{"grasps", grasps.size()},
+          {"placements", run.placements.size()},
+          {"samples", run.checker->gripper().SurfaceSamples(0.04).size()},
+          {"sample_spacing", spacing},
+          {"voxel", voxel},
+          {"sdf_build_s", run.grid_seconds},
+          {"full_map_s", map.seconds},
+          {"first_feasible_s", first},
+          {"lookups_per_pair",
+           static_cast<double>(map.queries) / (grasps.size() * run.placements.size())}};
+}
+
 std::string CpuModel() {
   std::ifstream in("/proc/cpuinfo");
   for (std::string line; std::getline(in, line);) {
@@ -262,6 +290,38 @@ int Run(const Arguments& a) {
               100 * pair_rate * lookups_per_pair / kernel);
   std::printf("%-34s grid %.3g, cubic %.3g, exact %.3g /s\n", "field queries", grid_qps, cubic_qps,
               exact_qps);
+  // Scaling: one quantity varied at a time from the standard scene.
+  const SdfOptions sdf;
+  nlohmann::json scaling = nlohmann::json::object();
+  for (size_t n : {250, 500, 1000}) {
+    scaling["grasps"].push_back(
+        ScalingRow(scene, grasps, n, a.step_linear, a.step_angle, sdf.sample_spacing, sdf.voxel));
+  }
+  for (double f : {4.0, 2.0, 1.0}) {
+    scaling["placements"].push_back(ScalingRow(scene, grasps, grasps.size(), f * a.step_linear,
+                                               f * a.step_angle, sdf.sample_spacing, sdf.voxel));
+  }
+  for (double spacing : {0.008, 0.004, 0.002}) {
+    scaling["sample_spacing"].push_back(
+        ScalingRow(scene, grasps, grasps.size(), a.step_linear, a.step_angle, spacing, sdf.voxel));
+  }
+  for (double voxel : {0.004, 0.002, 0.001}) {
+    scaling["voxel"].push_back(ScalingRow(scene, grasps, grasps.size(), a.step_linear, a.step_angle,
+                                          sdf.sample_spacing, voxel));
+  }
+  j["scaling"] = scaling;
+  std::printf("\nscaling (conservative full map / first-feasible / grid build, seconds)\n");
+  std::printf("%-16s %6s %10s %7s %8s %9s %9s %9s %8s\n", "varied", "grasps", "placements",
+              "samples", "voxel", "map", "first", "grid", "lookups");
+  for (const auto& [name, rows] : scaling.items()) {
+    for (const auto& r : rows) {
+      std::printf("%-16s %6d %10d %7d %8.4f %9.3f %9.3f %9.3f %8.1f\n", name.c_str(),
+                  r["grasps"].get<int>(), r["placements"].get<int>(), r["samples"].get<int>(),
+                  r["voxel"].get<double>(), r["full_map_s"].get<double>(),
+                  r["first_feasible_s"].get<double>(), r["sdf_build_s"].get<double>(),
+                  r["lookups_per_pair"].get<double>());
+    }
+  }
   OutputFiles outputs;
   outputs.AddText(a.out, j.dump(1) + "\n");
   outputs.Commit();

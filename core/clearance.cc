@@ -70,11 +70,17 @@ double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double
     *count += node.end - node.begin;
     return std::max(bound, lowest - covering_radius_);
   }
-  const double left = NodeBound(tree.nodes()[node.left], X_WG);
-  const double right = NodeBound(tree.nodes()[node.right], X_WG);
+  double first_bound = NodeBound(tree.nodes()[node.left], X_WG);
+  double second_bound = NodeBound(tree.nodes()[node.right], X_WG);
   *count += 2;
-  return std::max(bound, std::min(NodeClearance(tree, node.left, left, X_WG, count),
-                                  NodeClearance(tree, node.right, right, X_WG, count)));
+  int first = node.left, second = node.right;
+  if (second_bound < first_bound) std::swap(first, second), std::swap(first_bound, second_bound);
+  // Branch and bound, exact: a child's value is at least its bound, so once the minimum so far
+  // is at most the second child's bound (or this node's), the second child cannot change
+  // max(bound, min(children)).
+  const double lowest = NodeClearance(tree, first, first_bound, X_WG, count);
+  if (lowest <= bound || lowest <= second_bound) return std::max(bound, lowest);
+  return std::max(bound, std::min(lowest, NodeClearance(tree, second, second_bound, X_WG, count)));
 }
 
 bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound,
