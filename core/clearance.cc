@@ -59,6 +59,25 @@ double ClearanceChecker::NodeBound(const SampleTree::Node& node,
   return SampleValue(X_WG * node.centre) - node.radius - covering_radius_;
 }
 
+// A node's children with their bounds, the lower bound first: where a collision is likeliest.
+struct ClearanceChecker::Children {
+  int first, second;
+  double first_bound, second_bound;
+};
+
+ClearanceChecker::Children ClearanceChecker::OrderedChildren(const SampleTree& tree,
+                                                             const SampleTree::Node& node,
+                                                             const Eigen::Isometry3d& X_WG,
+                                                             long* count) const {
+  Children c{node.left, node.right, NodeBound(tree.nodes()[node.left], X_WG),
+             NodeBound(tree.nodes()[node.right], X_WG)};
+  *count += 2;
+  if (c.second_bound < c.first_bound) {
+    std::swap(c.first, c.second), std::swap(c.first_bound, c.second_bound);
+  }
+  return c;
+}
+
 double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double bound,
                                        const Eigen::Isometry3d& X_WG, long* count) const {
   const SampleTree::Node& node = tree.nodes()[index];
@@ -70,17 +89,14 @@ double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double
     *count += node.end - node.begin;
     return std::max(bound, lowest - covering_radius_);
   }
-  double first_bound = NodeBound(tree.nodes()[node.left], X_WG);
-  double second_bound = NodeBound(tree.nodes()[node.right], X_WG);
-  *count += 2;
-  int first = node.left, second = node.right;
-  if (second_bound < first_bound) std::swap(first, second), std::swap(first_bound, second_bound);
+  const Children c = OrderedChildren(tree, node, X_WG, count);
   // Branch and bound, exact: a child's value is at least its bound, so once the minimum so far
   // is at most the second child's bound (or this node's), the second child cannot change
   // max(bound, min(children)).
-  const double lowest = NodeClearance(tree, first, first_bound, X_WG, count);
-  if (lowest <= bound || lowest <= second_bound) return std::max(bound, lowest);
-  return std::max(bound, std::min(lowest, NodeClearance(tree, second, second_bound, X_WG, count)));
+  const double lowest = NodeClearance(tree, c.first, c.first_bound, X_WG, count);
+  if (lowest <= bound || lowest <= c.second_bound) return std::max(bound, lowest);
+  return std::max(bound,
+                  std::min(lowest, NodeClearance(tree, c.second, c.second_bound, X_WG, count)));
 }
 
 bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound,
@@ -95,12 +111,9 @@ bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound
     }
     return true;
   }
-  double left = NodeBound(tree.nodes()[node.left], X_WG);
-  double right = NodeBound(tree.nodes()[node.right], X_WG);
-  *count += 2;
-  int first = node.left, second = node.right;
-  if (right < left) std::swap(first, second), std::swap(left, right);
-  return NodeClear(tree, first, left, X_WG, count) && NodeClear(tree, second, right, X_WG, count);
+  const Children c = OrderedChildren(tree, node, X_WG, count);
+  return NodeClear(tree, c.first, c.first_bound, X_WG, count) &&
+         NodeClear(tree, c.second, c.second_bound, X_WG, count);
 }
 
 double ClearanceChecker::SampleValue(const Eigen::Vector3d& p_W) const {

@@ -85,6 +85,9 @@ class ClearanceChecker {
   double SampleValue(const Eigen::Vector3d& p_W) const;
   /// L(node) of bound H at the gripper pose.
   double NodeBound(const SampleTree::Node& node, const Eigen::Isometry3d& X_WG) const;
+  struct Children;
+  Children OrderedChildren(const SampleTree& tree, const SampleTree::Node& node,
+                           const Eigen::Isometry3d& X_WG, long* count) const;
   double NodeClearance(const SampleTree& tree, int node, double bound,
                        const Eigen::Isometry3d& X_WG, long* count) const;
   bool NodeClear(const SampleTree& tree, int node, double bound, const Eigen::Isometry3d& X_WG,

@@ -394,7 +394,9 @@ std::vector<Grasp> DetectMultiviewGrasps(const TriangleMesh& mesh_O, const Eigen
   options.Validate();
   TriangleMesh mesh_W = mesh_O;
   for (Eigen::Vector3d& v : mesh_W.vertices) v = X_WO0 * v;
-  const MeshSdf object_W(mesh_W, "the object mesh");
+  // One exact field in O serves both the rendering (cameras moved into O) and the mesh test.
+  const MeshSdf object_O(mesh_O, "the object mesh");
+  const Eigen::Isometry3d X_O0W = X_WO0.inverse();
   const auto cameras = DetectorCameras(mesh_W, options);
   std::vector<DepthImage> views;
   std::vector<std::string> names;
@@ -403,7 +405,9 @@ std::vector<Grasp> DetectMultiviewGrasps(const TriangleMesh& mesh_O, const Eigen
     double farthest = 0;
     for (const Eigen::Vector3d& v : mesh_W.vertices)
       farthest = std::max(farthest, (v - eye).norm());
-    views.push_back(RenderDepth(object_W, cameras[k].first, cameras[k].second, 1.01 * farthest));
+    views.push_back(
+        RenderDepth(object_O, cameras[k].first, X_O0W * cameras[k].second, 1.01 * farthest));
+    views.back().X_WC = cameras[k].second;
     std::ostringstream name;
     name << "multiview view " << k + 1 << "/" << cameras.size();
     if (k == 0) {
@@ -418,11 +422,9 @@ std::vector<Grasp> DetectMultiviewGrasps(const TriangleMesh& mesh_O, const Eigen
   }
   // The object is known exactly here, so every lifted grasp is also held to the mesh's
   // antipodal test: the depth images cannot show how a wall continues below its top.
-  const MeshSdf object_O(mesh_O, "the object mesh");
   const GripperModel model(gripper, 0.004);
   AntipodalCheckOptions check;
   check.friction = options.friction;
-  const Eigen::Isometry3d X_O0W = X_WO0.inverse();
   const GraspVerifier verify = [&](const Grasp& g) {
     return CheckAntipodal(object_O, model, X_O0W * g.X_WG, g.width, check).ok;
   };
