@@ -165,38 +165,32 @@ struct Arguments {
   int grasps = 1000;
   double step_linear = 0.002, step_angle = 0.025;  // 31 × 33 = 1,023 placements
   long fcl_pairs = 0;                              // 0: every pair
+  std::string real_config = "experiments/configs/ycb_mug_ndf_rack.yaml";
+  long real_fcl_pairs = 20000;  // FCL on the rack mesh is slower
   std::string out = "notebooks_data/bench/latest.json", commit = "unknown";
 };
 
-int Run(const Arguments& a) {
-  Scene scene = MugHangingTask();
-  scene.grasps.count = a.grasps;
-  auto start = Clock::now();
-  const std::vector<Grasp> grasps = CandidateGrasps(scene);
-  const double grasp_seconds = SecondsSince(start);
-
-  TaskFilterOptions options;
-  options.step_linear = a.step_linear;
-  options.step_angle = a.step_angle;
-  const TaskFilterRun run = PrepareTaskFilter(scene, grasps, options);
+// The map figures of one scene: both full maps, the first-feasible filter, and FCL over the
+// same pairs (all, or `fcl_pairs` evenly spread). `run` receives the conservative preparation.
+nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
+                          TaskFilterOptions options, long fcl_pairs, TaskFilterRun* run) {
+  *run = PrepareTaskFilter(scene, grasps, options);
   options.mode = ClearanceMode::kNominal;
   const TaskFilterRun nominal_run = PrepareTaskFilter(scene, grasps, options);
-  const std::vector<Placement>& placements = run.placements;
+  const std::vector<Placement>& placements = run->placements;
   const size_t pairs = grasps.size() * placements.size();
-  std::fprintf(stderr, "%zu grasps (%.1f s) x %zu placements = %zu pairs; grid %.2f s\n",
-               grasps.size(), grasp_seconds, placements.size(), pairs, run.grid_seconds);
+  std::fprintf(stderr, "%zu grasps x %zu placements = %zu pairs; grid %.2f s\n", grasps.size(),
+               placements.size(), pairs, run->grid_seconds);
 
-  const PairMap conservative = FullMap(grasps, placements, scene.object.X_WO0, *run.checker);
+  const PairMap conservative = FullMap(grasps, placements, scene.object.X_WO0, *run->checker);
   const PairMap nominal = FullMap(grasps, placements, scene.object.X_WO0, *nominal_run.checker);
-  start = Clock::now();
-  const DiscreteFilterResult first =
-      RunDiscreteFilter(grasps, placements, scene.object.X_WO0, *run.checker);
+  auto start = Clock::now();
+  RunDiscreteFilter(grasps, placements, scene.object.X_WO0, *run->checker);
   const double first_feasible_seconds = SecondsSince(start);
 
-  // FCL over the same pairs (all of them, or an evenly spread subset).
-  const size_t fcl_count = a.fcl_pairs > 0 ? std::min<size_t>(a.fcl_pairs, pairs) : pairs;
+  const size_t fcl_count = fcl_pairs > 0 ? std::min<size_t>(fcl_pairs, pairs) : pairs;
   const ExactClearance fcl(scene.environment);
-  const GripperModel& gripper = run.checker->gripper();
+  const GripperModel& gripper = run->checker->gripper();
   std::vector<double> exact(fcl_count);
   start = Clock::now();
   tbb::parallel_for(size_t{0}, fcl_count, [&](size_t n) {
@@ -210,15 +204,68 @@ int Run(const Arguments& a) {
   double tightest = std::numeric_limits<double>::infinity();
   for (size_t n = 0; n < fcl_count; ++n) {
     const size_t pair = n * pairs / fcl_count;
-    const bool truth = exact[n] >= run.d_safe;
+    const bool truth = exact[n] >= run->d_safe;
     fcl_clear += truth;
     agree += static_cast<bool>(nominal.clear[pair]) == truth;
     if (conservative.clear[pair]) {
       false_feasible += !truth;
-      tightest = std::min(tightest, exact[n] - run.d_safe);
+      tightest = std::min(tightest, exact[n] - run->d_safe);
     }
   }
   const double fcl_full_map_seconds = fcl_seconds * pairs / fcl_count;
+  return {{"grasps", grasps.size()},
+          {"placements", placements.size()},
+          {"pairs", pairs},
+          {"d_safe", run->d_safe},
+          {"voxel", run->grid->lattice().voxel},
+          {"sdf_build_s", run->grid_seconds},
+          {"full_map_s", conservative.seconds},
+          {"full_map_nominal_s", nominal.seconds},
+          {"first_feasible_s", first_feasible_seconds},
+          {"fcl_pairs_measured", fcl_count},
+          {"fcl_full_map_s", fcl_full_map_seconds},
+          {"speedup_vs_fcl", fcl_full_map_seconds / conservative.seconds},
+          {"speedup_vs_fcl_nominal", fcl_full_map_seconds / nominal.seconds},
+          {"agreement_nominal", static_cast<double>(agree) / fcl_count},
+          {"false_feasible_conservative", false_feasible},
+          {"tightest_conservative_margin_m", std::isfinite(tightest) ? tightest : -1.0},
+          {"fcl_clear_fraction", static_cast<double>(fcl_clear) / fcl_count},
+          {"conservative_clear_pairs",
+           std::count(conservative.clear.begin(), conservative.clear.end(), 1)},
+          {"nominal_clear_pairs", std::count(nominal.clear.begin(), nominal.clear.end(), 1)},
+          {"pair_checks_per_s", pairs / conservative.seconds},
+          {"sdf_lookups_per_pair", static_cast<double>(conservative.queries) / pairs}};
+}
+
+void PrintMapFigures(const nlohmann::json& m) {
+  std::printf("%-34s %d x %d = %d pairs\n", "grasps x placements", m["grasps"].get<int>(),
+              m["placements"].get<int>(), m["pairs"].get<int>());
+  std::printf("%-34s %.3f s\n", "sdf grid build", m["sdf_build_s"].get<double>());
+  std::printf("%-34s %.3f s (nominal %.3f s)\n", "full map, conservative",
+              m["full_map_s"].get<double>(), m["full_map_nominal_s"].get<double>());
+  std::printf("%-34s %.3f s\n", "first-feasible filter", m["first_feasible_s"].get<double>());
+  std::printf("%-34s %.1f s (%d pairs measured)\n", "FCL full map",
+              m["fcl_full_map_s"].get<double>(), m["fcl_pairs_measured"].get<int>());
+  std::printf("%-34s %.0fx (nominal %.0fx)\n", "speedup vs FCL", m["speedup_vs_fcl"].get<double>(),
+              m["speedup_vs_fcl_nominal"].get<double>());
+  std::printf("%-34s %.5f\n", "agreement nominal vs FCL", m["agreement_nominal"].get<double>());
+  std::printf("%-34s %d\n", "false feasible (conservative)",
+              m["false_feasible_conservative"].get<int>());
+  std::printf("%-34s %.3g /s (%.1f lookups a pair)\n", "pair checks",
+              m["pair_checks_per_s"].get<double>(), m["sdf_lookups_per_pair"].get<double>());
+}
+
+int Run(const Arguments& a) {
+  Scene scene = MugHangingTask();
+  scene.grasps.count = a.grasps;
+  const std::vector<Grasp> grasps = CandidateGrasps(scene);
+  TaskFilterOptions options;
+  options.step_linear = a.step_linear;
+  options.step_angle = a.step_angle;
+  TaskFilterRun run;
+  nlohmann::json j = MapFigures(scene, grasps, options, a.fcl_pairs, &run);
+  const std::vector<Placement>& placements = run.placements;
+  PrintMapFigures(j);
 
   // Field throughput at points where the gripper goes: the samples of the first grasps at g_f.
   std::vector<Eigen::Vector3d> points;
@@ -238,58 +285,35 @@ int Run(const Arguments& a) {
   const double exact_qps = QueriesPerSecond(*run.exact_field, few);
   const double kernel = KernelLookupsPerSecond(*run.grid, 200000000);
 
-  const double pair_rate = pairs / conservative.seconds;
-  const double lookups_per_pair = static_cast<double>(conservative.queries) / pairs;
-  nlohmann::json j = {
-      {"commit", a.commit},
-      {"scene", "mug-hanging (built in), antipodal grasps seed 7"},
-      {"grasps", grasps.size()},
-      {"placements", placements.size()},
-      {"pairs", pairs},
-      {"d_safe", run.d_safe},
-      {"voxel", run.grid->lattice().voxel},
-      {"sdf_build_s", run.grid_seconds},
-      {"full_map_s", conservative.seconds},
-      {"full_map_nominal_s", nominal.seconds},
-      {"first_feasible_s", first_feasible_seconds},
-      {"fcl_pairs_measured", fcl_count},
-      {"fcl_full_map_s", fcl_full_map_seconds},
-      {"speedup_vs_fcl", fcl_full_map_seconds / conservative.seconds},
-      {"speedup_vs_fcl_nominal", fcl_full_map_seconds / nominal.seconds},
-      {"agreement_nominal", static_cast<double>(agree) / fcl_count},
-      {"false_feasible_conservative", false_feasible},
-      {"tightest_conservative_margin_m", std::isfinite(tightest) ? tightest : -1.0},
-      {"fcl_clear_fraction", static_cast<double>(fcl_clear) / fcl_count},
-      {"conservative_clear_pairs",
-       std::count(conservative.clear.begin(), conservative.clear.end(), 1)},
-      {"nominal_clear_pairs", std::count(nominal.clear.begin(), nominal.clear.end(), 1)},
-      {"pair_checks_per_s", pair_rate},
-      {"sdf_lookups_per_pair", lookups_per_pair},
-      {"grid_queries_per_s", grid_qps},
-      {"cubic_queries_per_s", cubic_qps},
-      {"exact_field_queries_per_s", exact_qps},
-      {"kernel_lookups_per_s", kernel},
-      {"pair_lookups_fraction_of_kernel", pair_rate * lookups_per_pair / kernel},
-      {"first_feasible_selected", first.selected},
-      {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu", CpuModel()}}}};
-
-  std::printf("%-34s %zu x %zu = %zu pairs\n", "grasps x placements", grasps.size(),
-              placements.size(), pairs);
-  std::printf("%-34s %.3f s\n", "sdf grid build", run.grid_seconds);
-  std::printf("%-34s %.3f s (nominal %.3f s)\n", "full map, conservative", conservative.seconds,
-              nominal.seconds);
-  std::printf("%-34s %.3f s\n", "first-feasible filter", first_feasible_seconds);
-  std::printf("%-34s %.1f s (%zu pairs measured)\n", "FCL full map", fcl_full_map_seconds,
-              fcl_count);
-  std::printf("%-34s %.0fx (nominal %.0fx)\n", "speedup vs FCL",
-              fcl_full_map_seconds / conservative.seconds, fcl_full_map_seconds / nominal.seconds);
-  std::printf("%-34s %.5f\n", "agreement nominal vs FCL", static_cast<double>(agree) / fcl_count);
-  std::printf("%-34s %ld\n", "false feasible (conservative)", false_feasible);
-  std::printf("%-34s %.3g /s (%.1f lookups a pair)\n", "pair checks", pair_rate, lookups_per_pair);
+  const double pair_lookups =
+      j["pair_checks_per_s"].get<double>() * j["sdf_lookups_per_pair"].get<double>();
+  j["commit"] = a.commit;
+  j["scene"] = "mug-hanging (built in), antipodal grasps seed 7";
+  j["grid_queries_per_s"] = grid_qps;
+  j["cubic_queries_per_s"] = cubic_qps;
+  j["exact_field_queries_per_s"] = exact_qps;
+  j["kernel_lookups_per_s"] = kernel;
+  j["pair_lookups_fraction_of_kernel"] = pair_lookups / kernel;
+  j["machine"] = {{"cores", std::thread::hardware_concurrency()}, {"cpu", CpuModel()}};
   std::printf("%-34s %.3g /s (pairs use %.1f%% of it)\n", "raw trilinear kernel (in cache)", kernel,
-              100 * pair_rate * lookups_per_pair / kernel);
+              100 * pair_lookups / kernel);
   std::printf("%-34s grid %.3g, cubic %.3g, exact %.3g /s\n", "field queries", grid_qps, cubic_qps,
               exact_qps);
+
+  // The real-mesh config (YCB mug on the NDF rack), when the shared meshes are there.
+  try {
+    const Scene real = LoadScene(a.real_config);
+    const std::vector<Grasp> real_grasps = CandidateGrasps(real);
+    TaskFilterRun real_run;
+    std::printf("\nreal-mesh config %s\n", a.real_config.c_str());
+    j["real_mesh"] = MapFigures(real, real_grasps, options, a.real_fcl_pairs, &real_run);
+    j["real_mesh"]["config"] = a.real_config;
+    PrintMapFigures(j["real_mesh"]);
+  } catch (const std::invalid_argument& e) {
+    std::printf("\nreal-mesh config skipped: %s\n", e.what());
+    j["real_mesh"] = {{"skipped", e.what()}};
+  }
+
   // Scaling: one quantity varied at a time from the standard scene.
   const SdfOptions sdf;
   nlohmann::json scaling = nlohmann::json::object();
@@ -339,6 +363,9 @@ int main(int argc, char** argv) {
   app.add_option("--step-linear", a.step_linear, "linear step [m]")->capture_default_str();
   app.add_option("--step-angle", a.step_angle, "rotation step [rad]")->capture_default_str();
   app.add_option("--fcl-pairs", a.fcl_pairs, "pairs FCL decides (0: all)")->capture_default_str();
+  app.add_option("--real-config", a.real_config, "the real-mesh scene")->capture_default_str();
+  app.add_option("--real-fcl-pairs", a.real_fcl_pairs, "pairs FCL decides there (0: all)")
+      ->capture_default_str();
   app.add_option("--out", a.out, "JSON output")->capture_default_str();
   app.add_option("--commit", a.commit, "code version recorded")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
