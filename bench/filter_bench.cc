@@ -275,7 +275,7 @@ int Run(const Arguments& a) {
       const Grasp& g = grasps[n % grasps.size()];
       const Placement& p = placements[(n * 7919) % placements.size()];
       const Eigen::Isometry3d X_WG = p.X_WOf * scene.object.X_WO0.inverse() * g.X_WG;
-      for (const Eigen::Vector3d& q : prepared.samples_G) points.push_back(X_WG * q);
+      for (const Eigen::Vector3d& q : prepared.tree.samples()) points.push_back(X_WG * q);
     }
   }
   const CubicGridSdf cubic(run.grid);

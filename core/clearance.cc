@@ -51,7 +51,7 @@ PreparedGripper ClearanceChecker::Prepare(double width) const {
     tree = SampleTree::Join(tree, box_trees_[b].Translated(boxes[b].X_GB.translation() -
                                                            boxes_at_zero_[b].X_GB.translation()));
   }
-  return {width, gripper_.SurfaceSamples(width), std::move(tree), GripperBoxesSdf(boxes)};
+  return {width, std::move(tree), GripperBoxesSdf(boxes)};
 }
 
 double ClearanceChecker::NodeBound(const SampleTree::Node& node,

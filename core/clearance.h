@@ -20,11 +20,11 @@ const char* ToString(ClearanceMode mode);
 /// @throws std::invalid_argument for anything but "conservative" or "nominal".
 ClearanceMode ClearanceModeFromString(const std::string& name);
 
-/// The gripper at one grasp's width, prepared once per grasp: surface samples p_Gj (fingertips
-/// first), the same samples in a bounding-ball hierarchy, and the boxes' own SDF.
+/// The gripper at one grasp's width, prepared once per grasp: its surface samples p_Gj in a
+/// bounding-ball hierarchy, and the boxes' own SDF. (GripperModel::SurfaceSamples gives the
+/// same samples in their own order; sorting them per grasp is what preparing avoids.)
 struct PreparedGripper {
   double width = 0;
-  std::vector<Eigen::Vector3d> samples_G;
   SampleTree tree;
   GripperBoxesSdf boxes;
 };

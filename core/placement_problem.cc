@@ -45,8 +45,10 @@ void PlacementProblemOptions::Validate(int dimension) const {
   }
   if (!preferred.allFinite()) throw std::invalid_argument("preferred θ must be finite");
   if (!(prune_beyond >= 0)) {
-    throw std::invalid_argument("prune_beyond must be a non-negative length in metres (or "
-                                "infinity), got " + std::to_string(prune_beyond));
+    throw std::invalid_argument(
+        "prune_beyond must be a non-negative length in metres (or "
+        "infinity), got " +
+        std::to_string(prune_beyond));
   }
   if (!(buffer >= 0) || !std::isfinite(buffer)) {
     throw std::invalid_argument("buffer must be a non-negative length in metres, got " +
@@ -81,7 +83,9 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
   if (!field_) throw std::invalid_argument("a placement problem needs a signed distance field");
   if (options_.preferred.size() == 0) options_.preferred = CentreTheta();
   std::vector<Eigen::Vector3d> points;
-  for (const Eigen::Vector3d& p_G : gripper_.samples_G) points.push_back(X_O0G_ * p_G);
+  for (const Eigen::Vector3d& p_G : checker_.gripper().SurfaceSamples(gripper_.width)) {
+    points.push_back(X_O0G_ * p_G);
+  }
   const size_t gripper_count = points.size();
   points.insert(points.end(), options_.object_samples_O.begin(), options_.object_samples_O.end());
   total_points_ = static_cast<int>(points.size());

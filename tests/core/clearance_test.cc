@@ -122,7 +122,7 @@ TEST(ClearanceChecker, FindsAnEnvironmentPartHiddenInsideThePalm) {
                                    gripper, mode, 0.005);
     const PreparedGripper prepared = checker.Prepare(0.04);
     double nearest_sample = 1e9;
-    for (const auto& p : prepared.samples_G) {
+    for (const auto& p : prepared.tree.samples()) {
       nearest_sample = std::min(nearest_sample, environment.field()->Distance(p));
     }
     ASSERT_GT(nearest_sample, 0.02);  // the samples alone would call this clear

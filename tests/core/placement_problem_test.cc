@@ -94,7 +94,7 @@ TEST(PlacementProblem, ConstraintJacobianMatchesFiniteDifferencesForEveryObjecti
       options.prune_beyond = std::numeric_limits<double>::infinity();
       const PlacementProblem problem(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
                                      f.environment.field(), options);
-      ASSERT_EQ(problem.num_constraints(), static_cast<int>(f.gripper.samples_G.size()) + 2);
+      ASSERT_EQ(problem.num_constraints(), static_cast<int>(f.gripper.tree.samples().size()) + 2);
       // Range ends included: the Jacobian holds at the bounds too.
       for (double fraction : {0.0, 0.37, 1.0}) {
         Eigen::VectorXd x = problem.InitialPoint(ThetaAt(set, fraction));
@@ -138,7 +138,7 @@ TEST(PlacementProblem, ConstraintsAreTheCheckersSampleBound) {
     const Eigen::VectorXd theta = ThetaAt(set, fraction);
     const Eigen::Isometry3d X_WGf = set.Pose(theta) * f.X_WO0.inverse() * f.X_WG0;
     double lowest = std::numeric_limits<double>::infinity();
-    for (const auto& p_G : f.gripper.samples_G) {
+    for (const auto& p_G : f.gripper.tree.samples()) {
       lowest = std::min(lowest, f.environment.field()->Distance(X_WGf * p_G));
     }
     // Exact field: c_j = f(q_j) − d_safe − r_c − buffer, so min c = B − d_safe − buffer with

@@ -89,7 +89,7 @@ TEST(SampleTree, TheCheckersTreeHoldsTheGrippersSamplesAndSavesLookups) {
   long queries = 0;
   ASSERT_TRUE(checker.IsClear(prepared, X_WG, &queries));
   EXPECT_GE(checker.Clearance(prepared, X_WG), 0.005);
-  EXPECT_LT(queries, static_cast<long>(prepared.samples_G.size()) / 4);
+  EXPECT_LT(queries, static_cast<long>(prepared.tree.samples().size()) / 4);
 }
 
 }  // namespace

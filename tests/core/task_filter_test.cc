@@ -1,4 +1,3 @@
-#include "core/grasp_proposals.h"
 #include "core/task_filter.h"
 
 #include <gtest/gtest.h>
@@ -6,6 +5,7 @@
 #include <fstream>
 #include <regex>
 
+#include "core/grasp_proposals.h"
 #include "core/result_output.h"
 #include "test_utilities/test_data.h"
 
