@@ -281,12 +281,14 @@ bool IsSceneFile(const std::string& path) {
   return extension == ".yaml" || extension == ".yml";
 }
 
-ObjectKind ObjectKindFromString(const std::string& kind, const TriangleMesh& mesh) {
-  if (kind == "mug") return ObjectKind::kMug;
-  if (kind == "connector") return ObjectKind::kConnector;
-  if (kind == "none") return ObjectKind::kNone;
+ObjectKind KindOption(const std::string& kind, const TriangleMesh& mesh) {
   if (kind == "auto") return LooksLikeMug(mesh) ? ObjectKind::kMug : ObjectKind::kNone;
-  throw std::invalid_argument("--kind '" + kind + "' is unknown; use auto, mug, connector or none");
+  try {
+    return ObjectKindFromString(kind);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("--kind '" + kind +
+                                "' is unknown; use auto, mug, connector or none");
+  }
 }
 
 // `placegrasp grasps`: propose grasps on a scene's object or a bare mesh (frame O = world).
@@ -315,7 +317,7 @@ int RunGrasps(const GraspsArguments& a) {
     scene.grasps.detector = "multiview";
   }
   if (a.kind != "auto" || !IsSceneFile(a.input)) {
-    scene.object.kind = ObjectKindFromString(a.kind, scene.object.mesh_O);
+    scene.object.kind = KindOption(a.kind, scene.object.mesh_O);
   }
   GraspSource& source = scene.grasps;
   if (a.detector) source.file.clear(), source.detector = *a.detector;

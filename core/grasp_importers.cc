@@ -56,15 +56,21 @@ Eigen::Isometry3d ToGripperFrame(const Eigen::Matrix3d& R_WF, const Eigen::Vecto
   return X_WG;
 }
 
-// One Contact-GraspNet grasp: its 4 × 4 Franka-hand pose M, width and score.
-Grasp ContactGraspNetGrasp(const std::string& path, const std::string& row, int id,
-                           const Eigen::Matrix4d& M, double width, double score,
-                           const GripperGeometry& gripper, double fingertip_depth) {
+// The pose a 4 × 4 matrix in a file stands for; its rotation is checked by the callers.
+Eigen::Isometry3d MatrixPose(const std::string& path, const std::string& row,
+                             const Eigen::Matrix4d& M) {
   if (!M.allFinite() || (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) {
     throw std::invalid_argument(path + ": " + row +
                                 ": not a rigid transform (NaN, or last row not 0 0 0 1)");
   }
-  const Eigen::Isometry3d X_WF(M);
+  return Eigen::Isometry3d(M);
+}
+
+// One Contact-GraspNet grasp: its 4 × 4 Franka-hand pose M, width and score.
+Grasp ContactGraspNetGrasp(const std::string& path, const std::string& row, int id,
+                           const Eigen::Matrix4d& M, double width, double score,
+                           const GripperGeometry& gripper, double fingertip_depth) {
+  const Eigen::Isometry3d X_WF = MatrixPose(path, row, M);
   try {
     CheckRigidTransform(X_WF, "its rotation");
   } catch (const std::invalid_argument& e) {
@@ -214,11 +220,7 @@ std::vector<Grasp> ImportGraspCsv(const std::string& path, const GripperGeometry
     }
     Eigen::Matrix4d M;
     for (int k = 0; k < 16; ++k) M(k / 4, k % 4) = cells[k];
-    if (!M.allFinite() || (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) {
-      throw std::invalid_argument(path + ": " + row +
-                                  ": not a rigid transform (NaN, or last row not 0 0 0 1)");
-    }
-    grasps.push_back(Checked(path, row, static_cast<int>(grasps.size()), Eigen::Isometry3d(M),
+    grasps.push_back(Checked(path, row, static_cast<int>(grasps.size()), MatrixPose(path, row, M),
                              cells[16], cells[17], gripper));
   }
   return grasps;

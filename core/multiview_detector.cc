@@ -277,16 +277,11 @@ bool HoldsSeenPointInside(const GripperModel& gripper, const Grasp& grasp,
                           const std::vector<Eigen::Vector3d>& points_W, double tolerance) {
   const Eigen::Vector3d centre_W = grasp.X_WG * gripper.BoundingSphereCentre();
   const double radius = gripper.BoundingSphereRadius();
-  const std::vector<GripperBox> boxes = gripper.Boxes(grasp.width);
-  std::vector<Eigen::Isometry3d> X_BW;
-  for (const GripperBox& box : boxes) X_BW.push_back((grasp.X_WG * box.X_GB).inverse());
+  const GripperBoxesSdf boxes(gripper.Boxes(grasp.width));
+  const Eigen::Isometry3d X_GW = grasp.X_WG.inverse();
   for (const Eigen::Vector3d& p_W : points_W) {
     if ((p_W - centre_W).squaredNorm() > radius * radius) continue;
-    for (size_t b = 0; b < boxes.size(); ++b) {
-      const Eigen::Vector3d depth =
-          0.5 * boxes[b].size - (X_BW[b] * p_W).cwiseAbs() - Eigen::Vector3d::Constant(tolerance);
-      if ((depth.array() > 0).all()) return true;
-    }
+    if (boxes.Distance(X_GW * p_W) < -tolerance) return true;
   }
   return false;
 }

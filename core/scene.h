@@ -33,6 +33,9 @@ struct EnvironmentPart {
 /// What kind of object a scene holds, for part labels: `mug` (handle, rim, body, bottom),
 /// `connector` (top, side) or none.
 enum class ObjectKind { kNone, kMug, kConnector };
+const char* ToString(ObjectKind kind);
+/// @throws std::invalid_argument "unknown kind 'K'; use mug, connector or none".
+ObjectKind ObjectKindFromString(const std::string& kind);
 
 struct SceneObject {
   std::optional<MugParameters> procedural_mug;  ///< set when the object is `procedural: {mug}`

@@ -16,6 +16,26 @@
 #include "core/yaml_file.h"
 
 namespace placegrasp {
+
+const char* ToString(ObjectKind kind) {
+  switch (kind) {
+    case ObjectKind::kMug:
+      return "mug";
+    case ObjectKind::kConnector:
+      return "connector";
+    case ObjectKind::kNone:
+      return "none";
+  }
+  return "?";
+}
+
+ObjectKind ObjectKindFromString(const std::string& kind) {
+  for (ObjectKind k : {ObjectKind::kMug, ObjectKind::kConnector, ObjectKind::kNone}) {
+    if (kind == ToString(k)) return k;
+  }
+  throw std::invalid_argument("unknown kind '" + kind + "'; use mug, connector or none");
+}
+
 namespace {
 
 // The positive-length keys of the mug, gripper and sdf sections. Each table serves reading,
@@ -261,16 +281,10 @@ SceneObject ReadObject(const SceneReader& in, const YAML::Node& node) {
   object.X_WO0 = in.Pose(in.Required(node, "pose", "object"), "object.pose");
   if (object.procedural_mug) object.kind = ObjectKind::kMug;
   if (node["kind"]) {
-    const std::string kind = in.String(node["kind"], "object.kind");
-    if (kind == "mug") {
-      object.kind = ObjectKind::kMug;
-    } else if (kind == "connector") {
-      object.kind = ObjectKind::kConnector;
-    } else if (kind == "none") {
-      object.kind = ObjectKind::kNone;
-    } else {
-      in.Fail(node["kind"], "object.kind",
-              "unknown kind '" + kind + "'; use mug, connector or none");
+    try {
+      object.kind = ObjectKindFromString(in.String(node["kind"], "object.kind"));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["kind"], "object.kind", e.what());
     }
   }
   if (node["mug_frame"]) {
@@ -555,10 +569,7 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
   out << YAML::Key << "pose" << YAML::Value;
   EmitPose(out, scene.object.X_WO0);
   const ObjectKind kind = scene.object.kind;
-  out << YAML::Key << "kind" << YAML::Value
-      << (kind == ObjectKind::kMug         ? "mug"
-          : kind == ObjectKind::kConnector ? "connector"
-                                           : "none");
+  out << YAML::Key << "kind" << YAML::Value << ToString(kind);
   if (scene.object.mug_frame) {
     const MugFrame& f = *scene.object.mug_frame;
     out << YAML::Key << "mug_frame" << YAML::Value << YAML::BeginMap << YAML::Key << "base"
