@@ -23,12 +23,13 @@ demo: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
-# The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores).
+# The benchmark suite of notebooks_data/bench (about 2 minutes on 2 cores).
 bench: build
 	@mkdir -p notebooks_data/bench
 	$(BUILD_DIR)/bench/placegrasp_bench --out notebooks_data/bench/latest.json \
 	  --commit $$(git rev-parse --short HEAD)
 
+# The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores).
 experiment-solvers: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/solver_comparison.yaml \
 	  --out-dir notebooks_data/solver_comparison --commit $$(git rev-parse --short HEAD)

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -21,6 +22,8 @@
 #include "core/grasp_proposals.h"
 #include "core/task_filter.h"
 #include "experiments/default_tasks.h"
+#include "solvers/solver_filter.h"
+#include "solvers/solver_registry.h"
 
 namespace placegrasp {
 namespace {
@@ -153,6 +156,50 @@ nlohmann::json ScalingRow(Scene scene, const std::vector<Grasp>& all_grasps, siz
            static_cast<double>(map.queries) / (grasps.size() * run.placements.size())}};
 }
 
+// Per-grasp solve times of every built method on the first `count` grasps of the scene, at the
+// run's steps and the CLI's solver defaults but a `max_seconds` cap. The solver filter runs in
+// parallel over grasps (serially for backends that are not thread-safe); each grasp's time is
+// the solver's own clock, so the figures are per grasp, not per wall second.
+nlohmann::json SolverTimes(const Scene& scene, const TaskFilterRun& run, size_t count,
+                           double max_seconds) {
+  const std::vector<Grasp> grasps(run.grasps.begin(),
+                                  run.grasps.begin() + std::min(count, run.grasps.size()));
+  const auto field = SolverFieldFor(run, SolverField::kCubic);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const std::string& method : PlacementSolverNames()) {
+    SolverOptions options;
+    options.max_seconds = max_seconds;
+    const auto solver = MakePlacementSolver(method, OptionsForRun(method, options, run.steps));
+    if (!solver->available()) {
+      rows.push_back({{"method", method}, {"skipped", solver->unavailable_reason()}});
+      continue;
+    }
+    std::vector<SolvedGrasp> solved;
+    const auto start = Clock::now();
+    RunSolverFilter(grasps, scene.placing_set, scene.object.X_WO0, *run.checker, field, *solver, {},
+                    &solved);
+    const double wall = SecondsSince(start);
+    std::vector<double> seconds;
+    long feasible = 0;
+    for (const SolvedGrasp& s : solved) {
+      if (!s.searched) continue;
+      seconds.push_back(s.result.seconds);
+      feasible += s.result.feasible();
+    }
+    std::sort(seconds.begin(), seconds.end());
+    const auto quantile = [&](double q) {
+      return seconds.empty() ? 0.0 : seconds[static_cast<size_t>(q * (seconds.size() - 1))];
+    };
+    rows.push_back({{"method", method},
+                    {"grasps_searched", seconds.size()},
+                    {"feasible", feasible},
+                    {"median_s_per_grasp", quantile(0.5)},
+                    {"p90_s_per_grasp", quantile(0.9)},
+                    {"wall_s", wall}});
+  }
+  return rows;
+}
+
 std::string CpuModel() {
   std::ifstream in("/proc/cpuinfo");
   for (std::string line; std::getline(in, line);) {
@@ -167,6 +214,8 @@ struct Arguments {
   long fcl_pairs = 0;                              // 0: every pair
   std::string real_config = "experiments/configs/ycb_mug_ndf_rack.yaml";
   long real_fcl_pairs = 20000;  // FCL on the rack mesh is slower
+  int solver_grasps = 40;
+  double solver_max_seconds = 0.5;
   std::string out = "notebooks_data/bench/latest.json", commit = "unknown";
 };
 
@@ -300,6 +349,23 @@ int Run(const Arguments& a) {
   std::printf("%-34s grid %.3g, cubic %.3g, exact %.3g /s\n", "field queries", grid_qps, cubic_qps,
               exact_qps);
 
+  std::printf(
+      "\nsolver time per grasp (the first %d grasps, searched when they clear at g0; cap %.2g s)\n",
+      a.solver_grasps, a.solver_max_seconds);
+  std::printf("%-14s %8s %9s %12s %12s\n", "method", "searched", "feasible", "median [ms]",
+              "p90 [ms]");
+  j["solvers"] = SolverTimes(scene, run, a.solver_grasps, a.solver_max_seconds);
+  for (const auto& r : j["solvers"]) {
+    if (r.contains("skipped")) {
+      std::printf("%-14s not built\n", r["method"].get<std::string>().c_str());
+      continue;
+    }
+    std::printf("%-14s %8d %9d %12.3f %12.3f\n", r["method"].get<std::string>().c_str(),
+                r["grasps_searched"].get<int>(), r["feasible"].get<int>(),
+                1e3 * r["median_s_per_grasp"].get<double>(),
+                1e3 * r["p90_s_per_grasp"].get<double>());
+  }
+
   // The real-mesh config (YCB mug on the NDF rack), when the shared meshes are there.
   try {
     const Scene real = LoadScene(a.real_config);
@@ -365,6 +431,10 @@ int main(int argc, char** argv) {
   app.add_option("--fcl-pairs", a.fcl_pairs, "pairs FCL decides (0: all)")->capture_default_str();
   app.add_option("--real-config", a.real_config, "the real-mesh scene")->capture_default_str();
   app.add_option("--real-fcl-pairs", a.real_fcl_pairs, "pairs FCL decides there (0: all)")
+      ->capture_default_str();
+  app.add_option("--solver-grasps", a.solver_grasps, "grasps each solver is timed on")
+      ->capture_default_str();
+  app.add_option("--solver-max-seconds", a.solver_max_seconds, "solver cap per grasp [s]")
       ->capture_default_str();
   app.add_option("--out", a.out, "JSON output")->capture_default_str();
   app.add_option("--commit", a.commit, "code version recorded")->capture_default_str();
