@@ -249,13 +249,18 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
     exact[n] = fcl.Distance(gripper, g.width, p.X_WOf * scene.object.X_WO0.inverse() * g.X_WG);
   });
   const double fcl_seconds = SecondsSince(start);
-  long agree = 0, false_feasible = 0, fcl_clear = 0;
-  double tightest = std::numeric_limits<double>::infinity();
+  long agree = 0, false_feasible = 0, fcl_clear = 0, nominal_false_feasible = 0;
+  double tightest = std::numeric_limits<double>::infinity(), widest_disagreement = 0;
   for (size_t n = 0; n < fcl_count; ++n) {
     const size_t pair = n * pairs / fcl_count;
     const bool truth = exact[n] >= run->d_safe;
     fcl_clear += truth;
-    agree += static_cast<bool>(nominal.clear[pair]) == truth;
+    if (static_cast<bool>(nominal.clear[pair]) == truth) {
+      ++agree;
+    } else {
+      nominal_false_feasible += !truth;
+      widest_disagreement = std::max(widest_disagreement, std::abs(exact[n] - run->d_safe));
+    }
     if (conservative.clear[pair]) {
       false_feasible += !truth;
       tightest = std::min(tightest, exact[n] - run->d_safe);
@@ -276,6 +281,9 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
           {"speedup_vs_fcl", fcl_full_map_seconds / conservative.seconds},
           {"speedup_vs_fcl_nominal", fcl_full_map_seconds / nominal.seconds},
           {"agreement_nominal", static_cast<double>(agree) / fcl_count},
+          {"nominal_false_feasible", nominal_false_feasible},
+          {"nominal_false_infeasible", fcl_count - agree - nominal_false_feasible},
+          {"widest_nominal_disagreement_m", widest_disagreement},
           {"false_feasible_conservative", false_feasible},
           {"tightest_conservative_margin_m", std::isfinite(tightest) ? tightest : -1.0},
           {"fcl_clear_fraction", static_cast<double>(fcl_clear) / fcl_count},
@@ -297,7 +305,10 @@ void PrintMapFigures(const nlohmann::json& m) {
               m["fcl_full_map_s"].get<double>(), m["fcl_pairs_measured"].get<int>());
   std::printf("%-34s %.0fx (nominal %.0fx)\n", "speedup vs FCL", m["speedup_vs_fcl"].get<double>(),
               m["speedup_vs_fcl_nominal"].get<double>());
-  std::printf("%-34s %.5f\n", "agreement nominal vs FCL", m["agreement_nominal"].get<double>());
+  std::printf("%-34s %.5f (%d false feasible, %d false infeasible, all within %.2f mm of d_safe)\n",
+              "agreement nominal vs FCL", m["agreement_nominal"].get<double>(),
+              m["nominal_false_feasible"].get<int>(), m["nominal_false_infeasible"].get<int>(),
+              1e3 * m["widest_nominal_disagreement_m"].get<double>());
   std::printf("%-34s %d\n", "false feasible (conservative)",
               m["false_feasible_conservative"].get<int>());
   std::printf("%-34s %.3g /s (%.1f lookups a pair)\n", "pair checks",
