@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
 	-DPython3_EXECUTABLE=/usr/bin/python3
 
-.PHONY: deps configure build demo test clean format experiment-solvers bench
+.PHONY: deps configure build demo test clean format experiment-solvers experiment-paper bench
 
 deps:
 	@scripts/install-deps
@@ -33,6 +33,15 @@ bench: build
 experiment-solvers: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/solver_comparison.yaml \
 	  --out-dir notebooks_data/solver_comparison --commit $$(git rev-parse --short HEAD)
+
+# The paper's tables and the d_safe x step sweep (notebooks_data/paper_tables, notebooks_data/sweeps),
+# then the LaTeX tables and figures of paper/.
+experiment-paper: build
+	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/paper.yaml \
+	  --out notebooks_data/paper_tables --commit $$(git rev-parse --short HEAD)
+	$(BUILD_DIR)/cli/placegrasp sweep experiments/configs/paper.yaml \
+	  --out notebooks_data/sweeps --commit $$(git rev-parse --short HEAD)
+	/usr/bin/python3 paper/make_paper.py
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')

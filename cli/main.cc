@@ -23,6 +23,7 @@
 #include "core/scene.h"
 #include "core/task_filter.h"
 #include "experiments/default_tasks.h"
+#include "experiments/paper_experiment.h"
 #include "experiments/solver_experiment.h"
 #include "solvers/solver_comparison.h"
 #include "solvers/solver_filter.h"
@@ -423,12 +424,21 @@ int Main(int argc, char** argv) {
   AddSolverOptions(compare_cmd, &compare.filter);
 
   std::string experiment_config, experiment_out, commit = "unknown";
+  bool quiet = false;
   CLI::App* experiment_cmd =
       app.add_subcommand("experiment", "run a published experiment from its config");
   experiment_cmd->add_option("config", experiment_config, "experiment file (YAML)")->required();
-  experiment_cmd->add_option("--out-dir", experiment_out, "output folder")->required();
+  experiment_cmd->add_option("--out,--out-dir", experiment_out, "output folder")->required();
   experiment_cmd->add_option("--commit", commit, "code version recorded in the manifest")
       ->capture_default_str();
+  experiment_cmd->add_flag("--quiet", quiet, "no progress bar");
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "run a paper_tables config's sweep: d_safe x set steps x methods");
+  sweep_cmd->add_option("config", experiment_config, "experiment file (YAML)")->required();
+  sweep_cmd->add_option("--out", experiment_out, "output folder")->required();
+  sweep_cmd->add_option("--commit", commit, "code version recorded in the manifest")
+      ->capture_default_str();
+  sweep_cmd->add_flag("--quiet", quiet, "no progress bar");
 
   std::string task = "mug-hanging", demo_out = "placegrasp_demo";
   CLI::App* demo_cmd = app.add_subcommand("demo", "run a built-in task end to end");
@@ -470,8 +480,22 @@ int Main(int argc, char** argv) {
     if (*filter_cmd) return RunFilter(filter);
     if (*compare_cmd) return RunCompare(compare);
     if (*experiment_cmd) {
+      if (ExperimentKind(experiment_config) == "paper_tables") {
+        RunPaperExperiment(LoadPaperExperimentConfig(experiment_config), experiment_out, commit,
+                           !quiet);
+        std::printf(
+            "wrote %s/{success.csv, recall.csv, ablation.csv, per_grasp.csv, "
+            "manifest.json}\n",
+            experiment_out.c_str());
+        return 0;
+      }
       RunSolverExperiment(LoadSolverExperimentConfig(experiment_config), experiment_out, commit);
       std::printf("wrote %s/{summary.csv, per_grasp.csv, manifest.json}\n", experiment_out.c_str());
+      return 0;
+    }
+    if (*sweep_cmd) {
+      RunSweep(LoadPaperExperimentConfig(experiment_config), experiment_out, commit, !quiet);
+      std::printf("wrote %s/{sweep.csv, manifest.json}\n", experiment_out.c_str());
       return 0;
     }
     if (*demo_cmd) return RunDemo(task, demo_out);

@@ -27,6 +27,7 @@ add_library(placegrasp_core
   pose.cc
   primitive_sdf.cc
   procedural_meshes.cc
+  progress_bar.cc
   result_output.cc
   sample_tree.cc
   scene_loader.cc

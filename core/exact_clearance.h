@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/gripper.h"
@@ -22,6 +23,30 @@ class ExactClearance {
   /// The distance between the gripper at X_WG (opening `width`) and the environment; 0 when
   /// they touch, overlap or one contains the other.
   double Distance(const GripperModel& gripper, double width, const Eigen::Isometry3d& X_WG) const;
+  /// Whether the gripper at X_WG touches, overlaps or lies inside the environment (Distance()
+  /// == 0, found without computing distances).
+  bool GripperCollides(const GripperModel& gripper, double width,
+                       const Eigen::Isometry3d& X_WG) const;
+
+  /// A closed triangle mesh (an object in its frame) prepared for repeated collision queries.
+  class Body {
+   public:
+    /// @throws std::invalid_argument naming `what` when the mesh is empty or not closed.
+    Body(const TriangleMesh& mesh, const std::string& what);
+    ~Body();
+
+   private:
+    friend class ExactClearance;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+  };
+  /// Whether the body at X_WB touches, overlaps or contains an environment part, or lies
+  /// inside one: triangle against solid primitives and triangle soups, and, because a soup
+  /// inside a soup meets no triangle, a body vertex inside a mesh part or a part's
+  /// representative point inside the body.
+  bool BodyCollides(const Body& body, const Eigen::Isometry3d& X_WB) const;
+  /// The distance between the body at X_WB and the environment; 0 when BodyCollides.
+  double BodyDistance(const Body& body, const Eigen::Isometry3d& X_WB) const;
 
  private:
   struct Impl;

@@ -26,7 +26,7 @@ struct MultiviewOptions {
   double friction = 0.5;            ///< μ of the contact cone in the image plane
   double finger_margin = 0.003;     ///< opening beyond the contact width, each side [m]
   double min_width = 0.002;         ///< thinner contact pairs are noise [m]
-  double min_contact = 0.006;        ///< fingertips reach this far past the deeper contact [m]
+  double min_contact = 0.006;       ///< fingertips reach this far past the deeper contact [m]
   double depth_step = 0.005;        ///< a neighbour this much deeper is free space [m]
   double depth_clearance = 0.003;   ///< fingers and palm stay this far from seen surfaces [m]
   int nms_radius = 1;               ///< a kept grasp is the best within this many pixels

@@ -160,4 +160,33 @@ TriangleMesh MugMesh(const MugParameters& m, int segments) {
   return mug;
 }
 
+void ConnectorParameters::Validate() const {
+  const auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("connector ") + name + " must be positive");
+    }
+  };
+  positive(prong_width, "prong_width");
+  positive(prong_length, "prong_length");
+  positive(body_width, "body_width");
+  positive(body_height, "body_height");
+  if (prong_width >= body_width) {
+    throw std::invalid_argument("connector prong_width must be less than body_width");
+  }
+}
+
+TriangleMesh ConnectorMesh(const ConnectorParameters& c) {
+  c.Validate();
+  // A revolution with four segments is a square prism with corners on the axes, at radius
+  // half-side · √2; turning it by 45° puts its faces normal to ±x and ±y.
+  const double prong = c.prong_width / std::sqrt(2.0), body = c.body_width / std::sqrt(2.0);
+  const double top = c.prong_length + c.body_height;
+  TriangleMesh mesh = RevolveProfile(
+      {{0, 0}, {prong, 0}, {prong, c.prong_length}, {body, c.prong_length}, {body, top}, {0, top}},
+      4);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).matrix();
+  for (Eigen::Vector3d& v : mesh.vertices) v = turn * v;
+  return mesh;
+}
+
 }  // namespace placegrasp

@@ -36,4 +36,17 @@ struct MugParameters {
 
 TriangleMesh MugMesh(const MugParameters& mug, int segments = 48);
 
+/// A plug in its own frame: a square prong (side `prong_width`, `prong_length` long) from the
+/// origin up +z into a square body (side `body_width`, `body_height`); faces normal to ±x, ±y.
+/// The insertion axis is −z.
+struct ConnectorParameters {
+  double prong_width = 0.008;
+  double prong_length = 0.012;
+  double body_width = 0.024;
+  double body_height = 0.045;
+  /// @throws std::invalid_argument naming the first inconsistent field.
+  void Validate() const;
+};
+TriangleMesh ConnectorMesh(const ConnectorParameters& connector);
+
 }  // namespace placegrasp

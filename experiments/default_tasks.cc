@@ -4,59 +4,9 @@
 #include <stdexcept>
 
 #include "core/pose.h"
+#include "experiments/scene_building.h"
 
 namespace placegrasp {
-namespace {
-
-EnvironmentPart Box(const std::string& name, const Eigen::Vector3d& size,
-                    const Eigen::Isometry3d& pose) {
-  EnvironmentPart part;
-  part.name = name, part.shape = EnvironmentPart::Shape::kBox, part.size = size, part.X_WP = pose;
-  return part;
-}
-
-EnvironmentPart Cylinder(const std::string& name, double radius, double length,
-                         const Eigen::Isometry3d& pose) {
-  EnvironmentPart part;
-  part.name = name, part.shape = EnvironmentPart::Shape::kCylinder;
-  part.radius = radius, part.length = length, part.X_WP = pose;
-  return part;
-}
-
-Eigen::Isometry3d Translation(double x, double y, double z) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Vector3d(x, y, z);
-  return pose;
-}
-
-// A frame whose z axis is `z` (unit), positioned at `origin`.
-Eigen::Isometry3d FrameWithZ(const Eigen::Vector3d& z, const Eigen::Vector3d& origin) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z).toRotationMatrix();
-  pose.translation() = origin;
-  return pose;
-}
-
-// The pose of a mug hanging by its handle on a peg (root, unit axis, radius) with the hole
-// `along` out from the root. In the mug frame the hole runs along y and its upper inner edge is
-// at x = handle arc centre + (handle_radius − tube radius); the peg's axis sits one peg radius
-// (plus 1 mm) below that edge. The mug's y axis is the peg's and its x axis points up (handle on
-// top), so the body hangs below the peg.
-Eigen::Isometry3d HangingPose(const MugParameters& mug, const Eigen::Vector3d& root,
-                              const Eigen::Vector3d& axis, double peg_radius, double along) {
-  const double hole_top_x =
-      mug.radius - 0.5 * mug.wall + mug.handle_radius - 0.5 * mug.handle_thickness;
-  const Eigen::Vector3d peg_in_mug(hole_top_x - peg_radius - 0.001, 0.0, mug.handle_height);
-  const Eigen::Vector3d x_axis =
-      (Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ().dot(axis) * axis).normalized();
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() << x_axis, axis, x_axis.cross(axis);
-  pose.translation() = root + along * axis - pose.linear() * peg_in_mug;
-  return pose;
-}
-
-}  // namespace
 
 std::vector<std::string> DefaultTaskNames() { return {"mug-hanging"}; }
 

@@ -11,89 +11,42 @@
 #include <thread>
 
 #include "core/atomic_file.h"
-#include "core/scene.h"
 #include "core/grasp_proposals.h"
+#include "core/scene.h"
 #include "core/task_filter.h"
 #include "core/yaml_file.h"
+#include "experiments/config_reading.h"
 #include "experiments/default_tasks.h"
 #include "solvers/solver_comparison.h"
 #include "solvers/solver_registry.h"
 
 namespace placegrasp {
-namespace {
-
-[[noreturn]] void Fail(const std::string& path, const YAML::Node& node, const std::string& key,
-                       const std::string& what) {
-  const int line = node.IsDefined() ? node.Mark().line + 1 : 0;
-  throw std::invalid_argument(path + ":" + (line > 0 ? std::to_string(line) : "?") + ": " + key +
-                              ": " + what);
-}
-
-template <typename T>
-std::vector<T> ReadList(const std::string& path, const YAML::Node& node, const std::string& key) {
-  if (!node.IsSequence() || node.size() == 0) Fail(path, node, key, "needs a non-empty list");
-  std::vector<T> values;
-  for (const YAML::Node& item : node) {
-    try {
-      values.push_back(item.as<T>());
-    } catch (const YAML::Exception&) {
-      Fail(path, item, key, "has an entry of the wrong type");
-    }
-  }
-  return values;
-}
-
-double ReadPositive(const std::string& path, const YAML::Node& node, const std::string& key) {
-  double value = 0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    Fail(path, node, key, "needs a number");
-  }
-  if (!(value > 0) || !std::isfinite(value)) Fail(path, node, key, "must be positive");
-  return value;
-}
-
-std::string Now() {
-  const std::time_t t = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return text;
-}
-
-}  // namespace
 
 SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path, "experiment");
   if (!root.IsMap()) throw std::invalid_argument(path + ": an experiment file needs a mapping");
   SolverExperimentConfig config;
   config.path = path;
-  const char* const known[] = {"experiment",           "scenes",        "methods",
-                               "discrete_step_scales", "tolerances",    "reference_refinement",
-                               "max_seconds",          "max_iterations"};
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (std::find(std::begin(known), std::end(known), key) == std::end(known)) {
-      Fail(path, entry.first, key, "unknown key");
-    }
-  }
+  CheckKnownKeys(path, root,
+                 {"experiment", "scenes", "methods", "discrete_step_scales", "tolerances",
+                  "reference_refinement", "max_seconds", "max_iterations"});
   if (!root["experiment"] || root["experiment"].as<std::string>() != "solver_comparison") {
-    Fail(path, root["experiment"], "experiment", "must be solver_comparison");
+    FailAt(path, root["experiment"], "experiment", "must be solver_comparison");
   }
   const YAML::Node scenes = root["scenes"];
   if (!scenes.IsSequence() || scenes.size() == 0) {
-    Fail(path, scenes, "scenes", "needs a non-empty list");
+    FailAt(path, scenes, "scenes", "needs a non-empty list");
   }
   const std::vector<std::string> tasks = DefaultTaskNames();
   for (const YAML::Node& s : scenes) {
     SolverExperimentConfig::SceneEntry entry;
     if (!s.IsMap() || s.size() != 1 || !(s["task"] || s["file"])) {
-      Fail(path, s, "scenes", "each entry needs exactly one of task, file");
+      FailAt(path, s, "scenes", "each entry needs exactly one of task, file");
     }
     if (s["task"]) {
       entry.task = s["task"].as<std::string>();
       if (std::find(tasks.begin(), tasks.end(), entry.task) == tasks.end()) {
-        Fail(path, s["task"], "scenes.task", "unknown built-in task '" + entry.task + "'");
+        FailAt(path, s["task"], "scenes.task", "unknown built-in task '" + entry.task + "'");
       }
     } else {
       entry.file =
@@ -106,7 +59,7 @@ SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
     try {
       (void)MakePlacementSolver(m);
     } catch (const std::invalid_argument& e) {
-      Fail(path, root["methods"], "methods", e.what());
+      FailAt(path, root["methods"], "methods", e.what());
     }
   }
   if (root["discrete_step_scales"]) {
@@ -117,10 +70,10 @@ SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
     config.tolerances = ReadList<double>(path, root["tolerances"], "tolerances");
   }
   for (double v : config.discrete_step_scales) {
-    if (!(v > 0)) Fail(path, root["discrete_step_scales"], "discrete_step_scales", "must be > 0");
+    if (!(v > 0)) FailAt(path, root["discrete_step_scales"], "discrete_step_scales", "must be > 0");
   }
   for (double v : config.tolerances) {
-    if (!(v > 0)) Fail(path, root["tolerances"], "tolerances", "must be > 0");
+    if (!(v > 0)) FailAt(path, root["tolerances"], "tolerances", "must be > 0");
   }
   if (root["reference_refinement"]) {
     config.reference_refinement =
@@ -231,7 +184,7 @@ void RunSolverExperiment(const SolverExperimentConfig& config, const std::string
       {"experiment", "solver_comparison"},
       {"config", config.path},
       {"commit", commit},
-      {"date", Now()},
+      {"date", UtcNow()},
       {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
       {"options",
        {{"methods", config.methods},

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "experiments/ground_truth_oracle.h"
+#include "experiments/task_scenarios.h"
+
+namespace placegrasp {
+
+/// The paper's experiment (experiments/configs/paper.yaml); every key is optional:
+///
+///   experiment: paper_tables
+///   tasks: [mug-hanging, mug-placing, connector-insertion]
+///   scenarios: 5            # per task
+///   seed: 1                 # scenarios and grasps derive from it
+///   grasps: 100             # antipodal candidates per scenario
+///   top_k: 12               # grasps each method executes per scenario
+///   methods: [vanilla, sodg, discrete, ipopt, ..., hybrid]
+///   max_seconds: 0.25       # continuous solvers, per grasp
+///   ablation_tasks: [mug-hanging, mug-placing]
+///   ablation_sets: [L, R, LxR, demo]   # the discrete method on each
+///   oracle: {refinement: 10, motion_step: 0.002, pregrasp_distance: 0.1, friction: 0.5}
+///   noise: {sigma_translation: 0.002, sigma_rotation: 0.02, draws: 20}
+///   sweep: {d_safe: [0, 0.002, 0.005, 0.01, 0.015, 0.02], step_scales: [0.5, 1, 2],
+///           methods: [discrete, hybrid]}
+struct PaperExperimentConfig {
+  std::string path;
+  std::vector<std::string> tasks = PaperTaskNames();
+  int scenarios = 5;
+  std::uint64_t seed = 1;
+  int grasps = 100;
+  int top_k = 12;
+  std::vector<std::string> methods;  ///< default: vanilla, sodg, then every solver name
+  double max_seconds = 0.25;
+  std::vector<std::string> ablation_tasks = {"mug-hanging", "mug-placing"};
+  std::vector<PlacingSetKind> ablation_sets = {PlacingSetKind::kLinear, PlacingSetKind::kRotation,
+                                               PlacingSetKind::kProduct,
+                                               PlacingSetKind::kDemonstrations};
+  OracleOptions oracle;
+  double noise_translation = 0.002, noise_rotation = 0.02;
+  int noise_draws = 20;
+  std::vector<double> sweep_d_safe = {0, 0.002, 0.005, 0.01, 0.015, 0.02};
+  std::vector<double> sweep_step_scales = {0.5, 1, 2};
+  std::vector<std::string> sweep_methods = {"discrete", "hybrid"};
+};
+
+/// The config's `experiment:` value (paper_tables, solver_comparison, ...).
+/// @throws std::invalid_argument when the file cannot be read or has no `experiment:` key.
+std::string ExperimentKind(const std::string& path);
+
+/// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong" for anything wrong.
+PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path);
+
+/// Whether `method` calls the grasp feasible by the rule-based stand-in for SODG (the paper's
+/// semantic rules): hanging needs a grasp off the handle, placing one off the body, insertion a
+/// top-down one.
+bool SodgFeasible(const std::string& task, const std::string& part);
+
+/// Tables I–III of the paper, measured: per task × scenario, the ground truth of every
+/// candidate (GroundTruthOracle), every method's feasibility and executed top-k, and the
+/// ablation over placing sets. Writes, all together or not at all: success.csv (Table I: task
+/// success and success under execution noise), recall.csv (Table II: recall over Vanilla's
+/// executed grasps and over every candidate), ablation.csv (Table III), per_grasp.csv (truth
+/// and every method's decision) and manifest.json (commit, seeds, options, scenarios, times).
+void RunPaperExperiment(const PaperExperimentConfig& config, const std::string& out_dir,
+                        const std::string& commit, bool progress);
+
+/// The sweep: every sweep method at every d_safe × step scale, on the same scenarios and truth.
+/// Writes out_dir/sweep.csv and out_dir/manifest.json.
+void RunSweep(const PaperExperimentConfig& config, const std::string& out_dir,
+              const std::string& commit, bool progress);
+
+}  // namespace placegrasp
