@@ -38,12 +38,11 @@ std::vector<std::string> DefaultMethods() {
 
 void CheckMethod(const std::string& path, const YAML::Node& node, const std::string& key,
                  const std::string& method) {
-  if (method == "vanilla" || method == "sodg") return;
-  try {
-    (void)MakePlacementSolver(method);
-  } catch (const std::invalid_argument& e) {
-    FailAt(path, node, key, std::string(e.what()) + ", vanilla or sodg");
-  }
+  const std::vector<std::string> known = DefaultMethods();
+  if (std::find(known.begin(), known.end(), method) != known.end()) return;
+  std::string list;
+  for (const std::string& m : known) list += (list.empty() ? "" : ", ") + m;
+  FailAt(path, node, key, "unknown method '" + method + "'; use " + list);
 }
 
 // One scenario with its candidates and their ground truth.
@@ -321,6 +320,7 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
         std::find(c.ablation_tasks.begin(), c.ablation_tasks.end(), task) != c.ablation_tasks.end();
     for (int index = 0; index < c.scenarios; ++index) {
       const ScenarioTruth t = GroundTruth(task, index, c);
+      const auto scenario_start = Clock::now();
       const std::vector<char> all(t.grasps.size(), 1);
       const std::vector<int> vanilla = ExecutedGrasps(t.grasps, all, c.top_k);
       // Noise outcomes per grasp, shared by every method that executes it.
@@ -368,6 +368,11 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
         }
       }
       scenarios.push_back(ScenarioManifest(t));
+      std::printf("%s %d: %zu grasps, %ld successful by the oracle (%.1f s), methods %.1f s\n",
+                  task.c_str(), index, t.grasps.size(),
+                  static_cast<long>(std::count(t.successful.begin(), t.successful.end(), 1)),
+                  t.seconds, SecondsSince(scenario_start));
+      std::fflush(stdout);
       bar.Advance();
     }
     for (size_t m = 0; m < c.methods.size(); ++m) {

@@ -59,13 +59,14 @@ Scene BaseScene(std::uint64_t grasp_seed, int grasp_count) {
   return scene;
 }
 
-// The procedural mug standing on the table at a random place and turn in front of the robot.
+// The procedural mug standing on the table (1 mm above it) at a random place and turn in front
+// of the robot.
 void PlaceMugOnTable(Draw& draw, Scene* scene) {
   const MugParameters mug;
   scene->object.procedural_mug = mug;
   scene->object.kind = ObjectKind::kMug;
   scene->object.mesh_O = MugMesh(mug);
-  scene->object.X_WO0 = YawAt(draw(0, 2 * M_PI), {draw(-0.1, 0.04), draw(-0.2, -0.08), 0.0});
+  scene->object.X_WO0 = YawAt(draw(0, 2 * M_PI), {draw(-0.1, 0.04), draw(-0.2, -0.08), 0.001});
 }
 
 // A square collar of four boxes around a square hole (side `hole`), `outer` wide and `height`

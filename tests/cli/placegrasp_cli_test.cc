@@ -1,6 +1,7 @@
 // End-to-end tests of the `placegrasp` executable: exit codes, stderr sentences, output files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -290,6 +291,43 @@ TEST(PlacegraspCli, GraspsOnTheThreeRealMugs) {
       EXPECT_EQ(parts.count("body") > 0, opening > 0.09) << file << "\n" << run.out;
     }
   }
+}
+
+// The paper experiment end to end on one small scenario per task, and its sweep.
+TEST(PlacegraspCli, ExperimentWritesThePaperTablesAndSweepWritesItsCsv) {
+  test::TemporaryDirectory dir;
+  std::ofstream(dir.File("paper.yaml"))
+      << "experiment: paper_tables\nscenarios: 1\ngrasps: 12\ntop_k: 4\n"
+         "methods: [vanilla, sodg, discrete]\nablation_sets: [LxR, demo]\n"
+         "noise: {draws: 3}\nsweep: {d_safe: [0, 0.01], step_scales: [1], methods: [discrete]}\n";
+  const CliRun run = Cli(
+      "experiment " + dir.File("paper.yaml") + " --out " + dir.File("tables") + " --quiet", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string success = ReadFile(dir.File("tables/success.csv"));
+  EXPECT_EQ(success.substr(0, success.find('\n')),
+            "task,method,executed,successes,success_rate,noise_draws,noise_successes,"
+            "noise_success_rate,seconds");
+  EXPECT_EQ(std::count(success.begin(), success.end(), '\n'), 1 + 3 * 3);  // tasks × methods
+  const std::string ablation = ReadFile(dir.File("tables/ablation.csv"));
+  EXPECT_EQ(std::count(ablation.begin(), ablation.end(), '\n'), 1 + 2 * 2);
+  const std::string per_grasp = ReadFile(dir.File("tables/per_grasp.csv"));
+  EXPECT_EQ(std::count(per_grasp.begin(), per_grasp.end(), '\n'), 1 + 3 * 12);
+  EXPECT_NE(ReadFile(dir.File("tables/manifest.json")).find("stand-in for R-NDF"),
+            std::string::npos);
+  EXPECT_TRUE(Exists(dir.File("tables/recall.csv")));
+
+  const CliRun sweep =
+      Cli("sweep " + dir.File("paper.yaml") + " --out " + dir.File("sweeps") + " --quiet", dir);
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  const std::string csv = ReadFile(dir.File("sweeps/sweep.csv"));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 2);
+
+  std::ofstream(dir.File("bad.yaml")) << "experiment: paper_tables\ntop_k: 0\n";
+  const CliRun bad = Cli("experiment " + dir.File("bad.yaml") + " --out " + dir.File("bad"), dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err,
+            "placegrasp: error: " + dir.File("bad.yaml") + ":2: top_k: must be from 1 to 100000\n");
+  EXPECT_FALSE(Exists(dir.File("bad")));
 }
 
 TEST(PlacegraspCli, InspectReportsAMesh) {
