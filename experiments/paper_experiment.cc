@@ -57,10 +57,32 @@ struct ScenarioTruth {
   double seconds = 0;
 };
 
-ScenarioTruth GroundTruth(const std::string& task, int index, const PaperExperimentConfig& c) {
+// The task × meshes combinations the config asks for; the real ones only when their files are
+// there (else `skipped` says which file is missing, and a line says so).
+std::vector<std::pair<std::string, std::string>> Variants(const PaperExperimentConfig& c,
+                                                          nlohmann::json* skipped) {
+  std::vector<std::pair<std::string, std::string>> variants;
+  for (const std::string& meshes : c.meshes) {
+    if (meshes == "real") {
+      for (const std::string& file : {c.real.hanging_scene, c.real.data_dir + "/meshes"}) {
+        if (!std::filesystem::exists(file)) {
+          (*skipped)["real"] = "'" + file + "' does not exist";
+          std::printf("skipping the real-mesh variants: '%s' does not exist\n", file.c_str());
+        }
+      }
+      if (skipped->contains("real")) continue;
+    }
+    for (const std::string& task : c.tasks) variants.emplace_back(task, meshes);
+  }
+  return variants;
+}
+
+ScenarioTruth GroundTruth(const std::string& task, const std::string& meshes, int index,
+                          const PaperExperimentConfig& c) {
   const auto start = Clock::now();
   ScenarioTruth t;
-  t.scenario = MakeTaskScenario(task, index, c.seed, c.grasps);
+  t.scenario =
+      MakeTaskScenario(task, index, c.seed, c.grasps, meshes == "real" ? &c.real : nullptr);
   t.grasps = CandidateGrasps(t.scenario.scene);
   t.oracle = std::make_unique<GroundTruthOracle>(t.scenario, c.oracle);
   const GroundTruthOracle& oracle = *t.oracle;
@@ -84,9 +106,11 @@ struct MethodRun {
 };
 
 // The method's feasibility of every candidate of `scene` (whose placing set may be any kind).
+// `prepared` is the scene's PrepareTaskFilter over the candidates, shared by the methods (its
+// grid build is not in their times).
 MethodRun RunMethod(const std::string& method, const std::string& task, const Scene& scene,
-                    const std::vector<Grasp>& grasps, const TaskFilterOptions& filter_options,
-                    double max_seconds) {
+                    const TaskFilterRun& prepared, double max_seconds) {
+  const std::vector<Grasp>& grasps = prepared.grasps;
   MethodRun run;
   const auto start = Clock::now();
   run.feasible.assign(grasps.size(), 0);
@@ -97,7 +121,6 @@ MethodRun RunMethod(const std::string& method, const std::string& task, const Sc
     run.seconds = SecondsSince(start);
     return run;
   }
-  const TaskFilterRun prepared = PrepareTaskFilter(scene, grasps, filter_options);
   DiscreteFilterResult result;
   if (method == "discrete") {
     result = RunDiscreteFilter(grasps, prepared.placements, scene.object.X_WO0, *prepared.checker);
@@ -136,6 +159,9 @@ nlohmann::json ScenarioManifest(const ScenarioTruth& t) {
   }
   return {{"task", t.scenario.task},
           {"index", t.scenario.index},
+          {"object_mesh", t.scenario.scene.object.mesh_path.empty()
+                              ? "procedural"
+                              : t.scenario.scene.object.mesh_path},
           {"description", t.scenario.description},
           {"grasp_seed", t.scenario.scene.grasps.seed},
           {"grasps", t.grasps.size()},
@@ -156,6 +182,8 @@ nlohmann::json CommonManifest(const PaperExperimentConfig& c, const std::string&
           {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
           {"seed", c.seed},
           {"scenarios_per_task", c.scenarios},
+          {"meshes", c.meshes},
+          {"real_meshes", {{"data", c.real.data_dir}, {"hanging_scene", c.real.hanging_scene}}},
           {"grasps_per_scenario", c.grasps},
           {"grasp_detector", "antipodal (seeded per scenario)"},
           {"oracle",
@@ -189,8 +217,9 @@ PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path, "experiment");
   if (!root.IsMap()) throw std::invalid_argument(path + ": an experiment file needs a mapping");
   CheckKnownKeys(path, root,
-                 {"experiment", "tasks", "scenarios", "seed", "grasps", "top_k", "methods",
-                  "max_seconds", "ablation_tasks", "ablation_sets", "oracle", "noise", "sweep"});
+                 {"experiment", "tasks", "meshes", "data", "real_hanging_scene", "scenarios",
+                  "seed", "grasps", "top_k", "methods", "max_seconds", "ablation_tasks",
+                  "ablation_sets", "oracle", "noise", "sweep"});
   if (!root["experiment"] || root["experiment"].as<std::string>() != "paper_tables") {
     FailAt(path, root["experiment"], "experiment", "must be paper_tables");
   }
@@ -209,6 +238,21 @@ PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path) {
     }
   };
   read_tasks("tasks", &c.tasks);
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  c.real.data_dir = (folder / "../../../shared/data").lexically_normal().string();
+  c.real.hanging_scene = (folder / "ycb_mug_ndf_rack.yaml").lexically_normal().string();
+  if (root["data"]) c.real.data_dir = (folder / root["data"].as<std::string>()).string();
+  if (root["real_hanging_scene"]) {
+    c.real.hanging_scene = (folder / root["real_hanging_scene"].as<std::string>()).string();
+  }
+  if (root["meshes"]) {
+    c.meshes = ReadList<std::string>(path, root["meshes"], "meshes");
+    for (const std::string& m : c.meshes) {
+      if (m != "procedural" && m != "real") {
+        FailAt(path, root["meshes"], "meshes", "unknown '" + m + "'; use procedural or real");
+      }
+    }
+  }
   read_tasks("ablation_tasks", &c.ablation_tasks);
   if (root["scenarios"]) c.scenarios = ReadInteger(path, root["scenarios"], "scenarios", 1, 1000);
   if (root["seed"]) c.seed = ReadInteger(path, root["seed"], "seed", 0, 1L << 62);
@@ -261,7 +305,15 @@ PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path) {
   }
   if (const YAML::Node s = root["sweep"]) {
     if (!s.IsMap()) FailAt(path, s, "sweep", "needs a mapping");
-    CheckKnownKeys(path, s, {"d_safe", "step_scales", "methods"});
+    CheckKnownKeys(path, s, {"d_safe", "step_scales", "methods", "meshes"});
+    if (s["meshes"]) {
+      c.sweep_meshes = ReadList<std::string>(path, s["meshes"], "sweep.meshes");
+      for (const std::string& m : c.sweep_meshes) {
+        if (m != "procedural" && m != "real") {
+          FailAt(path, s["meshes"], "sweep.meshes", "unknown '" + m + "'; use procedural or real");
+        }
+      }
+    }
     if (s["d_safe"]) {
       c.sweep_d_safe = ReadList<double>(path, s["d_safe"], "sweep.d_safe");
       for (double d : c.sweep_d_safe) {
@@ -297,21 +349,23 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
                         const std::string& commit, bool progress) {
   const auto start = Clock::now();
   std::string per_grasp =
-      "task,scenario,grasp,quality,part,pick_ok,pick_reason,achievable,successful";
+      "task,meshes,scenario,grasp,quality,part,pick_ok,pick_reason,achievable,successful";
   for (const std::string& m : c.methods) per_grasp += "," + m;
   per_grasp += "\n";
   std::string success =
-      "task,method,executed,successes,success_rate,noise_draws,noise_successes,"
+      "task,meshes,method,executed,successes,success_rate,noise_draws,noise_successes,"
       "noise_success_rate,seconds\n";
   std::string recall =
-      "task,method,vanilla_successful,recall_vanilla_hits,recall_vanilla,all_successful,"
+      "task,meshes,method,vanilla_successful,recall_vanilla_hits,recall_vanilla,all_successful,"
       "recall_all_hits,recall_all\n";
   std::string ablation =
-      "task,placing_set,executed,successes,success_rate,recall_all_hits,"
+      "task,meshes,placing_set,executed,successes,success_rate,recall_all_hits,"
       "all_successful,recall_all\n";
   nlohmann::json scenarios = nlohmann::json::array(), skipped = nlohmann::json::object();
-  ProgressBar bar("paper tables", static_cast<long>(c.tasks.size()) * c.scenarios, progress);
-  for (const std::string& task : c.tasks) {
+  nlohmann::json skipped_variants = nlohmann::json::object();
+  const auto variants = Variants(c, &skipped_variants);
+  ProgressBar bar("paper tables", static_cast<long>(variants.size()) * c.scenarios, progress);
+  for (const auto& [task, meshes] : variants) {
     std::vector<MethodScore> scores(c.methods.size());
     std::vector<long> noise_draws(c.methods.size(), 0), noise_hits(c.methods.size(), 0);
     std::vector<double> seconds(c.methods.size(), 0);
@@ -319,16 +373,17 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
     const bool ablate =
         std::find(c.ablation_tasks.begin(), c.ablation_tasks.end(), task) != c.ablation_tasks.end();
     for (int index = 0; index < c.scenarios; ++index) {
-      const ScenarioTruth t = GroundTruth(task, index, c);
+      const ScenarioTruth t = GroundTruth(task, meshes, index, c);
       const auto scenario_start = Clock::now();
       const std::vector<char> all(t.grasps.size(), 1);
       const std::vector<int> vanilla = ExecutedGrasps(t.grasps, all, c.top_k);
       // Noise outcomes per grasp, shared by every method that executes it.
       std::vector<int> noise(t.grasps.size(), -1);
       std::vector<std::vector<char>> decisions;
+      const TaskFilterRun prepared = PrepareTaskFilter(t.scenario.scene, t.grasps, {});
       for (size_t m = 0; m < c.methods.size(); ++m) {
         const MethodRun run =
-            RunMethod(c.methods[m], task, t.scenario.scene, t.grasps, {}, c.max_seconds);
+            RunMethod(c.methods[m], task, t.scenario.scene, prepared, c.max_seconds);
         decisions.push_back(run.feasible);
         if (!run.skipped.empty()) {
           skipped[c.methods[m]] = run.skipped;
@@ -351,9 +406,9 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
       for (size_t i = 0; i < t.grasps.size(); ++i) {
         const Grasp& g = t.grasps[i];
         char row[256];
-        std::snprintf(row, sizeof row, "%s,%d,%d,%.6f,%s,%d,%s,%d,%d", task.c_str(), index, g.id,
-                      g.quality, g.part.c_str(), t.pick[i].ok, t.pick[i].reason.c_str(),
-                      t.place[i].achievable, t.successful[i]);
+        std::snprintf(row, sizeof row, "%s,%s,%d,%d,%.6f,%s,%d,%s,%d,%d", task.c_str(),
+                      meshes.c_str(), index, g.id, g.quality, g.part.c_str(), t.pick[i].ok,
+                      t.pick[i].reason.c_str(), t.place[i].achievable, t.successful[i]);
         per_grasp += row;
         for (const auto& d : decisions) per_grasp += d[i] ? ",1" : ",0";
         per_grasp += "\n";
@@ -362,14 +417,15 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
         for (size_t k = 0; k < c.ablation_sets.size(); ++k) {
           Scene scene = t.scenario.scene;
           scene.placing_set = ScenarioPlacingSet(t.scenario, c.ablation_sets[k]);
-          const MethodRun run = RunMethod("discrete", task, scene, t.grasps, {}, c.max_seconds);
+          const MethodRun run = RunMethod("discrete", task, scene,
+                                          PrepareTaskFilter(scene, t.grasps, {}), c.max_seconds);
           ablation_scores[k] += ScoreMethod(
               run.feasible, ExecutedGrasps(t.grasps, run.feasible, c.top_k), t.successful, vanilla);
         }
       }
       scenarios.push_back(ScenarioManifest(t));
-      std::printf("%s %d: %zu grasps, %ld successful by the oracle (%.1f s), methods %.1f s\n",
-                  task.c_str(), index, t.grasps.size(),
+      std::printf("%s (%s) %d: %zu grasps, %ld successful by the oracle (%.1f s), methods %.1f s\n",
+                  task.c_str(), meshes.c_str(), index, t.grasps.size(),
                   static_cast<long>(std::count(t.successful.begin(), t.successful.end(), 1)),
                   t.seconds, SecondsSince(scenario_start));
       std::fflush(stdout);
@@ -379,13 +435,14 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
       if (skipped.contains(c.methods[m])) continue;
       const MethodScore& s = scores[m];
       char row[512];
-      std::snprintf(row, sizeof row, "%s,%s,%ld,%ld,%s,%ld,%ld,%s,%.3f\n", task.c_str(),
-                    c.methods[m].c_str(), s.executed, s.successes,
+      std::snprintf(row, sizeof row, "%s,%s,%s,%ld,%ld,%s,%ld,%ld,%s,%.3f\n", task.c_str(),
+                    meshes.c_str(), c.methods[m].c_str(), s.executed, s.successes,
                     Rate(s.successes, s.executed).c_str(), noise_draws[m], noise_hits[m],
                     Rate(noise_hits[m], noise_draws[m]).c_str(), seconds[m]);
       success += row;
-      std::snprintf(row, sizeof row, "%s,%s,%ld,%ld,%s,%ld,%ld,%s\n", task.c_str(),
-                    c.methods[m].c_str(), s.recall_vanilla_total, s.recall_vanilla_hits,
+      std::snprintf(row, sizeof row, "%s,%s,%s,%ld,%ld,%s,%ld,%ld,%s\n", task.c_str(),
+                    meshes.c_str(), c.methods[m].c_str(), s.recall_vanilla_total,
+                    s.recall_vanilla_hits,
                     Rate(s.recall_vanilla_hits, s.recall_vanilla_total).c_str(), s.recall_all_total,
                     s.recall_all_hits, Rate(s.recall_all_hits, s.recall_all_total).c_str());
       recall += row;
@@ -394,8 +451,8 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
       for (size_t k = 0; k < c.ablation_sets.size(); ++k) {
         const MethodScore& s = ablation_scores[k];
         char row[256];
-        std::snprintf(row, sizeof row, "%s,%s,%ld,%ld,%s,%ld,%ld,%s\n", task.c_str(),
-                      ToString(c.ablation_sets[k]), s.executed, s.successes,
+        std::snprintf(row, sizeof row, "%s,%s,%s,%ld,%ld,%s,%ld,%ld,%s\n", task.c_str(),
+                      meshes.c_str(), ToString(c.ablation_sets[k]), s.executed, s.successes,
                       Rate(s.successes, s.executed).c_str(), s.recall_all_hits, s.recall_all_total,
                       Rate(s.recall_all_hits, s.recall_all_total).c_str());
         ablation += row;
@@ -405,6 +462,7 @@ void RunPaperExperiment(const PaperExperimentConfig& c, const std::string& out_d
   nlohmann::json manifest = CommonManifest(c, "paper_tables", commit);
   manifest["methods"] = c.methods;
   manifest["methods_not_run"] = skipped;
+  manifest["variants_not_run"] = skipped_variants;
   manifest["top_k"] = c.top_k;
   manifest["max_seconds_per_grasp"] = c.max_seconds;
   manifest["d_safe"] = 0.005;
@@ -429,54 +487,70 @@ void RunSweep(const PaperExperimentConfig& c, const std::string& out_dir, const 
               bool progress) {
   const auto start = Clock::now();
   std::string csv =
-      "task,method,d_safe,step_scale,executed,successes,success_rate,recall_all_hits,"
+      "task,meshes,method,d_safe,step_scale,executed,successes,success_rate,recall_all_hits,"
       "all_successful,recall_all,seconds\n";
   nlohmann::json scenarios = nlohmann::json::array();
   const long settings = static_cast<long>(c.sweep_d_safe.size() * c.sweep_step_scales.size() *
                                           c.sweep_methods.size());
-  ProgressBar bar("sweep", static_cast<long>(c.tasks.size()) * c.scenarios * settings, progress);
-  for (const std::string& task : c.tasks) {
+  nlohmann::json skipped_variants = nlohmann::json::object();
+  PaperExperimentConfig swept = c;
+  swept.meshes = c.sweep_meshes;
+  const auto variants = Variants(swept, &skipped_variants);
+  ProgressBar bar("sweep", static_cast<long>(variants.size()) * c.scenarios * settings, progress);
+  for (const auto& [task, meshes] : variants) {
     std::vector<ScenarioTruth> truths;
     for (int index = 0; index < c.scenarios; ++index) {
-      truths.push_back(GroundTruth(task, index, c));
+      truths.push_back(GroundTruth(task, meshes, index, c));
       scenarios.push_back(ScenarioManifest(truths.back()));
     }
-    for (const std::string& method : c.sweep_methods) {
-      for (double d_safe : c.sweep_d_safe) {
-        for (double scale : c.sweep_step_scales) {
-          MethodScore score;
-          double seconds = 0;
-          for (const ScenarioTruth& t : truths) {
-            TaskScenario scaled = t.scenario;
-            scaled.linear.step *= scale;
-            scaled.rotation.step *= scale;
-            Scene scene = t.scenario.scene;
-            scene.placing_set = ScenarioPlacingSet(scaled, PlacingSetKind::kProduct);
-            TaskFilterOptions options;
-            options.d_safe = d_safe;
-            const MethodRun run = RunMethod(method, task, scene, t.grasps, options, c.max_seconds);
-            seconds += run.seconds;
-            const std::vector<char> all(t.grasps.size(), 1);
-            score += ScoreMethod(run.feasible, ExecutedGrasps(t.grasps, run.feasible, c.top_k),
-                                 t.successful, ExecutedGrasps(t.grasps, all, c.top_k));
+    for (double d_safe : c.sweep_d_safe) {
+      for (double scale : c.sweep_step_scales) {
+        std::vector<MethodScore> scores(c.sweep_methods.size());
+        std::vector<double> seconds(c.sweep_methods.size(), 0);
+        for (const ScenarioTruth& t : truths) {
+          TaskScenario scaled = t.scenario;
+          scaled.linear.step *= scale;
+          scaled.rotation.step *= scale;
+          Scene scene = t.scenario.scene;
+          scene.placing_set = ScenarioPlacingSet(scaled, PlacingSetKind::kProduct);
+          TaskFilterOptions options;
+          options.d_safe = d_safe;
+          const TaskFilterRun prepared = PrepareTaskFilter(scene, t.grasps, options);
+          const std::vector<char> all(t.grasps.size(), 1);
+          const std::vector<int> vanilla = ExecutedGrasps(t.grasps, all, c.top_k);
+          for (size_t m = 0; m < c.sweep_methods.size(); ++m) {
+            const MethodRun run =
+                RunMethod(c.sweep_methods[m], task, scene, prepared, c.max_seconds);
+            seconds[m] += run.seconds;
+            scores[m] += ScoreMethod(run.feasible, ExecutedGrasps(t.grasps, run.feasible, c.top_k),
+                                     t.successful, vanilla);
             bar.Advance();
           }
+        }
+        for (size_t m = 0; m < c.sweep_methods.size(); ++m) {
+          const MethodScore& score = scores[m];
           char row[256];
-          std::snprintf(row, sizeof row, "%s,%s,%g,%g,%ld,%ld,%s,%ld,%ld,%s,%.3f\n", task.c_str(),
-                        method.c_str(), d_safe, scale, score.executed, score.successes,
+          std::snprintf(row, sizeof row, "%s,%s,%s,%g,%g,%ld,%ld,%s,%ld,%ld,%s,%.3f\n",
+                        task.c_str(), meshes.c_str(), c.sweep_methods[m].c_str(), d_safe, scale,
+                        score.executed, score.successes,
                         Rate(score.successes, score.executed).c_str(), score.recall_all_hits,
                         score.recall_all_total,
-                        Rate(score.recall_all_hits, score.recall_all_total).c_str(), seconds);
+                        Rate(score.recall_all_hits, score.recall_all_total).c_str(), seconds[m]);
           csv += row;
         }
+        std::printf("sweep %s (%s) d_safe %g, steps x%g done\n", task.c_str(), meshes.c_str(),
+                    d_safe, scale);
+        std::fflush(stdout);
       }
     }
   }
   nlohmann::json manifest = CommonManifest(c, "sweep", commit);
+  manifest["meshes"] = c.sweep_meshes;
   manifest["sweep"] = {{"d_safe", c.sweep_d_safe},
                        {"step_scales", c.sweep_step_scales},
                        {"methods", c.sweep_methods}};
   manifest["top_k"] = c.top_k;
+  manifest["variants_not_run"] = skipped_variants;
   manifest["scenarios"] = scenarios;
   manifest["outputs"] = {"sweep.csv"};
   manifest["wall_s"] = SecondsSince(start);

@@ -13,6 +13,9 @@ namespace placegrasp {
 ///
 ///   experiment: paper_tables
 ///   tasks: [mug-hanging, mug-placing, connector-insertion]
+///   meshes: [procedural, real]  # real: the shared meshes (skipped with a line when absent)
+///   data: ../../../shared/data  # relative to the config; and the real hanging scene:
+///   real_hanging_scene: ycb_mug_ndf_rack.yaml
 ///   scenarios: 5            # per task
 ///   seed: 1                 # scenarios and grasps derive from it
 ///   grasps: 100             # antipodal candidates per scenario
@@ -24,10 +27,12 @@ namespace placegrasp {
 ///   oracle: {refinement: 10, motion_step: 0.002, pregrasp_distance: 0.1, friction: 0.5}
 ///   noise: {sigma_translation: 0.002, sigma_rotation: 0.02, draws: 20}
 ///   sweep: {d_safe: [0, 0.002, 0.005, 0.01, 0.015, 0.02], step_scales: [0.5, 1, 2],
-///           methods: [discrete, hybrid]}
+///           methods: [discrete, hybrid], meshes: [procedural]}
 struct PaperExperimentConfig {
   std::string path;
   std::vector<std::string> tasks = PaperTaskNames();
+  std::vector<std::string> meshes = {"procedural"};
+  RealMeshSources real;  ///< defaults: ../../../shared/data and ycb_mug_ndf_rack.yaml beside it
   int scenarios = 5;
   std::uint64_t seed = 1;
   int grasps = 100;
@@ -44,6 +49,7 @@ struct PaperExperimentConfig {
   std::vector<double> sweep_d_safe = {0, 0.002, 0.005, 0.01, 0.015, 0.02};
   std::vector<double> sweep_step_scales = {0.5, 1, 2};
   std::vector<std::string> sweep_methods = {"discrete", "hybrid"};
+  std::vector<std::string> sweep_meshes = {"procedural"};
 };
 
 /// The config's `experiment:` value (paper_tables, solver_comparison, ...).

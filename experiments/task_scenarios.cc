@@ -1,9 +1,13 @@
 #include "experiments/task_scenarios.h"
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
+#include "core/mesh_io.h"
+#include "core/part_labels.h"
 #include "core/pose.h"
 #include "experiments/scene_building.h"
 
@@ -177,18 +181,165 @@ TaskScenario MugPlacing(Draw& draw, TaskScenario s) {
   return s;
 }
 
-TaskScenario ConnectorInsertion(Draw& draw, TaskScenario s) {
-  const ConnectorParameters connector;
+// A rigid motion of world: turning by `yaw` about the vertical line through `point`.
+Eigen::Isometry3d TurnAbout(double yaw, const Eigen::Vector3d& point) {
+  return RotationAboutLine(Eigen::Vector3d::UnitZ(), point, yaw);
+}
+
+PlacingFactor Moved(const Eigen::Isometry3d& T, PlacingFactor f) {
+  f.axis = T.linear() * f.axis;
+  f.point = T * f.point;
+  return f;
+}
+
+// The YCB mug on the NDF rack, from the hanging scene file: the rack, its placing set and the
+// nominal turned about the rack's post, the mug turned in place on the table.
+TaskScenario RealMugHanging(Draw& draw, TaskScenario s, const RealMeshSources& real) {
+  const Scene file = LoadScene(real.hanging_scene);
+  if (!file.placing_set.parametrised() || file.placing_set.dimension() != 2 ||
+      file.placing_set.factors()[0].kind != PlacingFactor::Kind::kLinear ||
+      file.placing_set.factors()[1].kind != PlacingFactor::Kind::kRotation) {
+    throw std::invalid_argument(real.hanging_scene +
+                                ": the hanging scene needs a placing set of a linear factor and "
+                                "a rotation about the same axis");
+  }
+  const std::uint64_t grasp_seed = s.scene.grasps.seed;
+  const int count = s.scene.grasps.count;
+  s.scene = file;  // its grasp detector too (multi-view: the antipodal sampler is weak on scans)
+  s.scene.grasps.seed = grasp_seed, s.scene.grasps.count = count;
+  const double yaw = draw(-0.4, 0.4);
+  Eigen::Vector3d post = Eigen::Vector3d::Zero();
+  for (const EnvironmentPart& part : file.environment) {
+    if (part.name != "table") post = part.X_WP.translation();
+  }
+  const Eigen::Isometry3d T = TurnAbout(yaw, post);
+  for (EnvironmentPart& part : s.scene.environment) {
+    if (part.name != "table") part.X_WP = T * part.X_WP;
+  }
+  s.scene.object.X_WO0 =
+      TurnAbout(draw(0, 2 * M_PI), file.object.X_WO0.translation()) * file.object.X_WO0;
+  s.nominal = T * file.placing_set.nominal();
+  s.linear = Moved(T, file.placing_set.factors()[0]);
+  s.rotation = Moved(T, file.placing_set.factors()[1]);
+  s.approach_W = -s.linear.axis;
+  s.approach_distance = 0.1;
+  s.description = "real: YCB mug on the NDF rack turned " + std::to_string(yaw) + " rad";
+  return s;
+}
+
+// A Google Scanned Objects mug laid on its side on the NDF shelf's board (an L of back panel and
+// board, 0.215 m up), its axis along the board, 2 mm above it, its handle turned ψ0 from up.
+TaskScenario RealMugPlacing(Draw& draw, TaskScenario s, const RealMeshSources& real) {
+  const std::string mug_path =
+      real.data_dir + "/meshes/google_scanned_objects/Room_Essentials_Mug_White_Yellow/model.obj";
+  const std::string shelf_path = real.data_dir + "/meshes/ndf_robot/shelf_back.obj";
+  s.scene.object.kind = ObjectKind::kMug;
+  s.scene.object.mesh_path = mug_path;
+  s.scene.object.mesh_O = LoadMesh(mug_path);
+  const MugFrame frame = EstimateMugFrame(s.scene.object.mesh_O);
+  s.scene.object.mug_frame = frame;
+  // Upright on the table, turned at random.
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& v : s.scene.object.mesh_O.vertices) lowest = std::min(lowest, v.z());
+  s.scene.object.X_WO0 =
+      YawAt(draw(0, 2 * M_PI), {draw(-0.1, 0.04), draw(-0.2, -0.08), 0.001 - lowest});
+  // The shelf: its board (local y ∈ [0, 0.14]) turned towards the robot.
+  EnvironmentPart shelf;
+  shelf.name = "shelf", shelf.shape = EnvironmentPart::Shape::kMesh;
+  shelf.mesh_path = shelf_path, shelf.mesh = LoadMesh(shelf_path);
+  shelf.X_WP =
+      YawAt(M_PI + draw(-0.25, 0.25), {0.3 + draw(-0.03, 0.03), 0.3 + draw(-0.03, 0.03), 0});
+  s.scene.environment.push_back(shelf);
+  const double board_top = 0.225, board_middle = 0.07;
+  // The handle's direction: from the axis towards the points beyond the body.
+  Eigen::Vector3d handle = Eigen::Vector3d::Zero();
+  for (const auto& v : s.scene.object.mesh_O.vertices) {
+    Eigen::Vector3d r = v - frame.base;
+    r -= r.dot(frame.axis) * frame.axis;
+    if (r.norm() > frame.body_radius + 0.01) handle += r.normalized();
+  }
+  if (handle.norm() == 0) throw std::invalid_argument(mug_path + ": found no handle on the mug");
+  handle.normalize();
+  // In the shelf frame S the axis runs along x_S and the handle points ψ0 from up.
+  const double psi = draw(-0.6, 0.6);
+  const Eigen::Vector3d to_axis = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d to_handle(0, -std::sin(psi), std::cos(psi));
+  Eigen::Matrix3d in_mesh, in_shelf;
+  in_mesh << handle, frame.axis.cross(handle), frame.axis;
+  in_shelf << to_handle, to_axis.cross(to_handle), to_axis;
+  Eigen::Isometry3d X_SO = Eigen::Isometry3d::Identity();
+  X_SO.linear() = in_shelf * in_mesh.transpose();
+  // Centre the axis over the board's middle and set the lowest point 2 mm above the board.
+  const Eigen::Vector3d axis_point = X_SO.linear() * (frame.base + 0.5 * frame.height * frame.axis);
+  double low = std::numeric_limits<double>::infinity();
+  for (const auto& v : s.scene.object.mesh_O.vertices) low = std::min(low, (X_SO.linear() * v).z());
+  X_SO.translation() = Eigen::Vector3d(draw(-0.05, 0.05) - axis_point.x(),
+                                       board_middle - axis_point.y(), board_top + 0.002 - low);
+  s.nominal = shelf.X_WP * X_SO;
+  const Eigen::Vector3d centre = s.nominal * (frame.base + 0.5 * frame.height * frame.axis);
+  const Eigen::Vector3d along = shelf.X_WP.linear() * Eigen::Vector3d::UnitX();
+  s.linear = Factor(PlacingFactor::Kind::kLinear, along, centre, -0.04, 0.04, 0.01);
+  s.rotation = Factor(PlacingFactor::Kind::kRotation, s.nominal.linear() * frame.axis, centre, -0.8,
+                      0.8, 0.1);
+  s.approach_W = shelf.X_WP.linear() * Eigen::Vector3d::UnitY();  // onto the board from its front
+  s.approach_distance = 0.16;
+  s.description = "real: GSO mug on the NDF shelf, handle at " + std::to_string(psi) + " rad";
+  return s;
+}
+
+// What the insertion task inserts and into what: the plug (tip at its origin, inserted along
+// −z_O), how high its origin sits above the socket's base when seated (1 mm from its support),
+// how far its socket or body reaches sideways (components keep clear of that), how far the set
+// lifts it, and how to build a socket (also the holder it starts in).
+struct Plug {
+  TriangleMesh mesh_O;
+  double seated = 0, reach = 0, lift = 0;
+  std::function<void(const std::string&, const Eigen::Isometry3d&, Scene*)> add_socket;
+};
+
+Plug ProceduralPlug() {
+  const ConnectorParameters c;
+  Plug plug;
+  plug.mesh_O = ConnectorMesh(c);
+  const double hole = c.prong_width + 0.002, collar = c.prong_length;
+  plug.seated = collar + 0.001 - c.prong_length;  // the body 1 mm above the collar
+  plug.reach = c.body_width / std::sqrt(2.0);
+  plug.lift = 0.006;
+  plug.add_socket = [=](const std::string& name, const Eigen::Isometry3d& X_WS, Scene* scene) {
+    AddCollar(name, X_WS, hole, 0.03, collar, scene);
+  };
+  return plug;
+}
+
+// The Factory 8 mm round peg (50 mm long) through a Factory hole block (25 × 25 × 9 mm, its
+// hole 8.1 mm and through), resting 1 mm above what is under the block.
+Plug FactoryPlug(const std::string& data_dir) {
+  const std::string folder = data_dir + "/meshes/isaacgymenvs_factory/";
+  Plug plug;
+  plug.mesh_O = LoadMesh(folder + "factory_round_peg_8mm_loose.obj");
+  const TriangleMesh block = LoadMesh(folder + "factory_round_hole_8mm_subdiv_3x.obj");
+  plug.seated = 0.001;
+  plug.reach = 0.0125 * std::sqrt(2.0);
+  plug.lift = 0.004;
+  const std::string path = folder + "factory_round_hole_8mm_subdiv_3x.obj";
+  plug.add_socket = [=](const std::string& name, const Eigen::Isometry3d& X_WS, Scene* scene) {
+    EnvironmentPart part;
+    part.name = name, part.shape = EnvironmentPart::Shape::kMesh;
+    part.mesh = block, part.mesh_path = path, part.X_WP = X_WS;
+    scene->environment.push_back(part);
+  };
+  return plug;
+}
+
+TaskScenario ConnectorInsertion(Draw& draw, TaskScenario s, const Plug& plug) {
   s.scene.object.kind = ObjectKind::kConnector;
-  s.scene.object.mesh_O = ConnectorMesh(connector);
+  s.scene.object.mesh_O = plug.mesh_O;
   s.scene.object.insertion_axis_O = -Eigen::Vector3d::UnitZ();
-  const double hole = connector.prong_width + 0.002, collar = connector.prong_length;
-  const double gap = 0.001;  // body above the collar
-  // The connector stands in a holder on the table: the same collar as the socket.
+  // The plug stands in a holder on the table: a socket like the one it goes into.
   const Eigen::Isometry3d X_WH =
       YawAt(draw(0, 2 * M_PI), {draw(-0.08, 0.04), draw(-0.2, -0.1), 0.0});
-  AddCollar("holder", X_WH, hole, 0.03, collar, &s.scene);
-  s.scene.object.X_WO0 = X_WH * Translation(0, 0, collar + gap - connector.prong_length);
+  plug.add_socket("holder", X_WH, &s.scene);
+  s.scene.object.X_WO0 = X_WH * Translation(0, 0, plug.seated);
   // The case: floor plate, back and side walls (open to the robot); the socket on its floor.
   const Eigen::Isometry3d X_WC =
       YawAt(draw(-0.3, 0.3), {0.28 + draw(-0.03, 0.03), 0.08 + draw(-0.03, 0.03), 0.0});
@@ -203,10 +354,10 @@ TaskScenario ConnectorInsertion(Draw& draw, TaskScenario s) {
   }
   const Eigen::Isometry3d X_WS = X_WC * YawAt(draw.Integer(0, 3) * 0.5 * M_PI + draw(-0.3, 0.3),
                                               {draw(-0.05, 0.05), draw(-0.05, 0.05), plate});
-  AddCollar("socket", X_WS, hole, 0.03, collar, &s.scene);
+  plug.add_socket("socket", X_WS, &s.scene);
   // Components around the socket: capacitors (cylinders) and chips (boxes), each at least 6 mm
-  // from the connector body's footprint (half-diagonal) so the placement itself is free.
-  const double body_reach = connector.body_width / std::sqrt(2.0);
+  // from the plug's or socket's footprint, so the placement itself is free.
+  const double body_reach = plug.reach;
   const int components = draw.Integer(3, 6);
   for (int n = 0; n < components; ++n) {
     const double angle = draw(0, 2 * M_PI);
@@ -225,9 +376,9 @@ TaskScenario ConnectorInsertion(Draw& draw, TaskScenario s) {
           name, size, X_WS * Translation(reach * direction) * Translation(0, 0, 0.5 * size.z())));
     }
   }
-  s.nominal = X_WS * Translation(0, 0, collar + gap - connector.prong_length);
+  s.nominal = X_WS * Translation(0, 0, plug.seated);
   const Eigen::Vector3d up = X_WS.linear().col(2), centre = X_WS.translation();
-  s.linear = Factor(PlacingFactor::Kind::kLinear, up, centre, 0.0, 0.006, 0.002);
+  s.linear = Factor(PlacingFactor::Kind::kLinear, up, centre, 0.0, plug.lift, 0.002);
   s.rotation = Factor(PlacingFactor::Kind::kRotation, up, centre, -0.08, 0.08, 0.04);
   s.approach_W = -up;  // down into the socket
   s.approach_distance = 0.06;
@@ -264,18 +415,19 @@ PlacingSetKind PlacingSetKindFromString(const std::string& name) {
 }
 
 TaskScenario MakeTaskScenario(const std::string& task, int index, std::uint64_t seed,
-                              int grasp_count) {
+                              int grasp_count, const RealMeshSources* real) {
   if (index < 0) throw std::invalid_argument("a scenario index must be 0 or more");
   Draw draw(task, index, seed);
   TaskScenario s;
   s.task = task, s.index = index, s.seed = seed;
   s.scene = BaseScene(draw.Seed(), grasp_count);
   if (task == "mug-hanging") {
-    s = MugHanging(draw, s);
+    s = real ? RealMugHanging(draw, s, *real) : MugHanging(draw, s);
   } else if (task == "mug-placing") {
-    s = MugPlacing(draw, s);
+    s = real ? RealMugPlacing(draw, s, *real) : MugPlacing(draw, s);
   } else if (task == "connector-insertion") {
-    s = ConnectorInsertion(draw, s);
+    s = ConnectorInsertion(draw, s, real ? FactoryPlug(real->data_dir) : ProceduralPlug());
+    if (real) s.description = "real: Factory peg and hole, " + s.description;
   } else {
     throw std::invalid_argument("unknown task '" + task +
                                 "'; use mug-hanging, mug-placing or connector-insertion");

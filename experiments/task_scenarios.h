@@ -41,15 +41,29 @@ struct TaskScenario {
   std::string description;  ///< one line: what varies in this scenario
 };
 
+/// Where the real-mesh variants find their meshes: the shared data folder (its meshes/ as in
+/// SOURCES.md) and the hanging scene file (experiments/configs/ycb_mug_ndf_rack.yaml).
+struct RealMeshSources {
+  std::string data_dir;
+  std::string hanging_scene;
+};
+
 /// Scenario `index` ≥ 0 of `task`, the same for the same (task, index, seed). Mug-hanging: the
 /// mug's pose on the table, the rack's place, tilt and turn, other mugs hanging on the other
 /// pegs at varying poses. Mug-placing: the mug's pose, the shelf's place, turn and compartment
 /// height, the lying mug's handle angle, other objects in the compartments. Connector-
 /// insertion: the connector in a holder on the table, the case's place, and the components
 /// around the socket. `grasp_count` antipodal candidates are drawn with the scenario's seed.
-/// @throws std::invalid_argument for an unknown task (listing the three) or a negative index.
+///
+/// With `real`, the real-mesh variant: the YCB mug on the NDF rack (the hanging scene file and
+/// its grasp detector, the rack turned about its post, the mug turned in place); a Google Scanned
+/// Objects mug laid on the NDF shelf's board (the shelf's place and turn, the handle's angle); the
+/// IsaacGym Factory 8 mm round peg, standing in one Factory hole block on the table and inserted
+/// into another among components in the case.
+/// @throws std::invalid_argument for an unknown task (listing the three), a negative index, or
+/// a missing or unusable mesh (naming the file).
 TaskScenario MakeTaskScenario(const std::string& task, int index, std::uint64_t seed,
-                              int grasp_count = 100);
+                              int grasp_count = 100, const RealMeshSources* real = nullptr);
 
 /// The scenario's S_f of the given kind. `demo`: `demonstrations` poses drawn uniformly in LxR,
 /// each moved by Gaussian noise (σ_translation [m] per world axis, then σ_rotation [rad] per

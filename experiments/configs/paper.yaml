@@ -3,6 +3,8 @@
 # and its sweep: placegrasp sweep experiments/configs/paper.yaml --out notebooks_data/sweeps
 experiment: paper_tables
 tasks: [mug-hanging, mug-placing, connector-insertion]
+# procedural scenes, and the real-mesh variants from ../shared/data (skipped when it is absent)
+meshes: [procedural, real]
 scenarios: 5
 seed: 1
 grasps: 100
@@ -18,3 +20,4 @@ sweep:
   d_safe: [0, 0.002, 0.005, 0.01, 0.015, 0.02]
   step_scales: [0.5, 1, 2]
   methods: [discrete, hybrid]
+  meshes: [procedural]

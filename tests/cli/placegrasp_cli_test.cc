@@ -305,7 +305,7 @@ TEST(PlacegraspCli, ExperimentWritesThePaperTablesAndSweepWritesItsCsv) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string success = ReadFile(dir.File("tables/success.csv"));
   EXPECT_EQ(success.substr(0, success.find('\n')),
-            "task,method,executed,successes,success_rate,noise_draws,noise_successes,"
+            "task,meshes,method,executed,successes,success_rate,noise_draws,noise_successes,"
             "noise_success_rate,seconds");
   EXPECT_EQ(std::count(success.begin(), success.end(), '\n'), 1 + 3 * 3);  // tasks × methods
   const std::string ablation = ReadFile(dir.File("tables/ablation.csv"));

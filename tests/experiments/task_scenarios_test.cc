@@ -5,6 +5,7 @@
 #include "core/exact_clearance.h"
 #include "core/mesh_report.h"
 #include "core/pose.h"
+#include "test_utilities/test_data.h"
 
 namespace placegrasp {
 namespace {
@@ -51,6 +52,30 @@ TEST(TaskScenarios, EveryScenarioIsAValidSceneWithTheObjectFreeAtBothEnds) {
       EXPECT_NEAR(environment.BodyDistance(object, s.nominal), 0.001, 2e-4) << what;
       EXPECT_FALSE(environment.BodyCollides(object, s.scene.object.X_WO0)) << what;
       EXPECT_EQ(s.scene.placing_set.dimension(), 2);
+    }
+  }
+}
+
+// The real-mesh variants: the object free at x0 and at its nominal placement, near its support
+// (1 mm by construction; the YCB config's nominal leaves 0.6 mm, the Factory peg's 56 µm is its
+// loose fit in the hole), and valid factors.
+TEST(TaskScenarios, RealMeshVariantsAreValidScenes) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  const RealMeshSources real{data, std::string(PLACEGRASP_SOURCE_DIR) +
+                                       "/experiments/configs/ycb_mug_ndf_rack.yaml"};
+  for (const std::string& task : PaperTaskNames()) {
+    for (int index = 0; index < 2; ++index) {
+      const TaskScenario s = MakeTaskScenario(task, index, 1, 10, &real);
+      const std::string what = task + " " + std::to_string(index);
+      EXPECT_EQ(s.description.rfind("real: ", 0), 0u) << s.description;
+      EXPECT_NO_THROW(s.linear.Validate(what));
+      EXPECT_NO_THROW(s.rotation.Validate(what));
+      const ExactClearance environment(s.scene.environment);
+      const ExactClearance::Body object(s.scene.object.mesh_O, what);
+      const double placed = environment.BodyDistance(object, s.nominal);
+      EXPECT_GT(placed, 0) << what;
+      EXPECT_LT(placed, 0.0025) << what;
+      EXPECT_FALSE(environment.BodyCollides(object, s.scene.object.X_WO0)) << what;
     }
   }
 }
