@@ -14,7 +14,7 @@
 namespace placegrasp {
 namespace {
 
-// FNV-1a: a string hash that is the same on every platform (std::hash need not be).
+// FNV-1a: a string hash fixed by its definition (std::hash may change between library versions).
 std::uint64_t Fnv1a(const std::string& text) {
   std::uint64_t hash = 14695981039346656037ull;
   for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
@@ -293,6 +293,7 @@ TaskScenario RealMugPlacing(Draw& draw, TaskScenario s, const RealMeshSources& r
 // lifts it, and how to build a socket (also the holder it starts in).
 struct Plug {
   TriangleMesh mesh_O;
+  std::string mesh_path;  ///< empty for the procedural plug
   double seated = 0, reach = 0, lift = 0;
   std::function<void(const std::string&, const Eigen::Isometry3d&, Scene*)> add_socket;
 };
@@ -316,7 +317,8 @@ Plug ProceduralPlug() {
 Plug FactoryPlug(const std::string& data_dir) {
   const std::string folder = data_dir + "/meshes/isaacgymenvs_factory/";
   Plug plug;
-  plug.mesh_O = LoadMesh(folder + "factory_round_peg_8mm_loose.obj");
+  plug.mesh_path = folder + "factory_round_peg_8mm_loose.obj";
+  plug.mesh_O = LoadMesh(plug.mesh_path);
   const TriangleMesh block = LoadMesh(folder + "factory_round_hole_8mm_subdiv_3x.obj");
   plug.seated = 0.001;
   plug.reach = 0.0125 * std::sqrt(2.0);
@@ -334,6 +336,7 @@ Plug FactoryPlug(const std::string& data_dir) {
 TaskScenario ConnectorInsertion(Draw& draw, TaskScenario s, const Plug& plug) {
   s.scene.object.kind = ObjectKind::kConnector;
   s.scene.object.mesh_O = plug.mesh_O;
+  s.scene.object.mesh_path = plug.mesh_path;
   s.scene.object.insertion_axis_O = -Eigen::Vector3d::UnitZ();
   // The plug stands in a holder on the table: a socket like the one it goes into.
   const Eigen::Isometry3d X_WH =

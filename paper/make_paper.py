@@ -3,7 +3,8 @@
 
 Reads notebooks_data/paper_tables/{success,recall,ablation}.csv and, when present,
 notebooks_data/sweeps/sweep.csv (written by `make experiment-paper`), and writes
-paper/tables/*.tex (each measured figure beside the paper's) and paper/figures/*.pdf.
+paper/tables/*_{procedural,real}.tex (each measured figure beside the paper's) and
+paper/figures/*.pdf.
 Run from the repository root: /usr/bin/python3 paper/make_paper.py
 """
 import csv
@@ -50,7 +51,14 @@ def paper_key(method):
 
 
 def count(hits, total):
-    return f"{hits}/{total}" if int(total) > 0 else "--"
+    return f"{hits}/{total}"
+
+
+def save(fig, name):
+    """Saves the figure as PDF (for report.tex) and PNG (for the READMEs)."""
+    for ext in ("pdf", "png"):
+        fig.savefig(os.path.join(OUT_FIGURES, f"{name}.{ext}"), dpi=120)
+    plt.close(fig)
 
 
 def write(name, text):
@@ -59,7 +67,7 @@ def write(name, text):
         f.write(text)
 
 
-def table_success(rows):
+def table_success(rows, suffix):
     by = {(r["task"], r["method"]): r for r in rows}
     methods = list(dict.fromkeys(r["method"] for r in rows))
     lines = ["\\begin{tabular}{l" + "rr" * len(TASKS) + "}", "\\toprule",
@@ -75,7 +83,7 @@ def table_success(rows):
             cells.append(paper[i] if paper and (m in ("vanilla", "sodg", "discrete")) else "")
         lines.append(method_title(m) + " & " + " & ".join(cells) + " \\\\")
     lines += ["\\bottomrule", "\\end{tabular}", ""]
-    write("table1_success.tex", "\n".join(lines))
+    write(f"table1_success_{suffix}.tex", "\n".join(lines))
 
     noise = ["\\begin{tabular}{l" + "r" * len(TASKS) + "}", "\\toprule",
              "Method & " + " & ".join(TASK_TITLES[t] for t in TASKS) + " \\\\", "\\midrule"]
@@ -86,10 +94,10 @@ def table_success(rows):
             cells.append(count(r["noise_successes"], r["noise_draws"]) if r else "--")
         noise.append(method_title(m) + " & " + " & ".join(cells) + " \\\\")
     noise += ["\\bottomrule", "\\end{tabular}", ""]
-    write("table1b_noise.tex", "\n".join(noise))
+    write(f"table1b_noise_{suffix}.tex", "\n".join(noise))
 
 
-def table_recall(rows):
+def table_recall(rows, suffix):
     by = {(r["task"], r["method"]): r for r in rows}
     methods = [m for m in dict.fromkeys(r["method"] for r in rows) if m != "vanilla"]
     lines = ["\\begin{tabular}{l" + "rrr" * len(TASKS) + "}", "\\toprule",
@@ -107,10 +115,10 @@ def table_recall(rows):
             cells.append(count(r["recall_all_hits"], r["all_successful"]) if r else "--")
         lines.append(method_title(m) + " & " + " & ".join(cells) + " \\\\")
     lines += ["\\bottomrule", "\\end{tabular}", ""]
-    write("table2_recall.tex", "\n".join(lines))
+    write(f"table2_recall_{suffix}.tex", "\n".join(lines))
 
 
-def table_ablation(rows):
+def table_ablation(rows, suffix):
     sets = list(dict.fromkeys(r["placing_set"] for r in rows))
     tasks = list(dict.fromkeys(r["task"] for r in rows))
     by = {(r["task"], r["placing_set"]): r for r in rows}
@@ -127,7 +135,7 @@ def table_ablation(rows):
             cells.append(PAPER_ABLATION.get(t, {}).get(s, ""))
         lines.append(names.get(s, s) + " & " + " & ".join(cells) + " \\\\")
     lines += ["\\bottomrule", "\\end{tabular}", ""]
-    write("table3_ablation.tex", "\n".join(lines))
+    write(f"table3_ablation_{suffix}.tex", "\n".join(lines))
 
 
 def rate(hits, total):
@@ -136,11 +144,12 @@ def rate(hits, total):
 
 def figures_sweep(rows):
     os.makedirs(OUT_FIGURES, exist_ok=True)
+    rows = [r for r in rows if r["meshes"] == "procedural"]
     methods = list(dict.fromkeys(r["method"] for r in rows))
     for varied, fixed_key, fixed_value, xlabel, name in [
-            ("d_safe", "step_scale", 1.0, "$d_{safe}$ [mm]", "sweep_d_safe.pdf"),
+            ("d_safe", "step_scale", 1.0, "$d_{safe}$ [mm]", "sweep_d_safe"),
             ("step_scale", "d_safe", 0.005, "set step (multiple of the default)",
-             "sweep_step.pdf")]:
+             "sweep_step")]:
         fig, axes = plt.subplots(2, len(TASKS), figsize=(11, 5.5), sharex=True, sharey=True)
         for j, t in enumerate(TASKS):
             for m in methods:
@@ -158,16 +167,16 @@ def figures_sweep(rows):
             axes[1][j].set_xlabel(xlabel)
         axes[0][0].set_ylabel("task success")
         axes[1][0].set_ylabel("recall over all candidates")
-        axes[0][0].legend()
+        if axes[0][0].get_legend_handles_labels()[0]:
+            axes[0][0].legend()
         for ax in axes.flat:
             ax.set_ylim(-0.05, 1.05)
             ax.grid(alpha=0.3)
         fig.tight_layout()
-        fig.savefig(os.path.join(OUT_FIGURES, name))
-        plt.close(fig)
+        save(fig, name)
 
 
-def figure_solver_time(rows):
+def figure_solver_time(rows, suffix):
     os.makedirs(OUT_FIGURES, exist_ok=True)
     fig, axes = plt.subplots(1, len(TASKS), figsize=(11, 3.6), sharey=True)
     for j, t in enumerate(TASKS):
@@ -180,22 +189,27 @@ def figure_solver_time(rows):
                              fontsize=7)
         axes[j].set_xscale("log")
         axes[j].set_title(TASK_TITLES[t])
-        axes[j].set_xlabel("time over all scenarios [s]")
+        axes[j].set_xlabel("time over the 5 scenarios [s]")
         axes[j].grid(alpha=0.3)
     axes[0].set_ylabel("task success")
     fig.tight_layout()
-    fig.savefig(os.path.join(OUT_FIGURES, "solver_time_vs_success.pdf"))
-    plt.close(fig)
+    save(fig, f"solver_time_vs_success_{suffix}")
 
 
 def main():
     if not os.path.exists(os.path.join(TABLES, "success.csv")):
         sys.exit(f"make_paper.py: {TABLES}/success.csv is missing; run `make experiment-paper`")
     success = read(os.path.join(TABLES, "success.csv"))
-    table_success(success)
-    table_recall(read(os.path.join(TABLES, "recall.csv")))
-    table_ablation(read(os.path.join(TABLES, "ablation.csv")))
-    figure_solver_time(success)
+    recall = read(os.path.join(TABLES, "recall.csv"))
+    ablation = read(os.path.join(TABLES, "ablation.csv"))
+    for meshes in dict.fromkeys(r["meshes"] for r in success):
+        def only(rows):
+            return [r for r in rows if r["meshes"] == meshes]
+        table_success(only(success), meshes)
+        table_recall(only(recall), meshes)
+        if only(ablation):
+            table_ablation(only(ablation), meshes)
+        figure_solver_time(only(success), meshes)
     sweep = os.path.join(SWEEPS, "sweep.csv")
     if os.path.exists(sweep):
         figures_sweep(read(sweep))
