@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
 	-DPython3_EXECUTABLE=/usr/bin/python3
 
-.PHONY: deps configure build demo test clean format experiment-solvers experiment-paper bench
+.PHONY: deps configure build demo test sanitize clean format experiment-solvers experiment-paper bench
 
 deps:
 	@scripts/install-deps
@@ -22,6 +22,18 @@ demo: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+
+# The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer, in its own
+# build folder; any report fails the run.
+SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+sanitize: deps
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx -DPython3_EXECUTABLE=/usr/bin/python3 \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
+	  > build-sanitize.configure.log 2>&1 || (cat build-sanitize.configure.log; exit 1)
+	cmake --build build-sanitize -j$(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS)
 
 # The benchmark suite of notebooks_data/bench (about 2 minutes on 2 cores).
 bench: build
@@ -47,4 +59,4 @@ format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log demo_out
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log build-sanitize build-sanitize.configure.log demo_out
