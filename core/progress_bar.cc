@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace placegrasp {
@@ -33,7 +34,7 @@ void ProgressBar::Draw(bool final) {
   const double rate = elapsed > 0 ? done_ / elapsed : 0;
   const double eta = rate > 0 ? (total_ - done_) / rate : 0;
   constexpr int kWidth = 30;
-  const int filled = static_cast<int>(kWidth * done_ / total_);
+  const int filled = static_cast<int>(kWidth * std::min(done_, total_) / total_);
   std::fprintf(stderr, "\r%s [%s%s] %ld/%ld %.2f/s ETA %.0f s ", label_.c_str(),
                std::string(filled, '#').c_str(), std::string(kWidth - filled, ' ').c_str(), done_,
                total_, rate, eta);
