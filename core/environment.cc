@@ -57,18 +57,19 @@ std::shared_ptr<const SignedDistanceField> PartField(const EnvironmentPart& part
   return std::make_shared<PosedSdf>(local, part.X_WP);
 }
 
+std::vector<Eigen::Vector3d> RepresentativePoints(const EnvironmentPart& part) {
+  if (part.shape != EnvironmentPart::Shape::kMesh) return {part.X_WP.translation()};
+  std::vector<Eigen::Vector3d> points;
+  for (int v : ComponentVertices(part.mesh)) points.push_back(part.X_WP * part.mesh.vertices[v]);
+  return points;
+}
+
 Environment::Environment(std::vector<EnvironmentPart> parts) : parts_(std::move(parts)) {
   if (parts_.empty()) throw std::invalid_argument("the environment has no parts");
   std::vector<std::shared_ptr<const SignedDistanceField>> fields;
   for (const EnvironmentPart& part : parts_) {
     fields.push_back(PartField(part));
-    if (part.shape == EnvironmentPart::Shape::kMesh) {
-      for (int v : ComponentVertices(part.mesh)) {
-        representatives_.push_back(part.X_WP * part.mesh.vertices[v]);
-      }
-    } else {
-      representatives_.push_back(part.X_WP.translation());
-    }
+    for (const Eigen::Vector3d& p : RepresentativePoints(part)) representatives_.push_back(p);
   }
   field_ = fields.size() == 1 ? fields.front() : std::make_shared<UnionSdf>(std::move(fields));
 }

@@ -32,6 +32,9 @@ class Environment {
   std::vector<Eigen::Vector3d> representatives_;
 };
 
+/// One point in every connected piece of the part, in world (see representative_points()).
+std::vector<Eigen::Vector3d> RepresentativePoints(const EnvironmentPart& part);
+
 /// The part's exact field in world.
 std::shared_ptr<const SignedDistanceField> PartField(const EnvironmentPart& part);
 

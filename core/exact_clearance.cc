@@ -7,7 +7,6 @@
 
 #include "core/environment.h"
 #include "core/mesh_report.h"
-#include "core/mesh_sdf.h"
 
 namespace placegrasp {
 
@@ -71,6 +70,8 @@ ExactClearance::Body::Body(const TriangleMesh& mesh, const std::string& what) : 
 
 ExactClearance::Body::~Body() = default;
 
+const MeshSdf& ExactClearance::Body::solid() const { return *impl_->solid; }
+
 ExactClearance::ExactClearance(const std::vector<EnvironmentPart>& parts) : impl_(new Impl) {
   for (const EnvironmentPart& part : parts) {
     Impl::Part p;
@@ -94,8 +95,10 @@ ExactClearance::ExactClearance(const std::vector<EnvironmentPart>& parts) : impl
         break;
     }
     impl_->parts.push_back(p);
+    for (const Eigen::Vector3d& q : RepresentativePoints(part)) {
+      impl_->representative_points.push_back(q);
+    }
   }
-  impl_->representative_points = Environment(parts).representative_points();
 }
 
 ExactClearance::~ExactClearance() = default;

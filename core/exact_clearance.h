@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/gripper.h"
+#include "core/mesh_sdf.h"
 #include "core/scene.h"
 
 namespace placegrasp {
@@ -34,6 +35,8 @@ class ExactClearance {
     /// @throws std::invalid_argument naming `what` when the mesh is empty or not closed.
     Body(const TriangleMesh& mesh, const std::string& what);
     ~Body();
+    /// The mesh's exact signed distance field, in its frame.
+    const MeshSdf& solid() const;
 
    private:
     friend class ExactClearance;

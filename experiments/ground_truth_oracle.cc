@@ -50,7 +50,6 @@ GroundTruthOracle::GroundTruthOracle(const TaskScenario& scenario, const OracleO
       object_(scenario.scene.object.mesh_O, "the " + scenario.task + " object mesh"),
       gripper_(scenario.scene.gripper, 0.004) {
   options_.Validate();
-  object_field_ = std::make_unique<MeshSdf>(scenario.scene.object.mesh_O, "the object mesh");
   const PlacingSet truth = ScenarioPlacingSet(scenario, PlacingSetKind::kProduct);
   placements_ = truth.Sample(
       {scenario.rotation.step / options_.refinement, scenario.linear.step / options_.refinement});
@@ -65,7 +64,7 @@ PickTruth GroundTruthOracle::Pick(const Grasp& grasp) const {
   antipodal.friction = options_.friction;
   const Eigen::Isometry3d X_OG = scenario_.scene.object.X_WO0.inverse() * grasp.X_WG;
   const AntipodalCheckResult contact =
-      CheckAntipodal(*object_field_, gripper_, X_OG, grasp.width, antipodal);
+      CheckAntipodal(object_.solid(), gripper_, X_OG, grasp.width, antipodal);
   if (!contact.ok) return {false, contact.reason};
   if (environment_.GripperCollides(gripper_, grasp.width, grasp.X_WG)) {
     return {false, "collision_at_g0"};

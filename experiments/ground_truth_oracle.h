@@ -8,7 +8,6 @@
 
 #include "core/exact_clearance.h"
 #include "core/grasp.h"
-#include "core/mesh_sdf.h"
 #include "experiments/task_scenarios.h"
 
 namespace placegrasp {
@@ -83,7 +82,6 @@ class GroundTruthOracle {
   ExactClearance environment_;
   ExactClearance::Body object_;
   GripperModel gripper_;
-  std::unique_ptr<MeshSdf> object_field_;  // for the antipodal test, in O
   std::vector<Placement> placements_;
   // Per placement: 0 not yet known, 1 the object fits, 2 it does not.
   mutable std::unique_ptr<std::atomic<signed char>[]> object_fits_;
