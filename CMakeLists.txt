@@ -19,6 +19,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+# CHOLMOD (SuiteSparse) has neither a CMake config nor a .pc file on Debian 12.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(placegrasp_cholmod INTERFACE)
+target_include_directories(placegrasp_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(placegrasp_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
 # Solver backends: each is built when its library is found (and not switched off); a missing one
 # answers available() == false with what to install.

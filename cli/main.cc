@@ -24,7 +24,10 @@
 #include "core/task_filter.h"
 #include "experiments/default_tasks.h"
 #include "experiments/paper_experiment.h"
+#include "experiments/scene_sensing.h"
+#include "experiments/sensing_experiment.h"
 #include "experiments/solver_experiment.h"
+#include "experiments/task_scenarios.h"
 #include "solvers/solver_comparison.h"
 #include "solvers/solver_filter.h"
 #include "solvers/solver_registry.h"
@@ -392,6 +395,45 @@ int RunInspect(const std::string& path, double scale) {
   return 0;
 }
 
+struct SenseArguments {
+  std::string input, out, method = "tsdf", solver = "cholmod";
+  int cameras = 2;
+  double noise = 1.0, voxel = 0.004;
+  std::uint64_t seed = 0;
+};
+
+// A scene file, a built-in task (mug-hanging) or a paper task's first scenario (paper:mug-placing).
+Scene SceneFromInput(const std::string& input) {
+  if (input.rfind("paper:", 0) == 0) return MakeTaskScenario(input.substr(6), 0, 1).scene;
+  for (const std::string& task : DefaultTaskNames()) {
+    if (input == task) return DefaultTask(task);
+  }
+  return LoadScene(input);
+}
+
+int RunSense(const SenseArguments& a) {
+  SenseOptions options;
+  options.cameras = a.cameras;
+  options.noise.level = a.noise;
+  options.noise.seed = a.seed;
+  options.sensing.method = SensedFieldMethodFromString(a.method);
+  options.sensing.poisson.solver = PoissonSolverFromString(a.solver);
+  if (!(a.voxel > 0)) throw std::invalid_argument("--voxel must be a positive length in metres");
+  options.sensing.tsdf.voxel = a.voxel;
+  options.Validate();
+  const Scene scene = SceneFromInput(a.input);
+  const SceneCapture capture = CaptureScene(scene, options);
+  const std::vector<std::string> files = WriteSceneCapture(scene, capture, options, a.out);
+  std::printf("filmed %s with %zu environment cameras and %zu object views (noise level %g)\n",
+              a.input.c_str(), capture.environment.views.size(), capture.object.views.size(),
+              a.noise);
+  std::printf("wrote %zu files to %s; the sensor-only scene is %s/scene.yaml\n", files.size(),
+              a.out.c_str(), a.out.c_str());
+  std::printf("next: placegrasp filter %s/scene.yaml --out %s/result.json\n", a.out.c_str(),
+              a.out.c_str());
+  return 0;
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"placegrasp: task-oriented picking under placing constraints"};
   app.require_subcommand(1);
@@ -467,6 +509,24 @@ int Main(int argc, char** argv) {
 
   std::string mesh_path;
   double scale = 1.0;
+  SenseArguments sense;
+  CLI::App* sense_cmd = app.add_subcommand(
+      "sense", "film a scene with simulated depth cameras and write a sensor-only scene");
+  sense_cmd
+      ->add_option("scene", sense.input,
+                   "scene file (YAML), a built-in task, or paper:TASK (mug-hanging, mug-placing, "
+                   "connector-insertion)")
+      ->required();
+  sense_cmd->add_option("--out", sense.out, "output folder")->required();
+  sense_cmd->add_option("--cameras", sense.cameras, "environment cameras")->capture_default_str();
+  sense_cmd->add_option("--noise", sense.noise, "noise level: 0 exact, 1 a structured-light camera")
+      ->capture_default_str();
+  sense_cmd->add_option("--seed", sense.seed, "noise seed")->capture_default_str();
+  sense_cmd->add_option("--method", sense.method, "field from the images: tsdf | poisson")
+      ->capture_default_str();
+  sense_cmd->add_option("--voxel", sense.voxel, "TSDF voxel [m]")->capture_default_str();
+  sense_cmd->add_option("--solver", sense.solver, "Poisson solve: cholmod | iterative")
+      ->capture_default_str();
   CLI::App* inspect_cmd = app.add_subcommand("inspect", "report on a mesh file");
   inspect_cmd->add_option("mesh", mesh_path, "mesh file")->required();
   inspect_cmd->add_option("--scale", scale, "scale applied to the vertices")->capture_default_str();
@@ -489,6 +549,12 @@ int Main(int argc, char** argv) {
             experiment_out.c_str());
         return 0;
       }
+      if (ExperimentKind(experiment_config) == "sensing") {
+        RunSensingExperiment(LoadSensingExperimentConfig(experiment_config), experiment_out,
+                             commit);
+        std::printf("wrote %s/{sensing.csv, manifest.json}\n", experiment_out.c_str());
+        return 0;
+      }
       RunSolverExperiment(LoadSolverExperimentConfig(experiment_config), experiment_out, commit);
       std::printf("wrote %s/{summary.csv, per_grasp.csv, manifest.json}\n", experiment_out.c_str());
       return 0;
@@ -499,6 +565,7 @@ int Main(int argc, char** argv) {
       return 0;
     }
     if (*demo_cmd) return RunDemo(task, demo_out);
+    if (*sense_cmd) return RunSense(sense);
     if (*grasps_cmd) return RunGrasps(grasps);
     if (*inspect_cmd) {
       if (!(scale > 0)) throw std::invalid_argument("--scale must be positive");

@@ -37,7 +37,17 @@ Eigen::AlignedBox3d PosedSdf::Bounds() const { return TransformBox(field_->Bound
 UnionSdf::UnionSdf(std::vector<std::shared_ptr<const SignedDistanceField>> parts)
     : parts_(std::move(parts)) {
   if (parts_.empty()) throw std::logic_error("UnionSdf needs at least one part");
-  for (const auto& part : parts_) bounds_.extend(part->Bounds());
+  for (const auto& part : parts_) {
+    bounds_.extend(part->Bounds());
+    max_error_bound_ = std::max(max_error_bound_, part->MaxErrorBound());
+  }
+}
+
+double UnionSdf::ErrorBound(const Eigen::Vector3d& p) const {
+  if (max_error_bound_ == 0) return 0.0;
+  double e = 0;
+  for (const auto& part : parts_) e = std::max(e, part->ErrorBound(p));
+  return e;
 }
 
 double UnionSdf::Distance(const Eigen::Vector3d& p) const {

@@ -15,6 +15,10 @@ class PosedSdf final : public SignedDistanceField {
   double Distance(const Eigen::Vector3d& p_W) const override;
   double DistanceAndGradient(const Eigen::Vector3d& p_W, Eigen::Vector3d* gradient) const override;
   Eigen::AlignedBox3d Bounds() const override;
+  double ErrorBound(const Eigen::Vector3d& p_W) const override {
+    return field_->ErrorBound(X_SW_ * p_W);
+  }
+  double MaxErrorBound() const override { return field_->MaxErrorBound(); }
 
  private:
   std::shared_ptr<const SignedDistanceField> field_;
@@ -32,6 +36,9 @@ class UnionSdf final : public SignedDistanceField {
   double Distance(const Eigen::Vector3d& p) const override;
   double DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const override;
   Eigen::AlignedBox3d Bounds() const override { return bounds_; }
+  /// The largest of the parts' bounds: min_i d_i ≤ min_i (f_i + e_i) ≤ min_i f_i + max_i e_i.
+  double ErrorBound(const Eigen::Vector3d& p) const override;
+  double MaxErrorBound() const override { return max_error_bound_; }
   /// Node-wise minimum of the parts' own lattice samples, so each part uses its fast path.
   void SampleLattice(const GridLattice& lattice, double band,
                      std::vector<float>* values) const override;
@@ -39,6 +46,7 @@ class UnionSdf final : public SignedDistanceField {
  private:
   std::vector<std::shared_ptr<const SignedDistanceField>> parts_;
   Eigen::AlignedBox3d bounds_;
+  double max_error_bound_ = 0;
 };
 
 /// Box of `box` transformed by `pose` (the axis-aligned box around its eight corners).

@@ -79,7 +79,8 @@ double CubicGridSdf::ErrorBound(const Eigen::Vector3d& p) const {
   const bool stencil_exact =
       std::abs(grid_->Distance(p)) + grid_->InterpolationErrorBound() + kStencilReachFactor * h <=
       grid_->exact_band();
-  return (kCubicErrorFactor + (stencil_exact ? 0.0 : kBandSlackFactor)) * h;
+  return (kCubicErrorFactor + (stencil_exact ? 0.0 : kBandSlackFactor)) * h +
+         grid_->source().MaxErrorBound();
 }
 
 }  // namespace placegrasp

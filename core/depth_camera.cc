@@ -31,7 +31,8 @@ Eigen::Vector3d DepthImage::BackProject(int u, int v) const {
 }
 
 DepthImage RenderDepth(const MeshSdf& mesh, const CameraIntrinsics& intrinsics,
-                       const Eigen::Isometry3d& X_WC, double max_range) {
+                       const Eigen::Isometry3d& X_WC, double max_range,
+                       std::vector<float>* incidence) {
   intrinsics.Validate("camera intrinsics");
   CheckRigidTransform(X_WC, "camera pose");
   if (!(max_range > 0)) throw std::invalid_argument("the render range must be positive");
@@ -41,17 +42,19 @@ DepthImage RenderDepth(const MeshSdf& mesh, const CameraIntrinsics& intrinsics,
   const size_t pixels = static_cast<size_t>(intrinsics.width) * intrinsics.height;
   image.depth.assign(pixels, 0.0f);
   image.mask.assign(pixels, 0);
+  if (incidence) incidence->assign(pixels, 0.0f);
   tbb::parallel_for(0, intrinsics.height, [&](int v) {
     for (int u = 0; u < intrinsics.width; ++u) {
       const Eigen::Vector3d ray_C = image.PixelRay(u, v);
       const double norm = ray_C.norm();
       // A hit at distance t along the unit ray has depth z = t / |ray| (ray's z is 1).
-      const auto hit =
-          mesh.FirstHit(X_WC.translation(), X_WC.linear() * (ray_C / norm), max_range * norm);
+      const Eigen::Vector3d direction_W = X_WC.linear() * (ray_C / norm);
+      const auto hit = mesh.FirstHit(X_WC.translation(), direction_W, max_range * norm);
       if (!hit || hit->distance / norm > max_range) continue;
       const size_t i = static_cast<size_t>(v) * intrinsics.width + u;
       image.depth[i] = static_cast<float>(hit->distance / norm);
       image.mask[i] = 1;
+      if (incidence) (*incidence)[i] = static_cast<float>(std::abs(hit->normal.dot(direction_W)));
     }
   });
   return image;

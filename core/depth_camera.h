@@ -37,10 +37,12 @@ struct DepthImage {
 
 /// Renders the depth of `mesh` (world frame) seen from a camera at X_WC by casting one ray per
 /// pixel through the mesh's CGAL AABB tree (in parallel over rows). Hits beyond `max_range` [m]
-/// are not kept.
+/// are not kept. `incidence`, when given, receives per pixel the cosine between the ray and the
+/// surface normal at the hit (0 where nothing was hit).
 /// @throws std::invalid_argument for bad intrinsics, a non-rigid pose or a non-positive range.
 DepthImage RenderDepth(const MeshSdf& mesh, const CameraIntrinsics& intrinsics,
-                       const Eigen::Isometry3d& X_WC, double max_range = 10.0);
+                       const Eigen::Isometry3d& X_WC, double max_range = 10.0,
+                       std::vector<float>* incidence = nullptr);
 
 /// A camera pose at `eye` looking at `target`, with image "up" (−y_C) as close to `up` as the
 /// view allows. @throws std::invalid_argument when eye == target or up is along the view.

@@ -53,11 +53,21 @@ std::shared_ptr<const SignedDistanceField> PartField(const EnvironmentPart& part
       // Built in world so the CGAL tree answers without a transform per query.
       return std::make_shared<MeshSdf>(part.mesh.Transformed(part.X_WP),
                                        part.name + " (" + part.mesh_path + ")");
+    case EnvironmentPart::Shape::kField:
+      if (!part.field) throw std::logic_error("a field part has no field");
+      return part.X_WP.isApprox(Eigen::Isometry3d::Identity())
+                 ? part.field
+                 : std::make_shared<PosedSdf>(part.field, part.X_WP);
   }
   return std::make_shared<PosedSdf>(local, part.X_WP);
 }
 
 std::vector<Eigen::Vector3d> RepresentativePoints(const EnvironmentPart& part) {
+  if (part.shape == EnvironmentPart::Shape::kField) {
+    std::vector<Eigen::Vector3d> points;
+    for (const Eigen::Vector3d& p : part.field_pieces) points.push_back(part.X_WP * p);
+    return points;
+  }
   if (part.shape != EnvironmentPart::Shape::kMesh) return {part.X_WP.translation()};
   std::vector<Eigen::Vector3d> points;
   for (int v : ComponentVertices(part.mesh)) points.push_back(part.X_WP * part.mesh.vertices[v]);
@@ -90,6 +100,7 @@ TriangleMesh EnvironmentPart::WorldMesh() const {
       local = CapsuleMesh(radius, length);
       break;
     case Shape::kMesh:
+    case Shape::kField:
       local = mesh;
       break;
   }

@@ -90,6 +90,7 @@ ExactClearance::ExactClearance(const std::vector<EnvironmentPart>& parts) : impl
         p.geometry = std::make_shared<fcl::Capsuled>(part.radius, part.length);
         break;
       case EnvironmentPart::Shape::kMesh:
+      case EnvironmentPart::Shape::kField:  // its surface mesh bounds the same body
         p.geometry = TriangleSoup(part.mesh);
         p.solid = PartField(part);
         break;

@@ -71,7 +71,13 @@ std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometr
     options.seed = source.seed;
     options.friction = source.friction;
     options.views = source.views;
-    grasps = DetectMultiviewGrasps(object.mesh_O, object.X_WO0, gripper, options, report);
+    if (object.views.empty()) {
+      grasps = DetectMultiviewGrasps(object.mesh_O, object.X_WO0, gripper, options, report);
+    } else {  // a sensed object: its own depth images, checked against its reconstruction
+      const MeshSdf object_O(object.mesh_O, "the reconstructed object");
+      grasps = DetectGraspsInViewsOfMesh(object.views, object.view_names, object_O, object.X_WO0,
+                                         gripper, options, report);
+    }
   } else {
     throw std::invalid_argument("unknown grasp detector '" + source.detector +
                                 "'; use antipodal or multiview");

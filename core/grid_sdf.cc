@@ -47,7 +47,8 @@ GridSdf::GridSdf(std::shared_ptr<const SignedDistanceField> source, const GridLa
       lattice_(lattice),
       upper_(lattice.Box().max()),
       inverse_voxel_(1.0 / lattice.voxel),
-      error_bound_(0.5 * std::sqrt(3.0) * lattice.voxel),
+      interpolation_bound_(0.5 * std::sqrt(3.0) * lattice.voxel),
+      error_bound_(interpolation_bound_ + source_->MaxErrorBound()),
       exact_band_(exact_band) {
   source_->SampleLattice(lattice_, exact_band_, &values_);
 }
@@ -57,28 +58,7 @@ bool GridSdf::Contains(const Eigen::Vector3d& p) const {
 }
 
 double GridSdf::Interpolate(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
-  const Eigen::Vector3d u = (p - lattice_.origin) * inverse_voxel_;
-  int i[3];
-  double t[3];
-  for (int a = 0; a < 3; ++a) {
-    i[a] = std::min(static_cast<int>(u[a]), lattice_.dims[a] - 2);
-    t[a] = u[a] - i[a];
-  }
-  const size_t sx = 1, sy = lattice_.dims.x(), sz = sy * lattice_.dims.y();
-  const float* c = values_.data() + lattice_.Index(i[0], i[1], i[2]);
-  const double c000 = c[0], c100 = c[sx], c010 = c[sy], c110 = c[sx + sy];
-  const double c001 = c[sz], c101 = c[sx + sz], c011 = c[sy + sz], c111 = c[sx + sy + sz];
-  const double c00 = c000 + t[0] * (c100 - c000), c10 = c010 + t[0] * (c110 - c010);
-  const double c01 = c001 + t[0] * (c101 - c001), c11 = c011 + t[0] * (c111 - c011);
-  const double c0 = c00 + t[1] * (c10 - c00), c1 = c01 + t[1] * (c11 - c01);
-  if (gradient) {
-    const double dx0 = (c100 - c000) + t[1] * ((c110 - c010) - (c100 - c000));
-    const double dx1 = (c101 - c001) + t[1] * ((c111 - c011) - (c101 - c001));
-    const double dy = (c10 - c00) + t[2] * ((c11 - c01) - (c10 - c00));
-    *gradient = Eigen::Vector3d(dx0 + t[2] * (dx1 - dx0), dy, c1 - c0);
-    *gradient *= inverse_voxel_;
-  }
-  return c0 + t[2] * (c1 - c0);
+  return Trilinear(lattice_, values_.data(), inverse_voxel_, p, gradient);
 }
 
 double GridSdf::Distance(const Eigen::Vector3d& p) const {

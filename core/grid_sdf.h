@@ -50,11 +50,14 @@ class GridSdf final : public SignedDistanceField {
   /// True when p is inside the lattice box (queries there are interpolated).
   bool Contains(const Eigen::Vector3d& p) const;
   /// The worst-case interpolation error (√3/2)·h of bound G.
-  double InterpolationErrorBound() const { return error_bound_; }
-  /// (√3/2)·h where p is inside the grid, the source's bound where the source answers.
+  double InterpolationErrorBound() const { return interpolation_bound_; }
+  /// (√3/2)·h plus the source's MaxErrorBound() where p is inside the grid (node values are
+  /// sampled from a source that may itself exceed the true distance by that much), the source's
+  /// bound where the source answers.
   double ErrorBound(const Eigen::Vector3d& p) const override {
     return Contains(p) ? error_bound_ : source_->ErrorBound(p);
   }
+  double MaxErrorBound() const override { return error_bound_; }
   double LowerBound(const Eigen::Vector3d& p) const override {
     return Contains(p) ? Interpolate(p, nullptr) - error_bound_ : source_->LowerBound(p);
   }
@@ -73,7 +76,7 @@ class GridSdf final : public SignedDistanceField {
   std::shared_ptr<const SignedDistanceField> source_;
   GridLattice lattice_;
   Eigen::Vector3d upper_;  // last node
-  double inverse_voxel_, error_bound_, exact_band_;
+  double inverse_voxel_, interpolation_bound_, error_bound_, exact_band_;
   std::vector<float> values_;
 };
 

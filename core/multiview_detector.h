@@ -100,6 +100,15 @@ std::vector<Grasp> DetectMultiviewGrasps(const TriangleMesh& mesh_O, const Eigen
                                          const MultiviewOptions& options,
                                          MultiviewReport* report = nullptr);
 
+/// The detector's second half on given views of an object whose mesh (in O, at X_WO0) is known
+/// or reconstructed: DetectGraspsInViews with the support under the mesh, every grasp also held
+/// to CheckAntipodal on the mesh. DetectMultiviewGrasps calls it with rendered views; a sensed
+/// object's masked depth images go here with its Poisson surface.
+std::vector<Grasp> DetectGraspsInViewsOfMesh(
+    const std::vector<DepthImage>& views, const std::vector<std::string>& view_names,
+    const MeshSdf& object_O, const Eigen::Isometry3d& X_WO0, const GripperGeometry& gripper,
+    const MultiviewOptions& options, MultiviewReport* report = nullptr);
+
 /// An extra test a lifted grasp must pass (true = keep); called from several threads at once.
 using GraspVerifier = std::function<bool(const Grasp&)>;
 

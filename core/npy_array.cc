@@ -56,8 +56,13 @@ NpyArray ReadNpy(const std::string& path) {
     item = 8;
   } else if (descr == "<f4") {
     item = 4;
+  } else if (descr == "<u2") {
+    item = 2;
+  } else if (descr == "|u1") {
+    item = 1;
   } else {
-    Fail(path, "holds dtype '" + descr + "'; save it as float64 or float32 (little-endian)");
+    Fail(path, "holds dtype '" + descr +
+                   "'; save it as float64, float32, uint16 or uint8 (little-endian)");
   }
   if (!std::regex_search(header, m, std::regex("'fortran_order'\\s*:\\s*(True|False)"))) {
     Fail(path, "has no 'fortran_order' in its header");
@@ -67,6 +72,7 @@ NpyArray ReadNpy(const std::string& path) {
     Fail(path, "has no 'shape' in its header");
   }
   NpyArray array;
+  array.dtype = descr;
   size_t count = 1;
   std::stringstream dims(m[1].str());
   for (std::string dim; std::getline(dims, dim, ',');) {
@@ -92,10 +98,16 @@ NpyArray ReadNpy(const std::string& path) {
   for (size_t i = 0; i < count; ++i) {
     if (item == 8) {
       std::memcpy(&array.values[i], raw.data() + 8 * i, 8);
-    } else {
+    } else if (item == 4) {
       float f;
       std::memcpy(&f, raw.data() + 4 * i, 4);
       array.values[i] = f;
+    } else if (item == 2) {
+      std::uint16_t u;
+      std::memcpy(&u, raw.data() + 2 * i, 2);
+      array.values[i] = u;
+    } else {
+      array.values[i] = static_cast<unsigned char>(raw[i]);
     }
   }
   return array;

@@ -10,10 +10,11 @@ namespace placegrasp {
 struct NpyArray {
   std::vector<size_t> shape;
   std::vector<double> values;
+  std::string dtype;  ///< as in the header: "<f8", "<f4", "<u2" or "|u1"
 };
 
-/// Reads a .npy file (format versions 1–3) holding little-endian float64 or float32 in C order,
-/// as numpy.save writes them.
+/// Reads a .npy file (format versions 1–3) holding little-endian float64, float32, uint16 or uint8
+/// in C order, as numpy.save writes them.
 /// @throws std::invalid_argument naming the file and what is wrong: not a .npy file, another
 /// dtype, Fortran order, or a data size that does not match the shape.
 NpyArray ReadNpy(const std::string& path);

@@ -2,27 +2,36 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/depth_camera.h"
 #include "core/gripper.h"
 #include "core/part_labels.h"
 #include "core/placing_set.h"
 #include "core/procedural_meshes.h"
+#include "core/sensing_options.h"
+#include "core/signed_distance_field.h"
 #include "core/triangle_mesh.h"
 
 namespace placegrasp {
 
-/// One environment body: a primitive (DESIGN §2) or a mesh, placed by X_WP.
+/// One environment body: a primitive (DESIGN §2), a mesh, or a field built from sensor data,
+/// placed by X_WP.
 struct EnvironmentPart {
-  enum class Shape { kBox, kSphere, kCylinder, kCapsule, kMesh };
+  enum class Shape { kBox, kSphere, kCylinder, kCapsule, kMesh, kField };
   Shape shape = Shape::kBox;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box
   double radius = 0, length = 0;                   ///< sphere, cylinder, capsule
-  std::string mesh_path;                           ///< as written in the file
+  std::string mesh_path;                           ///< as written in the file, or how it was made
   double scale = 1.0;
-  TriangleMesh mesh;  ///< mesh parts: loaded and scaled, in the part's frame
+  TriangleMesh mesh;  ///< mesh parts: loaded and scaled, in the part's frame; field parts: the
+                      ///< surface of the field's body (export and exact checks)
+  std::shared_ptr<const SignedDistanceField> field;  ///< field parts, in world
+  std::vector<Eigen::Vector3d> field_pieces;         ///< field parts: a point in every piece
+  bool sensed = false;  ///< built from sensor data (it has no file of its own)
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   std::string name;  ///< "environment[i]" or the entry's `name:`
 
@@ -46,6 +55,11 @@ struct SceneObject {
   double scale = 1.0;
   TriangleMesh mesh_O;                                      ///< in the object frame, scaled
   Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  ///< x0
+  /// A sensed object: its masked depth images (world poses), which the multiview detector reads
+  /// instead of rendering mesh_O (then the Poisson reconstruction from them and its clouds).
+  std::vector<DepthImage> views;
+  std::vector<std::string> view_names;
+  bool sensed = false;
 };
 
 /// Where the grasp candidates come from: a file, or a detector run on the object.
@@ -79,6 +93,9 @@ struct Scene {
   double d_safe = 0.005;
   GraspSource grasps;
   SdfOptions sdf;
+  SensingOptions sensing;
+  /// What building the sensed environment and object did, when the scene has sensor entries.
+  std::optional<SensingReport> environment_sensing, object_sensing;
 };
 
 /// Loads and fully validates a scene file; relative paths are resolved against its folder.

@@ -4,15 +4,18 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/depth_image_io.h"
 #include "core/mesh_io.h"
 #include "core/mesh_report.h"
 #include "core/pose.h"
 #include "core/procedural_meshes.h"
 #include "core/scene.h"
+#include "core/sensed_geometry.h"
 #include "core/yaml_file.h"
 
 namespace placegrasp {
@@ -260,14 +263,216 @@ MugParameters ReadMug(const SceneReader& in, const YAML::Node& node, const std::
   return mug;
 }
 
-SceneObject ReadObject(const SceneReader& in, const YAML::Node& node) {
-  in.ExpectMap(node, "object",
-               {"mesh", "procedural", "scale", "pose", "kind", "mug_frame", "insertion_axis"});
-  SceneObject object;
-  if (node["mesh"] && node["procedural"]) {
-    in.Fail(node, "object", "give either mesh or procedural, not both");
+// ---- sensor entries (issue: environment and object from depth cameras and point clouds) ----
+
+CameraIntrinsics ReadIntrinsics(const SceneReader& in, const YAML::Node& node,
+                                const std::string& key) {
+  in.ExpectMap(node, key, {"width", "height", "fx", "fy", "cx", "cy"});
+  CameraIntrinsics K;
+  K.width =
+      static_cast<int>(in.Integer(in.Required(node, "width", key), key + ".width", 1, 100000));
+  K.height =
+      static_cast<int>(in.Integer(in.Required(node, "height", key), key + ".height", 1, 100000));
+  K.fx = in.Positive(in.Required(node, "fx", key), key + ".fx");
+  K.fy = in.Positive(in.Required(node, "fy", key), key + ".fy");
+  K.cx = in.Number(in.Required(node, "cx", key), key + ".cx");
+  K.cy = in.Number(in.Required(node, "cy", key), key + ".cy");
+  return K;
+}
+
+// A posed depth image: `depth`, `intrinsics`, `pose` (X_WC, OpenCV camera axes), optional
+// `depth_scale`, and for an object view its `mask`.
+DepthImage ReadDepthView(const SceneReader& in, const YAML::Node& node, const std::string& key,
+                         bool object_view) {
+  std::set<std::string> keys = {"depth", "intrinsics", "pose", "depth_scale", "name"};
+  if (object_view) keys.insert("mask");
+  in.ExpectMap(node, key, keys);
+  const std::string path = in.ExistingFile(in.Required(node, "depth", key), key + ".depth");
+  const double scale =
+      node["depth_scale"] ? in.Positive(node["depth_scale"], key + ".depth_scale") : 0.0;
+  ImageValues values;
+  try {
+    values = ReadDepthImageFile(path, scale);
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node["depth"], key + ".depth", e.what());
   }
-  if (node["procedural"]) {
+  DepthImage image;
+  const YAML::Node intrinsics = in.Required(node, "intrinsics", key);
+  image.intrinsics = ReadIntrinsics(in, intrinsics, key + ".intrinsics");
+  if (image.intrinsics.width != values.width || image.intrinsics.height != values.height) {
+    in.Fail(intrinsics, key + ".intrinsics",
+            "says " + std::to_string(image.intrinsics.width) + " x " +
+                std::to_string(image.intrinsics.height) + " pixels but the image '" + path +
+                "' has " + std::to_string(values.width) + " x " + std::to_string(values.height));
+  }
+  image.X_WC = in.Pose(in.Required(node, "pose", key), key + ".pose");
+  image.depth.assign(values.values.begin(), values.values.end());
+  image.mask.assign(image.depth.size(), 0);
+  if (object_view) {
+    const YAML::Node mask_node = in.Required(node, "mask", key);
+    const std::string mask_path = in.ExistingFile(mask_node, key + ".mask");
+    int width = 0, height = 0;
+    try {
+      image.mask = ReadMaskFile(mask_path, &width, &height);
+    } catch (const std::invalid_argument& e) {
+      in.Fail(mask_node, key + ".mask", e.what());
+    }
+    if (width != values.width || height != values.height) {
+      in.Fail(mask_node, key + ".mask",
+              "is " + std::to_string(width) + " x " + std::to_string(height) +
+                  " pixels but its depth image is " + std::to_string(values.width) + " x " +
+                  std::to_string(values.height));
+    }
+  }
+  return image;
+}
+
+PointCloud ReadCloud(const SceneReader& in, const YAML::Node& node, const YAML::Node& scale_node,
+                     const std::string& key) {
+  const std::string path = in.ExistingFile(node, key + ".points");
+  const double scale = scale_node ? in.Positive(scale_node, key + ".scale") : 1.0;
+  try {
+    return LoadPointCloud(path, scale);
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node, key + ".points", e.what());
+  }
+}
+
+// An environment entry with `points:` or `depth:`, added to `data`.
+void ReadSensorEntry(const SceneReader& in, const YAML::Node& node, const std::string& key,
+                     SensorData* data) {
+  if (node["points"] && node["depth"]) in.Fail(node, key, "give either points or depth, not both");
+  if (node["points"]) {
+    in.ExpectMap(node, key, {"points", "scale", "name"});
+    try {
+      data->cloud.Append(ReadCloud(in, node["points"], node["scale"], key));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["points"], key + ".points", e.what());
+    }
+    return;
+  }
+  data->views.push_back(ReadDepthView(in, node, key, false));
+  data->view_names.push_back(key + " (" + node["depth"].Scalar() + ")");
+}
+
+bool IsSensorEntry(const YAML::Node& node) {
+  return node.IsMap() && (node["points"] || node["depth"]);
+}
+
+SensingOptions ReadSensing(const SceneReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "sensing",
+               {"method", "voxel", "truncation", "unobserved", "region", "padding", "max_memory_mb",
+                "poisson"});
+  SensingOptions o;
+  if (node["method"]) {
+    try {
+      o.method = SensedFieldMethodFromString(in.String(node["method"], "sensing.method"));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["method"], "sensing.method", e.what());
+    }
+  }
+  if (node["voxel"]) o.tsdf.voxel = in.Positive(node["voxel"], "sensing.voxel");
+  if (node["truncation"]) o.tsdf.truncation = in.Positive(node["truncation"], "sensing.truncation");
+  if (node["max_memory_mb"]) {
+    o.tsdf.max_memory_mb = in.Positive(node["max_memory_mb"], "sensing.max_memory_mb");
+  }
+  if (node["padding"]) {
+    o.region_padding = in.Number(node["padding"], "sensing.padding");
+    if (o.region_padding < 0) in.Fail(node["padding"], "sensing.padding", "must be ≥ 0 metres");
+  }
+  if (node["unobserved"]) {
+    const std::string u = in.String(node["unobserved"], "sensing.unobserved");
+    if (u != "occupied" && u != "free") {
+      in.Fail(node["unobserved"], "sensing.unobserved",
+              "must be occupied (conservative) or free, got '" + u + "'");
+    }
+    o.unobserved_occupied = u == "occupied";
+  }
+  if (node["region"]) {
+    const YAML::Node r = node["region"];
+    in.ExpectMap(r, "sensing.region", {"min", "max"});
+    const Eigen::Vector3d lo =
+        in.Vector3(in.Required(r, "min", "sensing.region"), "sensing.region.min");
+    const Eigen::Vector3d hi =
+        in.Vector3(in.Required(r, "max", "sensing.region"), "sensing.region.max");
+    if (!(lo.array() < hi.array()).all()) {
+      in.Fail(r, "sensing.region", "needs min < max on every axis");
+    }
+    o.tsdf.region = Eigen::AlignedBox3d(lo, hi);
+  }
+  if (node["poisson"]) {
+    const YAML::Node p = node["poisson"];
+    in.ExpectMap(p, "sensing.poisson",
+                 {"solver", "cell", "normal_neighbours", "angle", "radius", "distance"});
+    if (p["solver"]) {
+      try {
+        o.poisson.solver =
+            PoissonSolverFromString(in.String(p["solver"], "sensing.poisson.solver"));
+      } catch (const std::invalid_argument& e) {
+        in.Fail(p["solver"], "sensing.poisson.solver", e.what());
+      }
+    }
+    const std::pair<const char*, double PoissonOptions::*> lengths[] = {
+        {"cell", &PoissonOptions::cell},
+        {"angle", &PoissonOptions::angle},
+        {"radius", &PoissonOptions::radius},
+        {"distance", &PoissonOptions::distance}};
+    for (const auto& [name, member] : lengths) {
+      if (p[name]) o.poisson.*member = in.Positive(p[name], std::string("sensing.poisson.") + name);
+    }
+    if (p["normal_neighbours"]) {
+      o.poisson.normal_neighbours = static_cast<int>(
+          in.Integer(p["normal_neighbours"], "sensing.poisson.normal_neighbours", 6, 1000));
+    }
+  }
+  try {
+    o.poisson.Validate();
+    if (!o.tsdf.region.isEmpty()) o.tsdf.Validate();
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node, "sensing", e.what());
+  }
+  return o;
+}
+
+SceneObject ReadObject(const SceneReader& in, const YAML::Node& node, const SensingOptions& sensing,
+                       std::optional<SensingReport>* report) {
+  in.ExpectMap(node, "object",
+               {"mesh", "procedural", "points", "views", "scale", "pose", "kind", "mug_frame",
+                "insertion_axis"});
+  SceneObject object;
+  const bool sensed = node["points"] || node["views"];
+  if ((node["mesh"] ? 1 : 0) + (node["procedural"] ? 1 : 0) + (sensed ? 1 : 0) > 1) {
+    in.Fail(node, "object", "give one of mesh, procedural, or sensor data (points, views)");
+  }
+  object.X_WO0 = in.Pose(in.Required(node, "pose", "object"), "object.pose");
+  if (sensed) {
+    SensorData data;
+    if (node["points"]) data.cloud = ReadCloud(in, node["points"], node["scale"], "object");
+    if (node["views"]) {
+      const YAML::Node views = node["views"];
+      if (!views.IsSequence() || views.size() == 0) {
+        in.Fail(views, "object.views", "expected a non-empty list of masked depth images");
+      }
+      for (size_t i = 0; i < views.size(); ++i) {
+        const std::string key = "object.views[" + std::to_string(i) + "]";
+        data.views.push_back(ReadDepthView(in, views[i], key, true));
+        data.view_names.push_back(key + " (" + views[i]["depth"].Scalar() + ")");
+      }
+    }
+    SensingReport built;
+    try {
+      object.mesh_O =
+          ReconstructSensedObject(data, sensing, &built).Transformed(object.X_WO0.inverse());
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node, "object", e.what());
+    }
+    *report = built;
+    object.sensed = true;
+    object.views = std::move(data.views);
+    object.view_names = std::move(data.view_names);
+    object.mesh_path =
+        "Poisson reconstruction of " + std::to_string(built.poisson.used_points) + " sensed points";
+  } else if (node["procedural"]) {
     if (node["scale"]) in.Fail(node["scale"], "object.scale", "applies to meshes only");
     object.procedural_mug = ReadMug(in, node["procedural"], "object.procedural");
     object.mesh_O = MugMesh(*object.procedural_mug);
@@ -276,9 +481,10 @@ SceneObject ReadObject(const SceneReader& in, const YAML::Node& node) {
         in.Mesh(node["mesh"], node["scale"], &object.scale, MeshRole::kObject, "object");
     object.mesh_path = node["mesh"].Scalar();
   } else {
-    in.Fail(node, "object", "needs `mesh: PATH` or `procedural: {type: mug, ...}`");
+    in.Fail(
+        node, "object",
+        "needs `mesh: PATH`, `procedural: {type: mug, ...}`, `points: CLOUD` or `views: [...]`");
   }
-  object.X_WO0 = in.Pose(in.Required(node, "pose", "object"), "object.pose");
   if (object.procedural_mug) object.kind = ObjectKind::kMug;
   if (node["kind"]) {
     try {
@@ -504,18 +710,37 @@ Scene LoadScene(const std::string& path) {
                                 ":1: the scene must be a mapping with object, "
                                 "environment, placing_set and grasps");
   }
-  in.ExpectMap(root, "",
-               {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf"});
+  in.ExpectMap(
+      root, "",
+      {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf", "sensing"});
   Scene scene;
   scene.path = path;
-  scene.object = ReadObject(in, in.Required(root, "object", ""));
+  if (root["sensing"]) scene.sensing = ReadSensing(in, root["sensing"]);
+  scene.object =
+      ReadObject(in, in.Required(root, "object", ""), scene.sensing, &scene.object_sensing);
   const YAML::Node environment = in.Required(root, "environment", "");
   if (!environment.IsSequence() || environment.size() == 0) {
     in.Fail(environment, "environment", "expected a non-empty list of parts");
   }
+  SensorData sensed;
   for (size_t i = 0; i < environment.size(); ++i) {
-    scene.environment.push_back(
-        ReadEnvironmentPart(in, environment[i], "environment[" + std::to_string(i) + "]"));
+    const std::string key = "environment[" + std::to_string(i) + "]";
+    if (IsSensorEntry(environment[i])) {
+      ReadSensorEntry(in, environment[i], key, &sensed);
+    } else {
+      scene.environment.push_back(ReadEnvironmentPart(in, environment[i], key));
+    }
+  }
+  if (!sensed.empty()) {
+    SensingReport report;
+    try {
+      scene.environment.push_back(BuildSensedEnvironment(sensed, scene.sensing, &report));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(environment, "environment", e.what());
+    }
+    scene.environment_sensing = report;
+  } else if (root["sensing"] && !scene.object.sensed) {
+    in.Fail(root["sensing"], "sensing", "applies only to `points:` and `depth:` entries");
   }
   scene.placing_set = ReadPlacingSet(in, in.Required(root, "placing_set", ""));
   if (root["gripper"]) scene.gripper = ReadGripper(in, root["gripper"]);
@@ -553,6 +778,16 @@ void EmitLengths(YAML::Emitter& out, const LengthFields<T>& fields, const T& sou
 }  // namespace
 
 std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
+  if (scene.object.sensed) {
+    throw std::invalid_argument("a scene with a sensed object cannot be written back as YAML");
+  }
+  for (const EnvironmentPart& part : scene.environment) {
+    if (part.sensed) {
+      throw std::invalid_argument(
+          "a scene with sensed environment parts cannot be written back "
+          "as YAML; keep its sensor file instead");
+    }
+  }
   YAML::Emitter out;
   out.SetDoublePrecision(std::numeric_limits<double>::max_digits10);
   out << YAML::BeginMap;
@@ -608,6 +843,7 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
             << part.radius << YAML::Key << "length" << YAML::Value << part.length << YAML::EndMap;
         break;
       case EnvironmentPart::Shape::kMesh:
+      case EnvironmentPart::Shape::kField:  // sensed, refused above
         out << YAML::Key << "mesh" << YAML::Value << part.mesh_path << YAML::Key << "scale"
             << YAML::Value << part.scale;
         break;

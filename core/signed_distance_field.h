@@ -27,6 +27,10 @@ class SignedDistanceField {
   /// conservative clearance of clearance.h subtracts it.
   virtual double ErrorBound(const Eigen::Vector3d& /*p*/) const { return 0.0; }
 
+  /// An upper bound of ErrorBound(p) over all p (0 for exact fields). Grids sampled from this
+  /// field add it to their own interpolation bound.
+  virtual double MaxErrorBound() const { return 0.0; }
+
   /// Distance(p) − ErrorBound(p), a lower bound of the true distance, in one call (the
   /// conservative checker's hot loop asks for nothing else).
   virtual double LowerBound(const Eigen::Vector3d& p) const { return Distance(p) - ErrorBound(p); }

@@ -7,6 +7,8 @@ add_library(placegrasp_experiments
   paper_experiment.cc
   paper_metrics.cc
   scene_building.cc
+  scene_sensing.cc
+  sensing_experiment.cc
   solver_experiment.cc
   task_scenarios.cc
 )

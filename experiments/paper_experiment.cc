@@ -207,8 +207,8 @@ std::string ExperimentKind(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path, "experiment");
   if (!root.IsMap() || !root["experiment"] || !root["experiment"].IsScalar()) {
     throw std::invalid_argument(path +
-                                ": an experiment file needs `experiment: paper_tables` or "
-                                "`experiment: solver_comparison`");
+                                ": an experiment file needs `experiment: paper_tables`, "
+                                "`experiment: solver_comparison` or `experiment: sensing`");
   }
   return root["experiment"].as<std::string>();
 }

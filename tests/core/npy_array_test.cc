@@ -50,7 +50,7 @@ TEST(NpyArray, RefusesWhatItCannotReadWithOneSentence) {
   const std::pair<std::string, std::string> cases[] = {
       {"not numpy at all", "is not a NumPy .npy file"},
       {Header("{'descr': '<i8', 'fortran_order': False, 'shape': (1,), }") + payload,
-       "holds dtype '<i8'; save it as float64 or float32"},
+       "holds dtype '<i8'; save it as float64, float32, uint16 or uint8"},
       {Header("{'descr': '>f8', 'fortran_order': False, 'shape': (1,), }") + payload,
        "holds dtype '>f8'"},
       {Header("{'descr': '<f8', 'fortran_order': True, 'shape': (1,), }") + payload,

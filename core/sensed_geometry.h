@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/depth_camera.h"
+#include "core/point_cloud.h"
+#include "core/scene.h"
+
+namespace placegrasp {
+
+/// Sensor data of one body: posed depth images (with masks for an object) and point clouds.
+struct SensorData {
+  std::vector<DepthImage> views;
+  std::vector<std::string> view_names;  ///< "environment[2] (cam0.png)" etc.
+  PointCloud cloud;                     ///< all `points:` entries merged (world frame)
+  bool empty() const { return views.empty() && cloud.points.empty(); }
+};
+
+/// The world points seen in `image` (only its masked pixels when `masked_only`), each with the
+/// unit normal of its pixel neighbourhood facing the camera; pixels whose four neighbours do not
+/// all have depth within `max_jump` [m] of theirs get no normal and are skipped.
+PointCloud BackProject(const DepthImage& image, bool masked_only, double max_jump = 0.01);
+
+/// Builds the environment part of the sensor data with `options.method`: an
+/// EnvironmentPart::Shape::kField part (the OccupancySdf of the fused volume) for TSDF, a
+/// kMesh part (the reconstructed surface) for Poisson.
+/// @throws std::invalid_argument naming what is missing or wrong: TSDF without depth images or
+/// with `points:` entries, no surface seen, a region too large for memory, a failed solve.
+EnvironmentPart BuildSensedEnvironment(const SensorData& data, const SensingOptions& options,
+                                       SensingReport* report = nullptr);
+
+/// The object's surface in world from its sensor data (masked depth pixels and clouds), by
+/// Poisson reconstruction with options.poisson.
+/// @throws std::invalid_argument as ReconstructSurface, or when the masks select no pixel.
+TriangleMesh ReconstructSensedObject(const SensorData& data, const SensingOptions& options,
+                                     SensingReport* report = nullptr);
+
+}  // namespace placegrasp

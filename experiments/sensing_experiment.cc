@@ -1,0 +1,166 @@
+#include "experiments/sensing_experiment.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "core/atomic_file.h"
+#include "core/grasp_proposals.h"
+#include "core/task_filter.h"
+#include "core/yaml_file.h"
+#include "experiments/config_reading.h"
+#include "experiments/default_tasks.h"
+#include "experiments/scene_sensing.h"
+#include "experiments/task_scenarios.h"
+
+namespace placegrasp {
+namespace {
+
+Scene TaskScene(const std::string& task, int grasps) {
+  if (task.rfind("paper:", 0) == 0) return MakeTaskScenario(task.substr(6), 0, 1, grasps).scene;
+  Scene scene = DefaultTask(task);
+  scene.grasps.count = grasps;
+  return scene;
+}
+
+struct Agreement {
+  int feasible_true = 0, feasible_sensed = 0, agree = 0, false_feasible = 0, missed = 0;
+  bool selected_truly_feasible = false;
+  int selected = -1;
+};
+
+Agreement Compare(const DiscreteFilterResult& truth, const DiscreteFilterResult& sensed) {
+  Agreement a;
+  for (size_t i = 0; i < truth.decisions.size(); ++i) {
+    const bool t = truth.decisions[i].feasible(), s = sensed.decisions[i].feasible();
+    a.feasible_true += t, a.feasible_sensed += s, a.agree += t == s;
+    a.false_feasible += s && !t, a.missed += t && !s;
+  }
+  a.selected = sensed.selected;
+  a.selected_truly_feasible = sensed.selected >= 0 && truth.decisions[sensed.selected].feasible();
+  return a;
+}
+
+}  // namespace
+
+SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path, "experiment");
+  if (!root.IsMap()) throw std::invalid_argument(path + ": an experiment file needs a mapping");
+  CheckKnownKeys(
+      path, root,
+      {"experiment", "tasks", "noise_levels", "voxels", "cameras", "methods", "grasps", "seed"});
+  SensingExperimentConfig c;
+  c.path = path;
+  c.tasks = ReadList<std::string>(path, root["tasks"], "tasks");
+  c.noise_levels = ReadList<double>(path, root["noise_levels"], "noise_levels");
+  c.voxels = ReadList<double>(path, root["voxels"], "voxels");
+  c.cameras = ReadList<int>(path, root["cameras"], "cameras");
+  c.methods = ReadList<std::string>(path, root["methods"], "methods");
+  for (double n : c.noise_levels) {
+    if (!(n >= 0)) FailAt(path, root["noise_levels"], "noise_levels", "levels must be ≥ 0");
+  }
+  for (double v : c.voxels) {
+    if (!(v > 0)) FailAt(path, root["voxels"], "voxels", "voxel sizes must be positive metres");
+  }
+  for (int n : c.cameras) {
+    if (n < 1 || n > 64) FailAt(path, root["cameras"], "cameras", "counts must be 1 to 64");
+  }
+  for (const std::string& m : c.methods) {
+    if (m != "tsdf" && m != "poisson-cholmod" && m != "poisson-iterative") {
+      FailAt(path, root["methods"], "methods",
+             "unknown method '" + m + "'; use tsdf, poisson-cholmod or poisson-iterative");
+    }
+  }
+  if (root["grasps"])
+    c.grasps = static_cast<int>(ReadInteger(path, root["grasps"], "grasps", 1, 100000));
+  if (root["seed"]) c.seed = static_cast<int>(ReadInteger(path, root["seed"], "seed", 0, 1 << 30));
+  return c;
+}
+
+void RunSensingExperiment(const SensingExperimentConfig& config, const std::string& out_dir,
+                          const std::string& commit) {
+  const auto start = std::chrono::steady_clock::now();
+  std::ostringstream csv;
+  csv << "task,cameras,noise,method,voxel,grasps,feasible_true,feasible_sensed,agreement,"
+         "false_feasible,missed,selected_truly_feasible,build_s,solve_s,grid_s,occupied_voxels,"
+         "unobserved_voxels,points,triangles\n";
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const std::string& task : config.tasks) {
+    const Scene scene = TaskScene(task, config.grasps);
+    const std::vector<Grasp> grasps = CandidateGrasps(scene);
+    const TaskFilterRun truth = RunTaskFilter(scene, grasps, TaskFilterOptions{});
+    tasks.push_back({{"task", task}, {"grasps", grasps.size()}});
+    std::printf("%s: %zu grasps, %d feasible on the true meshes\n", task.c_str(), grasps.size(),
+                Compare(truth.filter, truth.filter).feasible_true);
+    for (const int cameras : config.cameras) {
+      for (const double noise : config.noise_levels) {
+        SenseOptions sense;
+        sense.cameras = cameras;
+        sense.noise.level = noise;
+        sense.noise.seed = config.seed;
+        const SceneCapture capture = CaptureScene(scene, sense);
+        for (const double voxel : config.voxels) {
+          for (const std::string& method : config.methods) {
+            SensingOptions sensing;
+            sensing.tsdf.voxel = voxel;
+            sensing.poisson.cell = voxel;
+            sensing.method =
+                method == "tsdf" ? SensedFieldMethod::kTsdf : SensedFieldMethod::kPoisson;
+            sensing.poisson.solver =
+                method == "poisson-iterative" ? PoissonSolver::kIterative : PoissonSolver::kCholmod;
+            SensingReport report;
+            const Scene sensed = WithSensedEnvironment(scene, capture, sensing, &report);
+            const TaskFilterRun run = RunTaskFilter(sensed, grasps, TaskFilterOptions{});
+            const Agreement a = Compare(truth.filter, run.filter);
+            const double agreement = grasps.empty() ? 1.0 : double(a.agree) / grasps.size();
+            csv << task << ',' << cameras << ',' << noise << ',' << method << ',' << voxel << ','
+                << grasps.size() << ',' << a.feasible_true << ',' << a.feasible_sensed << ','
+                << agreement << ',' << a.false_feasible << ',' << a.missed << ','
+                << (a.selected < 0              ? "none"
+                    : a.selected_truly_feasible ? "yes"
+                                                : "no")
+                << ',' << report.seconds << ',' << report.poisson.solve_seconds << ','
+                << run.grid_seconds << ',' << report.occupied_voxels << ','
+                << report.unobserved_voxels << ',' << report.poisson.used_points << ','
+                << report.triangles << '\n';
+            std::printf(
+                "  cameras %d noise %.2f %-17s voxel %.3f: agreement %.3f, false feasible %d, "
+                "missed %d, build %.2f s\n",
+                cameras, noise, method.c_str(), voxel, agreement, a.false_feasible, a.missed,
+                report.seconds);
+            std::fflush(stdout);
+          }
+        }
+      }
+    }
+  }
+  const nlohmann::json manifest = {
+      {"experiment", "sensing"},
+      {"config", config.path},
+      {"commit", commit},
+      {"date", UtcNow()},
+      {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
+      {"options",
+       {{"noise_levels", config.noise_levels},
+        {"voxels", config.voxels},
+        {"cameras", config.cameras},
+        {"methods", config.methods},
+        {"seed", config.seed},
+        {"filter", "discrete, conservative, the scene's d_safe and sdf settings"},
+        {"unobserved", "occupied"}}},
+      {"tasks", tasks},
+      {"outputs", {"sensing.csv"}},
+      {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  OutputFiles outputs;
+  outputs.AddText((dir / "sensing.csv").string(), csv.str());
+  outputs.AddText((dir / "manifest.json").string(), manifest.dump(1) + "\n");
+  outputs.Commit();
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace placegrasp {
+
+/// The sensing experiment's config (experiments/configs/sensing.yaml, `experiment: sensing`).
+struct SensingExperimentConfig {
+  std::string path;
+  /// Built-in tasks and paper tasks' first scenarios ("mug-hanging", "paper:mug-placing", ...).
+  std::vector<std::string> tasks;
+  std::vector<double> noise_levels;
+  std::vector<double> voxels;  ///< TSDF voxel and Poisson cell [m]
+  std::vector<int> cameras;
+  std::vector<std::string> methods;  ///< tsdf, poisson-cholmod, poisson-iterative
+  int grasps = 100;
+  int seed = 0;
+};
+
+/// @throws std::invalid_argument "FILE:LINE: KEY: what" for unknown keys and bad values.
+SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path);
+
+/// For every task, noise level, camera count, voxel size and method: films the scene
+/// (scene_sensing.h), builds the sensed field, filters the same grasps as on the true meshes and
+/// compares the decisions. Writes sensing.csv (one row per run: agreement, false feasible,
+/// missed, build and solve times) and manifest.json into out_dir, all together; one line per
+/// run to stdout.
+void RunSensingExperiment(const SensingExperimentConfig& config, const std::string& out_dir,
+                          const std::string& commit);
+
+}  // namespace placegrasp
