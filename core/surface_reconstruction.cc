@@ -16,6 +16,7 @@
 #include <CGAL/property_map.h>
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -106,6 +107,8 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
   r = PoissonReport();
   r.input_points = cloud.points.size();
   constexpr size_t kMinPoints = 10;
+  // Thinner than this fraction of a cell, the points are one plane up to rounding.
+  constexpr double kMinThickness = 0.05;
   if (cloud.points.size() < kMinPoints) {
     throw std::invalid_argument(what + " has " + std::to_string(cloud.points.size()) +
                                 " points; Poisson reconstruction needs at least 10");
@@ -124,6 +127,25 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
     throw std::invalid_argument(what + " thins to " + std::to_string(points.size()) +
                                 " points at poisson.cell " + std::to_string(options.cell) +
                                 " m; give a smaller cell or a denser cloud");
+  }
+  // CGAL's refinement needs a 3-D Delaunay triangulation: points in one plane have none.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& [p, n] : points) mean += Eigen::Vector3d(p.x(), p.y(), p.z());
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& [p, n] : points) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - mean;
+    covariance += d * d.transpose();
+  }
+  covariance /= static_cast<double>(points.size());
+  const double thinnest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                                                      covariance)
+                                                      .eigenvalues()
+                                                      .minCoeff()));
+  if (thinnest < kMinThickness * options.cell) {
+    throw std::invalid_argument(what + " lies in one plane (" + std::to_string(thinnest) +
+                                " m thick); Poisson reconstruction needs points around a volume, "
+                                "so use sensing.method: tsdf for a flat scene");
   }
   auto start = std::chrono::steady_clock::now();
   if (!cloud.has_normals()) {

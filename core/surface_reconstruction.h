@@ -41,8 +41,8 @@ struct PoissonReport {
 /// equation on CGAL's refined Delaunay triangulation, then contouring its median level set with
 /// CGAL's surface mesher (manifold; a partial scan can leave boundary edges, which MeshSdf's
 /// pseudonormal sign tolerates near the surface, see mesh_sdf.h).
-/// @throws std::invalid_argument naming `what` for a cloud with fewer than 10 points, a solve
-/// that fails, or a result with no triangles.
+/// @throws std::invalid_argument naming `what` for a cloud with fewer than 10 points or lying in
+/// one plane, a solve that fails, or a result with no triangles.
 TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& options,
                                 const std::string& what, PoissonReport* report = nullptr);
 

@@ -29,6 +29,7 @@ Scene TaskScene(const std::string& task, int grasps) {
 
 struct Agreement {
   int feasible_true = 0, feasible_sensed = 0, agree = 0, false_feasible = 0, missed = 0;
+  int pick_rejected_true = 0, pick_rejected_sensed = 0;
   bool selected_truly_feasible = false;
   int selected = -1;
 };
@@ -39,6 +40,8 @@ Agreement Compare(const DiscreteFilterResult& truth, const DiscreteFilterResult&
     const bool t = truth.decisions[i].feasible(), s = sensed.decisions[i].feasible();
     a.feasible_true += t, a.feasible_sensed += s, a.agree += t == s;
     a.false_feasible += s && !t, a.missed += t && !s;
+    a.pick_rejected_true += truth.decisions[i].verdict == GraspVerdict::kPickCollision;
+    a.pick_rejected_sensed += sensed.decisions[i].verdict == GraspVerdict::kPickCollision;
   }
   a.selected = sensed.selected;
   a.selected_truly_feasible = sensed.selected >= 0 && truth.decisions[sensed.selected].feasible();
@@ -85,17 +88,22 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
                           const std::string& commit) {
   const auto start = std::chrono::steady_clock::now();
   std::ostringstream csv;
-  csv << "task,cameras,noise,method,voxel,grasps,feasible_true,feasible_sensed,agreement,"
-         "false_feasible,missed,selected_truly_feasible,build_s,solve_s,grid_s,occupied_voxels,"
-         "unobserved_voxels,points,triangles\n";
+  csv << "task,cameras,noise,method,voxel,mode,grasps,feasible_true,feasible_sensed,agreement,"
+         "false_feasible,missed,pick_rejected_true,pick_rejected_sensed,selected_truly_feasible,"
+         "build_s,solve_s,grid_s,occupied_voxels,unobserved_voxels,points,triangles\n";
   nlohmann::json tasks = nlohmann::json::array();
   for (const std::string& task : config.tasks) {
     const Scene scene = TaskScene(task, config.grasps);
     const std::vector<Grasp> grasps = CandidateGrasps(scene);
-    const TaskFilterRun truth = RunTaskFilter(scene, grasps, TaskFilterOptions{});
+    std::vector<TaskFilterOptions> modes;
+    std::vector<DiscreteFilterResult> truth;  // per mode, on the true meshes
+    for (const std::string& mode : config.modes) {
+      modes.emplace_back().mode = ClearanceModeFromString(mode);
+      truth.push_back(RunTaskFilter(scene, grasps, modes.back()).filter);
+      std::printf("%s: %zu grasps, %d feasible on the true meshes (%s)\n", task.c_str(),
+                  grasps.size(), Compare(truth.back(), truth.back()).feasible_true, mode.c_str());
+    }
     tasks.push_back({{"task", task}, {"grasps", grasps.size()}});
-    std::printf("%s: %zu grasps, %d feasible on the true meshes\n", task.c_str(), grasps.size(),
-                Compare(truth.filter, truth.filter).feasible_true);
     for (const int cameras : config.cameras) {
       for (const double noise : config.noise_levels) {
         SenseOptions sense;
@@ -114,24 +122,27 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
                 method == "poisson-iterative" ? PoissonSolver::kIterative : PoissonSolver::kCholmod;
             SensingReport report;
             const Scene sensed = WithSensedEnvironment(scene, capture, sensing, &report);
-            const TaskFilterRun run = RunTaskFilter(sensed, grasps, TaskFilterOptions{});
-            const Agreement a = Compare(truth.filter, run.filter);
-            const double agreement = grasps.empty() ? 1.0 : double(a.agree) / grasps.size();
-            csv << task << ',' << cameras << ',' << noise << ',' << method << ',' << voxel << ','
-                << grasps.size() << ',' << a.feasible_true << ',' << a.feasible_sensed << ','
-                << agreement << ',' << a.false_feasible << ',' << a.missed << ','
-                << (a.selected < 0              ? "none"
-                    : a.selected_truly_feasible ? "yes"
-                                                : "no")
-                << ',' << report.seconds << ',' << report.poisson.solve_seconds << ','
-                << run.grid_seconds << ',' << report.occupied_voxels << ','
-                << report.unobserved_voxels << ',' << report.poisson.used_points << ','
-                << report.triangles << '\n';
-            std::printf(
-                "  cameras %d noise %.2f %-17s voxel %.3f: agreement %.3f, false feasible %d, "
-                "missed %d, build %.2f s\n",
-                cameras, noise, method.c_str(), voxel, agreement, a.false_feasible, a.missed,
-                report.seconds);
+            for (size_t m = 0; m < modes.size(); ++m) {
+              const TaskFilterRun run = RunTaskFilter(sensed, grasps, modes[m]);
+              const Agreement a = Compare(truth[m], run.filter);
+              const double agreement = grasps.empty() ? 1.0 : double(a.agree) / grasps.size();
+              csv << task << ',' << cameras << ',' << noise << ',' << method << ',' << voxel << ','
+                  << config.modes[m] << ',' << grasps.size() << ',' << a.feasible_true << ','
+                  << a.feasible_sensed << ',' << agreement << ',' << a.false_feasible << ','
+                  << a.missed << ',' << a.pick_rejected_true << ',' << a.pick_rejected_sensed << ','
+                  << (a.selected < 0              ? "none"
+                      : a.selected_truly_feasible ? "yes"
+                                                  : "no")
+                  << ',' << report.seconds << ',' << report.poisson.solve_seconds << ','
+                  << run.grid_seconds << ',' << report.occupied_voxels << ','
+                  << report.unobserved_voxels << ',' << report.poisson.used_points << ','
+                  << report.triangles << '\n';
+              std::printf(
+                  "  noise %.2f %-17s voxel %.3f %-12s: agreement %.2f, false feasible %d, "
+                  "missed %d, build %.2f s\n",
+                  noise, method.c_str(), voxel, config.modes[m].c_str(), agreement,
+                  a.false_feasible, a.missed, report.seconds);
+            }
             std::fflush(stdout);
           }
         }
@@ -150,7 +161,8 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
         {"cameras", config.cameras},
         {"methods", config.methods},
         {"seed", config.seed},
-        {"filter", "discrete, conservative, the scene's d_safe and sdf settings"},
+        {"modes", config.modes},
+        {"filter", "discrete, the scene's d_safe and sdf settings"},
         {"unobserved", "occupied"}}},
       {"tasks", tasks},
       {"outputs", {"sensing.csv"}},

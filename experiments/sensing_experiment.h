@@ -14,6 +14,7 @@ struct SensingExperimentConfig {
   std::vector<double> voxels;  ///< TSDF voxel and Poisson cell [m]
   std::vector<int> cameras;
   std::vector<std::string> methods;  ///< tsdf, poisson-cholmod, poisson-iterative
+  std::vector<std::string> modes;    ///< clearance modes: conservative, nominal
   int grasps = 100;
   int seed = 0;
 };
@@ -21,7 +22,7 @@ struct SensingExperimentConfig {
 /// @throws std::invalid_argument "FILE:LINE: KEY: what" for unknown keys and bad values.
 SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path);
 
-/// For every task, noise level, camera count, voxel size and method: films the scene
+/// For every task, camera count, noise level, voxel size, method and mode: films the scene
 /// (scene_sensing.h), builds the sensed field, filters the same grasps as on the true meshes and
 /// compares the decisions. Writes sensing.csv (one row per run: agreement, false feasible,
 /// missed, build and solve times) and manifest.json into out_dir, all together; one line per

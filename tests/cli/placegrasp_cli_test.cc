@@ -330,6 +330,50 @@ TEST(PlacegraspCli, ExperimentWritesThePaperTablesAndSweepWritesItsCsv) {
   EXPECT_FALSE(Exists(dir.File("bad")));
 }
 
+TEST(PlacegraspCli, SenseWritesASensorOnlySceneThatFilterRuns) {
+  test::TemporaryDirectory dir;
+  const std::string out = dir.File("sensed");
+  const CliRun sense = Cli("sense mug-hanging --noise 0.5 --voxel 0.005 --out " + out, dir);
+  ASSERT_EQ(sense.exit_code, 0) << sense.err;
+  for (const char* file :
+       {"scene.yaml", "environment_camera0.png", "environment_camera1.npy", "object_view0.png",
+        "object_view0_mask.png", "environment.ply", "object.ply"}) {
+    EXPECT_TRUE(Exists(out + "/" + file)) << file;
+  }
+  EXPECT_FALSE(Exists(out + "/environment_camera2.png"));  // two cameras by default
+  const std::string yaml = ReadFile(out + "/scene.yaml");
+  EXPECT_EQ(yaml.find("mesh:"), std::string::npos) << "no mesh may remain in a sensor-only scene";
+  EXPECT_NE(yaml.find("depth_scale: 0.001"), std::string::npos);
+  const CliRun filter = Cli("filter " + out + "/scene.yaml --out " + dir.File("r.json"), dir);
+  ASSERT_EQ(filter.exit_code, 0) << filter.err;
+  const auto result = nlohmann::json::parse(ReadFile(dir.File("r.json")));
+  EXPECT_FALSE(result["grasps"].empty());
+  // Poisson on the same files.
+  std::string poisson = yaml;
+  poisson.replace(poisson.find("method: tsdf"), 12, "method: poisson");
+  std::ofstream(out + "/poisson.yaml") << poisson;
+  const CliRun again = Cli("filter " + out + "/poisson.yaml --out " + dir.File("p.json"), dir);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+}
+
+TEST(PlacegraspCli, SenseRefusesBadArgumentsWithoutOutput) {
+  test::TemporaryDirectory dir;
+  const std::pair<std::string, std::string> cases[] = {
+      {"--cameras 0", "--cameras must be between 1 and 64, got 0"},
+      {"--noise -1", "the noise level must be ≥ 0"},
+      {"--method voxblox", "unknown sensing method 'voxblox'; use tsdf or poisson"},
+      {"--solver lu", "unknown Poisson solver 'lu'; use cholmod or iterative"},
+      {"--voxel 0", "--voxel must be a positive length in metres"},
+  };
+  for (const auto& [arguments, sentence] : cases) {
+    const CliRun run = Cli("sense mug-hanging --out " + dir.File("o") + " " + arguments, dir);
+    EXPECT_GT(run.exit_code, 0) << arguments;
+    EXPECT_LT(run.exit_code, 128) << arguments;
+    EXPECT_NE(run.err.find(sentence), std::string::npos) << run.err;
+    EXPECT_FALSE(Exists(dir.File("o"))) << arguments;
+  }
+}
+
 TEST(PlacegraspCli, InspectReportsAMesh) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
   test::TemporaryDirectory dir;

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
+#include <random>
 #include <sstream>
 
+#include "core/depth_image_io.h"
+#include "core/npy_array.h"
 #include "core/procedural_meshes.h"
 #include "core/scene.h"
 #include "test_utilities/test_data.h"
@@ -263,6 +267,148 @@ TEST_F(SceneFile, InvalidYamlAndMissingFileAreOneSentence) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("nope.yaml' does not exist"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace placegrasp
+
+namespace placegrasp {
+namespace {
+
+// A scene whose environment is a depth image of a floor 0.8 m below a camera looking down, with
+// a box beside it, and whose object is a point cloud; malformed variants replace one line.
+const char* const kSensedScene = R"(object:
+  points: ball.npy
+  pose: {xyz: [0.0, 0.0, 0.0]}
+environment:
+  - depth: floor.png
+    depth_scale: 0.001
+    intrinsics: {width: 40, height: 40, fx: 40, fy: 40, cx: 19.5, cy: 19.5}
+    pose: {xyz: [0.0, 0.0, 1.0], rpy: [3.141592653589793, 0.0, 0.0]}
+  - box: {size: [0.1, 0.1, 0.1]}
+    pose: {xyz: [0.5, 0.0, 0.05]}
+placing_set:
+  poses: [{xyz: [0.0, 0.0, 0.3]}]
+grasps: {detector: antipodal, count: 5}
+sensing: {method: tsdf, voxel: 0.02, unobserved: occupied, region: {min: [-0.3, -0.3, -0.1], max: [0.3, 0.3, 0.4]}}
+)";
+
+class SensedSceneFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // The floor at 0.8 m with a 10 cm step up in the middle (Poisson needs more than a plane).
+    std::vector<float> floor(1600, 0.8f);
+    for (int v = 10; v < 30; ++v) {
+      for (int u = 10; u < 30; ++u) floor[v * 40 + u] = 0.7f;
+    }
+    WriteDepthPng(dir_.File("floor.png"), 40, 40, floor, 0.001);
+    WriteDepthPng(dir_.File("small.png"), 20, 20, std::vector<float>(400, 0.8f), 0.001);
+    std::vector<double> ball;  // 2,000 points on a 3 cm sphere with outward normals
+    std::mt19937 rng(1);
+    std::normal_distribution<double> gauss;
+    for (int i = 0; i < 2000; ++i) {
+      const Eigen::Vector3d n = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
+      const Eigen::Vector3d p = Eigen::Vector3d(0, 0, 0.23) + 0.03 * n;
+      ball.insert(ball.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+    }
+    WriteNpy(dir_.File("ball.npy"), {2000, 6}, ball);
+  }
+  std::string Write(const std::string& text) {
+    std::ofstream(dir_.File("scene.yaml")) << text;
+    return dir_.File("scene.yaml");
+  }
+  static std::string Replace(const std::string& old_text, const std::string& new_text) {
+    std::string text = kSensedScene;
+    const size_t at = text.find(old_text);
+    EXPECT_NE(at, std::string::npos) << old_text;
+    return text.replace(at, old_text.size(), new_text);
+  }
+  test::TemporaryDirectory dir_;
+};
+
+TEST_F(SensedSceneFile, BuildsTheSensedEnvironmentAndObject) {
+  const Scene scene = LoadScene(Write(kSensedScene));
+  ASSERT_EQ(scene.environment.size(), 2u);  // the box, then the fused images
+  const EnvironmentPart& sensed = scene.environment[1];
+  EXPECT_EQ(sensed.shape, EnvironmentPart::Shape::kField);
+  EXPECT_TRUE(sensed.sensed);
+  ASSERT_TRUE(scene.environment_sensing.has_value());
+  EXPECT_GT(scene.environment_sensing->occupied_voxels, 0u);
+  // The step is seen at z = 0.3: above it free, below it occupied (behind the surface).
+  EXPECT_GT(sensed.field->Distance(Eigen::Vector3d(0, 0, 0.38)), 0.05);
+  EXPECT_LT(sensed.field->Distance(Eigen::Vector3d(0, 0, 0.1)), 0);
+  EXPECT_TRUE(scene.object.sensed);
+  EXPECT_FALSE(scene.object.mesh_O.faces.empty());
+  EXPECT_NEAR(scene.object.mesh_O.Bounds().sizes().x(), 0.06, 0.006);
+  EXPECT_THROW(SceneToYaml(scene), std::invalid_argument);
+}
+
+TEST_F(SensedSceneFile, PoissonTurnsTheImagesIntoAMesh) {
+  const Scene scene = LoadScene(Write(Replace("method: tsdf", "method: poisson")));
+  EXPECT_EQ(scene.environment[1].shape, EnvironmentPart::Shape::kMesh);
+  EXPECT_GT(scene.environment_sensing->poisson.used_points, 10u);
+}
+
+TEST_F(SensedSceneFile, EveryMalformedSensorEntryGetsOneSentence) {
+  WriteNpy(dir_.File("nan.npy"), {1, 3}, {0, std::numeric_limits<double>::quiet_NaN(), 0});
+  const std::pair<std::pair<std::string, std::string>, std::string> cases[] = {
+      {{"    intrinsics: {width: 40, height: 40, fx: 40, fy: 40, cx: 19.5, cy: 19.5}\n", ""},
+       "environment[0].intrinsics: missing; this key is required"},
+      {{"depth: floor.png", "depth: small.png"},
+       "environment[0].intrinsics: says 40 x 40 pixels but the image"},
+      {{"    depth_scale: 0.001\n", ""}, "holds 16-bit sensor units; give depth_scale"},
+      {{"fx: 40, fy", "fx: -40, fy"}, "environment[0].intrinsics.fx: must be positive"},
+      {{"points: ball.npy", "points: nan.npy"}, "has a non-finite point (index 0)"},
+      {{"unobserved: occupied", "unobserved: maybe"},
+       "sensing.unobserved: must be occupied (conservative) or free, got 'maybe'"},
+      {{"method: tsdf", "method: voxblox"},
+       "sensing.method: unknown sensing method 'voxblox'; use tsdf or poisson"},
+      {{"min: [-0.3, -0.3, -0.1]", "min: [0.3, -0.3, -0.1]"},
+       "sensing.region: needs min < max on every axis"},
+      {{"voxel: 0.02", "voxel: 0.0001"}, "more than the 2048 MB cap; use sensing.voxel"},
+      {{"  - depth: floor.png", "  - points: ball.npy\n    depth: floor.png"},
+       "environment[0]: give either points or depth, not both"},
+      {{"sensing: {method: tsdf,", "sensing: {colour: red, method: tsdf,"},
+       "sensing.colour: unknown key; expected one of"},
+  };
+  for (const auto& [edit, sentence] : cases) {
+    const std::string path = Write(Replace(edit.first, edit.second));
+    try {
+      LoadScene(path);
+      ADD_FAILURE() << sentence << ": accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(sentence), std::string::npos) << message;
+      EXPECT_EQ(message.rfind(path + ":", 0), 0u) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
+}
+
+TEST_F(SensedSceneFile, ObjectViewsNeedMasksAndPointsNeedPoisson) {
+  const std::string views =
+      "  views:\n    - depth: floor.png\n      depth_scale: 0.001\n      intrinsics: {width: 40, "
+      "height: 40, fx: 40, fy: 40, cx: 19.5, cy: 19.5}\n      pose: {xyz: [0.0, 0.0, 1.0]}\n";
+  try {
+    LoadScene(Write(Replace("  points: ball.npy\n", views)));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("object.views[0].mask: missing; this key is required"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    LoadScene(
+        Write(Replace("  - depth: floor.png\n    depth_scale: 0.001\n    intrinsics: {width: "
+                      "40, height: 40, fx: 40, fy: 40, cx: 19.5, cy: 19.5}\n    pose: "
+                      "{xyz: [0.0, 0.0, 1.0], rpy: [3.141592653589793, 0.0, 0.0]}\n",
+                      "  - points: ball.npy\n")));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("have no viewpoint, so TSDF fusion cannot use them"),
+              std::string::npos)
+        << e.what();
   }
 }
 

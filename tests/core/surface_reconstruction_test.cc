@@ -80,6 +80,18 @@ TEST(ReconstructSurface, EstimatesAndOrientsMissingNormals) {
 TEST(ReconstructSurface, RefusesTooFewPointsAndBadOptions) {
   EXPECT_THROW(ReconstructSurface(SampledSphere(5, true), PoissonOptions(), "tiny"),
                std::invalid_argument);
+  PointCloud flat;
+  for (int i = 0; i < 400; ++i) {
+    flat.points.emplace_back(0.01 * (i % 20), 0.01 * (i / 20), 0.3);
+    flat.normals.push_back(Eigen::Vector3d::UnitZ());
+  }
+  try {
+    ReconstructSurface(flat, PoissonOptions(), "the table");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the table lies in one plane"), std::string::npos)
+        << e.what();
+  }
   PoissonOptions options;
   options.cell = -1;
   EXPECT_THROW(ReconstructSurface(SampledSphere(100, true), options, "x"), std::invalid_argument);
