@@ -344,8 +344,9 @@ void ReadSensorEntry(const SceneReader& in, const YAML::Node& node, const std::s
   if (node["points"] && node["depth"]) in.Fail(node, key, "give either points or depth, not both");
   if (node["points"]) {
     in.ExpectMap(node, key, {"points", "scale", "name"});
+    const PointCloud cloud = ReadCloud(in, node["points"], node["scale"], key);
     try {
-      data->cloud.Append(ReadCloud(in, node["points"], node["scale"], key));
+      data->cloud.Append(cloud);
     } catch (const std::invalid_argument& e) {
       in.Fail(node["points"], key + ".points", e.what());
     }

@@ -53,9 +53,9 @@ Agreement Compare(const DiscreteFilterResult& truth, const DiscreteFilterResult&
 SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path, "experiment");
   if (!root.IsMap()) throw std::invalid_argument(path + ": an experiment file needs a mapping");
-  CheckKnownKeys(
-      path, root,
-      {"experiment", "tasks", "noise_levels", "voxels", "cameras", "methods", "grasps", "seed"});
+  CheckKnownKeys(path, root,
+                 {"experiment", "tasks", "noise_levels", "voxels", "cameras", "methods", "modes",
+                  "grasps", "seed"});
   SensingExperimentConfig c;
   c.path = path;
   c.tasks = ReadList<std::string>(path, root["tasks"], "tasks");
@@ -76,6 +76,14 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
     if (m != "tsdf" && m != "poisson-cholmod" && m != "poisson-iterative") {
       FailAt(path, root["methods"], "methods",
              "unknown method '" + m + "'; use tsdf, poisson-cholmod or poisson-iterative");
+    }
+  }
+  c.modes = ReadList<std::string>(path, root["modes"], "modes");
+  for (const std::string& m : c.modes) {
+    try {
+      ClearanceModeFromString(m);
+    } catch (const std::invalid_argument& e) {
+      FailAt(path, root["modes"], "modes", e.what());
     }
   }
   if (root["grasps"])
