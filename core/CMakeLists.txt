@@ -49,7 +49,7 @@ target_include_directories(placegrasp_core PUBLIC ${PROJECT_SOURCE_DIR})
 # should not reach the hot loops of the other files.
 add_library(placegrasp_cgal OBJECT mesh_sdf.cc surface_reconstruction.cc)
 target_include_directories(placegrasp_cgal PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(placegrasp_cgal PRIVATE CGAL::CGAL Eigen3::Eigen placegrasp_cholmod TBB::tbb)
+target_link_libraries(placegrasp_cgal PRIVATE CGAL::CGAL Eigen3::Eigen placegrasp_cholmod)
 set_target_properties(placegrasp_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_sources(placegrasp_core PRIVATE $<TARGET_OBJECTS:placegrasp_cgal>)
 target_link_libraries(placegrasp_core

@@ -138,10 +138,8 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
     covariance += d * d.transpose();
   }
   covariance /= static_cast<double>(points.size());
-  const double thinnest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
-                                                      covariance)
-                                                      .eigenvalues()
-                                                      .minCoeff()));
+  const double thinnest = std::sqrt(std::max(
+      0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues().minCoeff()));
   if (thinnest < kMinThickness * options.cell) {
     throw std::invalid_argument(what + " lies in one plane (" + std::to_string(thinnest) +
                                 " m thick); Poisson reconstruction needs points around a volume, "
@@ -187,7 +185,12 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
   // CGAL's own choice in poisson_surface_reconstruction_delaunay: Manifold_tag can refine
   // without end where partial scans leave the level set non-manifold (measured on a scan of a
   // floor plate), while this tag leaves boundary edges there.
-  CGAL::make_surface_mesh(complex, surface, criteria, CGAL::Manifold_with_boundary_tag());
+  try {
+    CGAL::make_surface_mesh(complex, surface, criteria, CGAL::Manifold_with_boundary_tag());
+  } catch (const CGAL::Failure_exception& e) {  // measured on noisy partial scans
+    throw std::invalid_argument(what + ": CGAL's surface mesher failed on the Poisson function (" +
+                                e.message() + "); try another sensing.poisson.cell");
+  }
   CGAL::Surface_mesh<Point> output;
   CGAL::facets_in_complex_2_to_triangle_mesh(complex, output);
   r.mesh_seconds = SecondsSince(start);

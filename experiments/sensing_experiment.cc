@@ -56,6 +56,9 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
   CheckKnownKeys(path, root,
                  {"experiment", "tasks", "noise_levels", "voxels", "cameras", "methods", "modes",
                   "grasps", "seed"});
+  for (const char* key : {"tasks", "noise_levels", "voxels", "cameras", "methods"}) {
+    if (!root[key]) FailAt(path, root, key, "is missing; this key is required");
+  }
   SensingExperimentConfig c;
   c.path = path;
   c.tasks = ReadList<std::string>(path, root["tasks"], "tasks");
@@ -78,7 +81,7 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
              "unknown method '" + m + "'; use tsdf, poisson-cholmod or poisson-iterative");
     }
   }
-  c.modes = ReadList<std::string>(path, root["modes"], "modes");
+  if (root["modes"]) c.modes = ReadList<std::string>(path, root["modes"], "modes");
   for (const std::string& m : c.modes) {
     try {
       ClearanceModeFromString(m);
@@ -99,7 +102,7 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
   csv << "task,cameras,noise,method,voxel,mode,grasps,feasible_true,feasible_sensed,agreement,"
          "false_feasible,missed,pick_rejected_true,pick_rejected_sensed,selected_truly_feasible,"
          "build_s,solve_s,grid_s,occupied_voxels,unobserved_voxels,points,triangles\n";
-  nlohmann::json tasks = nlohmann::json::array();
+  nlohmann::json tasks = nlohmann::json::array(), failures = nlohmann::json::array();
   for (const std::string& task : config.tasks) {
     const Scene scene = TaskScene(task, config.grasps);
     const std::vector<Grasp> grasps = CandidateGrasps(scene);
@@ -129,7 +132,22 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
             sensing.poisson.solver =
                 method == "poisson-iterative" ? PoissonSolver::kIterative : PoissonSolver::kCholmod;
             SensingReport report;
-            const Scene sensed = WithSensedEnvironment(scene, capture, sensing, &report);
+            Scene sensed;
+            try {
+              sensed = WithSensedEnvironment(scene, capture, sensing, &report);
+            } catch (const std::invalid_argument& e) {  // a failed build is a result too
+              csv << task << ',' << cameras << ',' << noise << ',' << method << ',' << voxel
+                  << ",,,,,,,,,,,,,,,,,\n";
+              failures.push_back({{"task", task},
+                                  {"cameras", cameras},
+                                  {"noise", noise},
+                                  {"method", method},
+                                  {"voxel", voxel},
+                                  {"error", e.what()}});
+              std::printf("  noise %.2f %-17s voxel %.3f: failed: %s\n", noise, method.c_str(),
+                          voxel, e.what());
+              continue;
+            }
             for (size_t m = 0; m < modes.size(); ++m) {
               const TaskFilterRun run = RunTaskFilter(sensed, grasps, modes[m]);
               const Agreement a = Compare(truth[m], run.filter);
@@ -173,6 +191,7 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
         {"filter", "discrete, the scene's d_safe and sdf settings"},
         {"unobserved", "occupied"}}},
       {"tasks", tasks},
+      {"failed_builds", failures},
       {"outputs", {"sensing.csv"}},
       {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
   std::filesystem::create_directories(out_dir);

@@ -13,8 +13,8 @@ struct SensingExperimentConfig {
   std::vector<double> noise_levels;
   std::vector<double> voxels;  ///< TSDF voxel and Poisson cell [m]
   std::vector<int> cameras;
-  std::vector<std::string> methods;  ///< tsdf, poisson-cholmod, poisson-iterative
-  std::vector<std::string> modes;    ///< clearance modes: conservative, nominal
+  std::vector<std::string> methods;                   ///< tsdf, poisson-cholmod, poisson-iterative
+  std::vector<std::string> modes = {"conservative"};  ///< clearance modes (and nominal)
   int grasps = 100;
   int seed = 0;
 };
@@ -25,8 +25,9 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path);
 /// For every task, camera count, noise level, voxel size, method and mode: films the scene
 /// (scene_sensing.h), builds the sensed field, filters the same grasps as on the true meshes and
 /// compares the decisions. Writes sensing.csv (one row per run: agreement, false feasible,
-/// missed, build and solve times) and manifest.json into out_dir, all together; one line per
-/// run to stdout.
+/// missed, build and solve times; a build that fails leaves its row empty after the settings
+/// and its error in the manifest's failed_builds) and manifest.json into out_dir, all
+/// together; one line per run to stdout.
 void RunSensingExperiment(const SensingExperimentConfig& config, const std::string& out_dir,
                           const std::string& commit);
 

@@ -3,7 +3,7 @@
 # clearance modes; the environment is filmed alone, its unobserved space taken as occupied.
 experiment: sensing
 tasks: [mug-hanging, "paper:mug-hanging", "paper:mug-placing", "paper:connector-insertion"]
-noise_levels: [0, 0.5, 1]
+noise_levels: [0, 1]
 voxels: [0.004, 0.008]
 cameras: [2, 4]
 methods: [tsdf, poisson-cholmod, poisson-iterative]

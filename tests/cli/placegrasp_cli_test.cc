@@ -354,6 +354,17 @@ TEST(PlacegraspCli, SenseWritesASensorOnlySceneThatFilterRuns) {
   std::ofstream(out + "/poisson.yaml") << poisson;
   const CliRun again = Cli("filter " + out + "/poisson.yaml --out " + dir.File("p.json"), dir);
   ASSERT_EQ(again.exit_code, 0) << again.err;
+  // The multi-view detector reads the object's own masked images.
+  std::string multiview = yaml;
+  multiview.replace(multiview.find("detector: antipodal"), 19, "detector: multiview");
+  std::ofstream(out + "/multiview.yaml") << multiview;
+  const CliRun grasps = Cli("grasps " + out + "/multiview.yaml --out " + dir.File("g.json"), dir);
+  ASSERT_EQ(grasps.exit_code, 0) << grasps.err;
+  const auto proposed = nlohmann::json::parse(ReadFile(dir.File("g.json")));
+  ASSERT_FALSE(proposed["grasps"].empty());
+  EXPECT_NE(proposed["grasps"][0]["source"].get<std::string>().find("object.views["),
+            std::string::npos)
+      << proposed["grasps"][0]["source"];
 }
 
 TEST(PlacegraspCli, SenseRefusesBadArgumentsWithoutOutput) {
