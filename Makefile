@@ -5,7 +5,8 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
 	-DPython3_EXECUTABLE=/usr/bin/python3
 
-.PHONY: deps configure build demo test sanitize clean format experiment-solvers experiment-paper bench
+.PHONY: deps configure build demo test sanitize clean format experiment-solvers experiment-paper \
+	experiment-sensing bench
 
 deps:
 	@scripts/install-deps
@@ -45,6 +46,12 @@ bench: build
 experiment-solvers: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/solver_comparison.yaml \
 	  --out-dir notebooks_data/solver_comparison --commit $$(git rev-parse --short HEAD)
+
+# Decisions from simulated depth cameras against the true meshes (notebooks_data/sensing,
+# about 15 minutes on 2 cores).
+experiment-sensing: build
+	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/sensing.yaml \
+	  --out notebooks_data/sensing --commit $$(git rev-parse --short HEAD)
 
 # The paper's tables and the d_safe x step sweep (notebooks_data/paper_tables, notebooks_data/sweeps),
 # then the LaTeX tables and figures of paper/.

@@ -5,13 +5,10 @@
 #include <stdexcept>
 
 #include "core/occupancy_sdf.h"
+#include "core/wall_clock.h"
 
 namespace placegrasp {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The given clouds and the back-projected images together; when a given cloud has no normals,
 // nobody's are kept, so that Poisson estimates them all alike.
@@ -23,6 +20,13 @@ PointCloud AllPoints(const SensorData& data, bool masked_only) {
     cloud.Append(seen);
   }
   return cloud;
+}
+
+// The caller's report (or a local one), emptied for a build by `method`.
+SensingReport& Fresh(SensingReport* report, SensedFieldMethod method) {
+  *report = SensingReport();
+  report->method = method;
+  return *report;
 }
 
 }  // namespace
@@ -71,9 +75,7 @@ EnvironmentPart BuildSensedEnvironment(const SensorData& data, const SensingOpti
                                        SensingReport* report) {
   const auto start = std::chrono::steady_clock::now();
   SensingReport local;
-  SensingReport& r = report ? *report : local;
-  r = SensingReport();
-  r.method = options.method;
+  SensingReport& r = Fresh(report ? report : &local, options.method);
   EnvironmentPart part;
   part.X_WP = Eigen::Isometry3d::Identity();
   part.sensed = true;
@@ -141,9 +143,7 @@ TriangleMesh ReconstructSensedObject(const SensorData& data, const SensingOption
                                      SensingReport* report) {
   const auto start = std::chrono::steady_clock::now();
   SensingReport local;
-  SensingReport& r = report ? *report : local;
-  r = SensingReport();
-  r.method = SensedFieldMethod::kPoisson;
+  SensingReport& r = Fresh(report ? report : &local, SensedFieldMethod::kPoisson);
   const PointCloud cloud = AllPoints(data, true);
   if (cloud.points.empty()) {
     throw std::invalid_argument("the object's depth images show no masked pixel with depth");

@@ -17,12 +17,15 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Eigenvalues>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
+
+#include "core/wall_clock.h"
 
 namespace placegrasp {
 namespace {
@@ -36,10 +39,6 @@ using NormalMap = CGAL::Second_of_pair_property_map<PointWithNormal>;
 using PoissonFunction = CGAL::Poisson_reconstruction_function<Kernel>;
 
 using SymmetricMatrix = CGAL::Eigen_sparse_symmetric_matrix<double>;  // lower half stored
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // CGAL's SparseLinearAlgebraTraits_d over one Eigen solver, adding the time of each solve to
 // *seconds (Poisson copies its solver, so the time goes through a pointer).
@@ -188,8 +187,12 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
   try {
     CGAL::make_surface_mesh(complex, surface, criteria, CGAL::Manifold_with_boundary_tag());
   } catch (const CGAL::Failure_exception& e) {  // measured on noisy partial scans
+    std::string message = e.message();
+    while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back()))) {
+      message.pop_back();
+    }
     throw std::invalid_argument(what + ": CGAL's surface mesher failed on the Poisson function (" +
-                                e.message() + "); try another sensing.poisson.cell");
+                                message + "); try another sensing.poisson.cell");
   }
   CGAL::Surface_mesh<Point> output;
   CGAL::facets_in_complex_2_to_triangle_mesh(complex, output);

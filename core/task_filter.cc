@@ -4,12 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/wall_clock.h"
+
 namespace placegrasp {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void RequirePositive(const std::optional<double>& value, const char* name) {
   if (value && (!(*value > 0) || !std::isfinite(*value))) {

@@ -5,7 +5,7 @@ experiment: sensing
 tasks: [mug-hanging, "paper:mug-hanging", "paper:mug-placing", "paper:connector-insertion"]
 noise_levels: [0, 1]
 voxels: [0.004, 0.008]
-cameras: [2, 4]
+cameras: [2]
 methods: [tsdf, poisson-cholmod, poisson-iterative]
 modes: [conservative, nominal]
 grasps: 100
