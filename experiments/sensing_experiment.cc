@@ -54,8 +54,8 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path, "experiment");
   if (!root.IsMap()) throw std::invalid_argument(path + ": an experiment file needs a mapping");
   CheckKnownKeys(path, root,
-                 {"experiment", "tasks", "noise_levels", "voxels", "cameras", "methods", "modes",
-                  "grasps", "seed"});
+                 {"experiment", "tasks", "noise_levels", "voxels", "poisson_cells", "cameras",
+                  "methods", "modes", "grasps", "seed"});
   for (const char* key : {"tasks", "noise_levels", "voxels", "cameras", "methods"}) {
     if (!root[key]) FailAt(path, root, key, "is missing; this key is required");
   }
@@ -64,6 +64,9 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
   c.tasks = ReadList<std::string>(path, root["tasks"], "tasks");
   c.noise_levels = ReadList<double>(path, root["noise_levels"], "noise_levels");
   c.voxels = ReadList<double>(path, root["voxels"], "voxels");
+  c.poisson_cells = root["poisson_cells"]
+                        ? ReadList<double>(path, root["poisson_cells"], "poisson_cells")
+                        : c.voxels;
   c.cameras = ReadList<int>(path, root["cameras"], "cameras");
   c.methods = ReadList<std::string>(path, root["methods"], "methods");
   for (double n : c.noise_levels) {
@@ -71,6 +74,10 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
   }
   for (double v : c.voxels) {
     if (!(v > 0)) FailAt(path, root["voxels"], "voxels", "voxel sizes must be positive metres");
+  }
+  for (double v : c.poisson_cells) {
+    if (!(v > 0))
+      FailAt(path, root["poisson_cells"], "poisson_cells", "cells must be positive metres");
   }
   for (int n : c.cameras) {
     if (n < 1 || n > 64) FailAt(path, root["cameras"], "cameras", "counts must be 1 to 64");
@@ -122,8 +129,8 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
         sense.noise.level = noise;
         sense.noise.seed = config.seed;
         const SceneCapture capture = CaptureScene(scene, sense);
-        for (const double voxel : config.voxels) {
-          for (const std::string& method : config.methods) {
+        for (const std::string& method : config.methods) {
+          for (const double voxel : method == "tsdf" ? config.voxels : config.poisson_cells) {
             SensingOptions sensing;
             sensing.tsdf.voxel = voxel;
             sensing.poisson.cell = voxel;

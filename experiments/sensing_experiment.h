@@ -11,7 +11,8 @@ struct SensingExperimentConfig {
   /// Built-in tasks and paper tasks' first scenarios ("mug-hanging", "paper:mug-placing", ...).
   std::vector<std::string> tasks;
   std::vector<double> noise_levels;
-  std::vector<double> voxels;  ///< TSDF voxel and Poisson cell [m]
+  std::vector<double> voxels;         ///< TSDF voxels [m]
+  std::vector<double> poisson_cells;  ///< Poisson cells [m]; default: the voxels
   std::vector<int> cameras;
   std::vector<std::string> methods;                   ///< tsdf, poisson-cholmod, poisson-iterative
   std::vector<std::string> modes = {"conservative"};  ///< clearance modes (and nominal)

@@ -5,6 +5,8 @@ experiment: sensing
 tasks: [mug-hanging, "paper:mug-hanging", "paper:mug-placing", "paper:connector-insertion"]
 noise_levels: [0, 1]
 voxels: [0.004, 0.008]
+# CGAL's surface mesher ran for over 6 minutes on one 8 mm reconstruction of the paper's rack.
+poisson_cells: [0.004]
 cameras: [2]
 methods: [tsdf, poisson-cholmod, poisson-iterative]
 modes: [conservative, nominal]
