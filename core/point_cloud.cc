@@ -66,6 +66,7 @@ PointCloud ReadPlyCloud(const std::string& path) {
 }  // namespace
 
 void PointCloud::Append(const PointCloud& other) {
+  if (other.points.empty()) return;
   if (!points.empty() && has_normals() != other.has_normals()) {
     throw std::invalid_argument(
         "cannot merge point clouds with and without normals; give normals for all or none");

@@ -162,6 +162,19 @@ class SceneReader {
     return v;
   }
 
+  // A 64-bit seed, read as an integer (doubles cannot hold every seed).
+  std::uint64_t Seed(const YAML::Node& node, const std::string& key) const {
+    const std::string text = node.IsScalar() ? node.Scalar() : "";
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+      Fail(node, key, "expected a whole number in [0, 2^64), got " + text);
+    }
+    try {
+      return std::stoull(text);
+    } catch (const std::exception&) {
+      Fail(node, key, "expected a whole number in [0, 2^64), got " + text);
+    }
+  }
+
   std::string String(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar() || node.Scalar().empty()) Fail(node, key, "expected a non-empty string");
     return node.Scalar();
@@ -678,9 +691,7 @@ GraspSource ReadGraspSource(const SceneReader& in, const YAML::Node& node) {
     source.views = in.Integer(node["views"], "grasps.views", 1, 64);
   }
   if (node["count"]) source.count = in.Integer(node["count"], "grasps.count", 1, 1000000);
-  if (node["seed"]) {
-    source.seed = in.Integer(node["seed"], "grasps.seed", 0, std::numeric_limits<int>::max());
-  }
+  if (node["seed"]) source.seed = in.Seed(node["seed"], "grasps.seed");
   return source;
 }
 

@@ -66,7 +66,8 @@ TEST(SensingExperiment, WritesOneConsistentRowPerRun) {
               sensed = std::stoi(cells[8]), false_feasible = std::stoi(cells[10]),
               missed = std::stoi(cells[11]);
     EXPECT_EQ(sensed - truth, false_feasible - missed) << line;
-    EXPECT_NEAR(std::stod(cells[9]), 1.0 - double(false_feasible + missed) / grasps, 1e-9)
+    // The CSV holds 6 significant digits.
+    EXPECT_NEAR(std::stod(cells[9]), 1.0 - double(false_feasible + missed) / grasps, 1e-6)
         << line;
     ++rows;
   }
