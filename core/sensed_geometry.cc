@@ -10,18 +10,6 @@
 namespace placegrasp {
 namespace {
 
-// The given clouds and the back-projected images together; when a given cloud has no normals,
-// nobody's are kept, so that Poisson estimates them all alike.
-PointCloud AllPoints(const SensorData& data, bool masked_only) {
-  PointCloud cloud = data.cloud;
-  for (const DepthImage& view : data.views) {
-    PointCloud seen = BackProject(view, masked_only);
-    if (!cloud.points.empty() && !cloud.has_normals()) seen.normals.clear();
-    cloud.Append(seen);
-  }
-  return cloud;
-}
-
 // The caller's report (or a local one), emptied for a build by `method`.
 SensingReport& Fresh(SensingReport* report, SensedFieldMethod method) {
   *report = SensingReport();
@@ -71,6 +59,16 @@ PointCloud BackProject(const DepthImage& image, bool masked_only, double max_jum
   return cloud;
 }
 
+PointCloud SensedPoints(const SensorData& data, bool masked_only) {
+  PointCloud cloud = data.cloud;
+  for (const DepthImage& view : data.views) {
+    PointCloud seen = BackProject(view, masked_only);
+    if (!cloud.points.empty() && !cloud.has_normals()) seen.normals.clear();
+    cloud.Append(seen);
+  }
+  return cloud;
+}
+
 EnvironmentPart BuildSensedEnvironment(const SensorData& data, const SensingOptions& options,
                                        SensingReport* report) {
   const auto start = std::chrono::steady_clock::now();
@@ -80,7 +78,7 @@ EnvironmentPart BuildSensedEnvironment(const SensorData& data, const SensingOpti
   part.X_WP = Eigen::Isometry3d::Identity();
   part.sensed = true;
   if (options.method == SensedFieldMethod::kPoisson) {
-    const PointCloud cloud = AllPoints(data, false);
+    const PointCloud cloud = SensedPoints(data, false);
     part.shape = EnvironmentPart::Shape::kMesh;
     part.mesh = ReconstructSurface(cloud, options.poisson, "the sensed environment", &r.poisson);
     part.name = "sensed environment (poisson)";
@@ -144,7 +142,7 @@ TriangleMesh ReconstructSensedObject(const SensorData& data, const SensingOption
   const auto start = std::chrono::steady_clock::now();
   SensingReport local;
   SensingReport& r = Fresh(report ? report : &local, SensedFieldMethod::kPoisson);
-  const PointCloud cloud = AllPoints(data, true);
+  const PointCloud cloud = SensedPoints(data, true);
   if (cloud.points.empty()) {
     throw std::invalid_argument("the object's depth images show no masked pixel with depth");
   }

@@ -22,6 +22,11 @@ struct SensorData {
 /// all have depth within `max_jump` [m] of theirs get no normal and are skipped.
 PointCloud BackProject(const DepthImage& image, bool masked_only, double max_jump = 0.01);
 
+/// The data's clouds and its images back-projected (masked pixels only when `masked_only`)
+/// together; when a given cloud has no normals, nobody's are kept, so that Poisson estimates
+/// them all alike.
+PointCloud SensedPoints(const SensorData& data, bool masked_only);
+
 /// Builds the environment part of the sensor data with `options.method`: an
 /// EnvironmentPart::Shape::kField part (the OccupancySdf of the fused volume) for TSDF, a
 /// kMesh part (the reconstructed surface) for Poisson.

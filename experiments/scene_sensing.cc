@@ -93,18 +93,8 @@ YAML::Node DepthEntry(const std::string& stem, const DepthImage& image, bool wit
   return node;
 }
 
-}  // namespace
-
-void SenseOptions::Validate() const {
-  if (cameras < 1 || cameras > 64) {
-    throw std::invalid_argument("--cameras must be between 1 and 64, got " +
-                                std::to_string(cameras));
-  }
-  noise.Validate();
-  sensing.poisson.Validate();
-}
-
-Eigen::AlignedBox3d Workspace(const Scene& scene) {
+// Workspace() with the environment's world mesh already at hand.
+Eigen::AlignedBox3d WorkspaceIn(const Scene& scene, const TriangleMesh& environment_W) {
   const TriangleMesh at_start = scene.object.mesh_O.Transformed(scene.object.X_WO0);
   Eigen::AlignedBox3d box = at_start.Bounds();
   if (scene.placing_set.parametrised()) {
@@ -117,20 +107,35 @@ Eigen::AlignedBox3d Workspace(const Scene& scene) {
   const double reach = GripperReach(scene.gripper);
   box.min().array() -= reach;
   box.max().array() += reach;
-  Eigen::AlignedBox3d environment = EnvironmentMesh(scene).Bounds();
+  Eigen::AlignedBox3d environment = environment_W.Bounds();
   environment.min().array() -= kEnvironmentMargin;
   environment.max().array() += kEnvironmentMargin;
   return box.intersection(environment);
 }
 
+}  // namespace
+
+void SenseOptions::Validate() const {
+  if (cameras < 1 || cameras > 64) {
+    throw std::invalid_argument("--cameras must be between 1 and 64, got " +
+                                std::to_string(cameras));
+  }
+  noise.Validate();
+  sensing.poisson.Validate();
+}
+
+Eigen::AlignedBox3d Workspace(const Scene& scene) {
+  return WorkspaceIn(scene, EnvironmentMesh(scene));
+}
+
 SceneCapture CaptureScene(const Scene& scene, const SenseOptions& options) {
   options.Validate();
   SceneCapture capture;
-  capture.workspace = Workspace(scene);
+  const TriangleMesh environment_W = EnvironmentMesh(scene);
+  capture.workspace = WorkspaceIn(scene, environment_W);
   if (capture.workspace.isEmpty()) {
     throw std::invalid_argument("the object and its placements lie outside the environment");
   }
-  const TriangleMesh environment_W = EnvironmentMesh(scene);
   const TriangleMesh object_W = scene.object.mesh_O.Transformed(scene.object.X_WO0);
   TriangleMesh everything = environment_W;
   everything.Append(object_W);
@@ -199,11 +204,8 @@ std::vector<std::string> WriteSceneCapture(const Scene& scene, const SceneCaptur
   sensing["poisson"]["cell"] = options.sensing.poisson.cell;
   root["sensing"] = sensing;
 
-  PointCloud environment_cloud, object_cloud;
-  for (const DepthImage& view : capture.environment.views) {
-    environment_cloud.Append(BackProject(view, false));
-  }
-  for (const DepthImage& view : capture.object.views) object_cloud.Append(BackProject(view, true));
+  const PointCloud environment_cloud = SensedPoints(capture.environment, false),
+                   object_cloud = SensedPoints(capture.object, true);
   for (const auto& [name, cloud] :
        {std::pair{"environment.ply", &environment_cloud}, {"object.ply", &object_cloud}}) {
     const std::string path = (folder / name).string();
