@@ -5,8 +5,8 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
 	-DPython3_EXECUTABLE=/usr/bin/python3
 
-.PHONY: deps configure build demo test sanitize clean format experiment-solvers experiment-paper \
-	experiment-sensing bench
+.PHONY: deps configure build python demo test sanitize clean format experiment-solvers \
+	experiment-paper experiment-sensing bench
 
 deps:
 	@scripts/install-deps
@@ -18,6 +18,10 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
+# The Python module alone (build/python/placegrasp*.so; `make build` builds it too).
+python: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target placegrasp_python
+
 demo: build
 	$(BUILD_DIR)/cli/placegrasp demo --out demo_out
 
@@ -25,7 +29,8 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
 # The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer, in its own
-# build folder; any report fails the run.
+# build folder; any report fails the run. The Python module's tests are left out: an
+# instrumented module cannot load into Debian's uninstrumented python3.
 SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -34,7 +39,7 @@ sanitize: deps
 	  > build-sanitize.configure.log 2>&1 || (cat build-sanitize.configure.log; exit 1)
 	cmake --build build-sanitize -j$(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS)
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) -E '^(python|notebooks)\.'
 
 # The benchmark suite of notebooks_data/bench (about 2 minutes on 2 cores).
 bench: build

@@ -20,13 +20,13 @@
 #include "core/mesh_report.h"
 #include "core/mesh_sdf.h"
 #include "core/result_output.h"
+#include "core/result_viewer.h"
 #include "core/scene.h"
 #include "core/task_filter.h"
 #include "experiments/default_tasks.h"
+#include "experiments/experiment_runner.h"
 #include "experiments/paper_experiment.h"
 #include "experiments/scene_sensing.h"
-#include "experiments/sensing_experiment.h"
-#include "experiments/solver_experiment.h"
 #include "experiments/task_scenarios.h"
 #include "solvers/solver_comparison.h"
 #include "solvers/solver_filter.h"
@@ -42,7 +42,7 @@ struct FilterArguments {
   std::string method = "discrete";
   std::string mode = "conservative";
   std::optional<double> d_safe, step_linear, step_angle;
-  bool all_placements = false;
+  bool all_placements = false, quiet = false;
   std::string out, export_ply;
   // Continuous solvers: the options bind straight to the structs, whose defaults stand.
   SolverOptions solver;
@@ -113,6 +113,7 @@ void AddFilterOptions(CLI::App* command, FilterArguments* a) {
   command->add_flag("--all-placements", a->all_placements,
                     "check every placement instead of stopping at the first feasible one");
   command->add_option("--export-ply", a->export_ply, "also write a coloured PLY of the result");
+  command->add_flag("--quiet", a->quiet, "no progress bars");
   AddSolverOptions(command, a);
 }
 
@@ -123,6 +124,7 @@ TaskFilterOptions ToOptions(const FilterArguments& a) {
   options.step_linear = a.step_linear;
   options.step_angle = a.step_angle;
   options.all_placements = a.all_placements;
+  options.progress = !a.quiet;
   options.Validate();
   return options;
 }
@@ -167,28 +169,17 @@ void WriteRunOutputs(const Scene& scene, const TaskFilterRun& run, const std::st
 }
 
 int RunFilter(const FilterArguments& a) {
+  FilterMethod method;
+  method.name = a.method;
+  method.solver = ToSolverOptions(a);
+  method.problem = ToProblemOptions(a);
+  method.field = SolverFieldFromString(a.solver_field);
   const TaskFilterOptions options = ToOptions(a);
-  // Everything the method needs is checked before the scene is loaded and the grid built.
-  const auto solver = MakePlacementSolver(a.method, ToSolverOptions(a));
+  // The method is checked before the scene is loaded; RunFilterMethod checks the rest.
+  const auto solver = MakePlacementSolver(method.name, method.solver);
   if (!solver->available()) throw std::invalid_argument(solver->unavailable_reason());
-  const PlacementProblemOptions problem_options = ToProblemOptions(a);
-  const SolverField field = SolverFieldFromString(a.solver_field);
   const Scene scene = LoadScene(a.scene);
-  TaskFilterRun run;
-  if (a.method == "discrete") {
-    // The core filter: pose lists and --all-placements too.
-    run = RunTaskFilter(scene, CandidateGrasps(scene), options);
-  } else {
-    if (a.all_placements) {
-      throw std::invalid_argument("--all-placements applies to --method discrete only");
-    }
-    run = PrepareTaskFilter(scene, CandidateGrasps(scene), options);
-    const auto run_solver =
-        MakePlacementSolver(a.method, OptionsForRun(a.method, ToSolverOptions(a), run.steps));
-    run.filter = RunSolverFilter(run.grasps, scene.placing_set, scene.object.X_WO0, *run.checker,
-                                 SolverFieldFor(run, field), *run_solver, problem_options);
-    run.total_seconds += run.filter.seconds;
-  }
+  const TaskFilterRun run = RunFilterMethod(scene, CandidateGrasps(scene), options, method);
   OutputFiles outputs;
   WriteRunOutputs(scene, run, a.method, a.out, a.export_ply, &outputs);
   outputs.Commit();
@@ -198,21 +189,27 @@ int RunFilter(const FilterArguments& a) {
   return 0;
 }
 
-int RunDemo(const std::string& task, const std::string& out_dir) {
+int RunDemo(const std::string& task, const std::string& out_dir, bool quiet) {
   Scene scene = DefaultTask(task);
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path dir(out_dir);
   scene.path = (dir / "scene.yaml").string();
-  const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), TaskFilterOptions{});
+  TaskFilterOptions options;
+  options.progress = !quiet;
+  const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), options);
   OutputFiles outputs;
   outputs.AddText((dir / "scene.yaml").string(), SceneToYaml(scene, "grasps.json"));
   outputs.AddText((dir / "grasps.json").string(), GraspsToJson(run.grasps));
   WriteRunOutputs(scene, run, "discrete", (dir / "result.json").string(),
                   (dir / "scene.ply").string(), &outputs);
+  outputs.AddText(
+      (dir / "view.html").string(),
+      ResultViewerPage(scene, ResultToJson(scene, run, "discrete"), "placegrasp demo: " + task));
   outputs.Commit();
   std::printf("task %s\n", task.c_str());
   PrintSummary(run);
-  std::printf("wrote %s/{scene.yaml, grasps.json, result.json, scene.ply}\n", out_dir.c_str());
+  std::printf("wrote %s/{scene.yaml, grasps.json, result.json, scene.ply, view.html}\n",
+              out_dir.c_str());
   std::printf("repeat with: placegrasp filter %s/scene.yaml --out %s/result.json\n",
               out_dir.c_str(), out_dir.c_str());
   return 0;
@@ -242,6 +239,7 @@ int RunCompare(const CompareArguments& a) {
   comparison.problem = ToProblemOptions(a.filter);
   comparison.field = SolverFieldFromString(a.filter.solver_field);
   comparison.reference_refinement = a.refinement;
+  comparison.progress = !a.filter.quiet;
   comparison.Validate();
   const Scene scene = LoadScene(a.filter.scene);
   const TaskFilterRun run = PrepareTaskFilter(scene, CandidateGrasps(scene), options);
@@ -382,6 +380,14 @@ int RunGrasps(const GraspsArguments& a) {
   return 0;
 }
 
+int RunView(const std::string& result, const std::string& out) {
+  OutputFiles outputs;
+  outputs.AddText(out, ResultFileViewerPage(result));
+  outputs.Commit();
+  std::printf("wrote %s; open it in a browser (it needs no network)\n", out.c_str());
+  return 0;
+}
+
 int RunInspect(const std::string& path, double scale) {
   const TriangleMesh mesh = LoadMesh(path).Scaled(scale);
   const MeshReport report = AnalyseMesh(mesh);
@@ -463,6 +469,7 @@ int Main(int argc, char** argv) {
   compare_cmd->add_option("--d-safe", compare.filter.d_safe, "clearance margin [m]");
   compare_cmd->add_option("--step-linear", compare.filter.step_linear, "linear step [m]");
   compare_cmd->add_option("--step-angle", compare.filter.step_angle, "rotation step [rad]");
+  compare_cmd->add_flag("--quiet", compare.filter.quiet, "no progress bars");
   AddSolverOptions(compare_cmd, &compare.filter);
 
   std::string experiment_config, experiment_out, commit = "unknown";
@@ -473,19 +480,20 @@ int Main(int argc, char** argv) {
   experiment_cmd->add_option("--out,--out-dir", experiment_out, "output folder")->required();
   experiment_cmd->add_option("--commit", commit, "code version recorded in the manifest")
       ->capture_default_str();
-  experiment_cmd->add_flag("--quiet", quiet, "no progress bar");
+  experiment_cmd->add_flag("--quiet", quiet, "no progress bars");
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep", "run a paper_tables config's sweep: d_safe x set steps x methods");
   sweep_cmd->add_option("config", experiment_config, "experiment file (YAML)")->required();
   sweep_cmd->add_option("--out", experiment_out, "output folder")->required();
   sweep_cmd->add_option("--commit", commit, "code version recorded in the manifest")
       ->capture_default_str();
-  sweep_cmd->add_flag("--quiet", quiet, "no progress bar");
+  sweep_cmd->add_flag("--quiet", quiet, "no progress bars");
 
   std::string task = "mug-hanging", demo_out = "placegrasp_demo";
   CLI::App* demo_cmd = app.add_subcommand("demo", "run a built-in task end to end");
   demo_cmd->add_option("--task", task, "built-in task")->capture_default_str();
   demo_cmd->add_option("--out", demo_out, "output folder")->capture_default_str();
+  demo_cmd->add_flag("--quiet", quiet, "no progress bars");
 
   GraspsArguments grasps;
   CLI::App* grasps_cmd =
@@ -506,6 +514,12 @@ int Main(int argc, char** argv) {
       ->capture_default_str();
   grasps_cmd->add_option("--export-ply", grasps.export_ply,
                          "also write a PLY of the grippers coloured by view");
+
+  std::string view_result, view_out;
+  CLI::App* view_cmd =
+      app.add_subcommand("view", "write a self-contained HTML page showing a filter result");
+  view_cmd->add_option("result", view_result, "result file of filter or demo (JSON)")->required();
+  view_cmd->add_option("--out", view_out, "page to write (HTML)")->required();
 
   std::string mesh_path;
   double scale = 1.0;
@@ -540,23 +554,12 @@ int Main(int argc, char** argv) {
     if (*filter_cmd) return RunFilter(filter);
     if (*compare_cmd) return RunCompare(compare);
     if (*experiment_cmd) {
-      if (ExperimentKind(experiment_config) == "paper_tables") {
-        RunPaperExperiment(LoadPaperExperimentConfig(experiment_config), experiment_out, commit,
-                           !quiet);
-        std::printf(
-            "wrote %s/{success.csv, recall.csv, ablation.csv, per_grasp.csv, "
-            "manifest.json}\n",
-            experiment_out.c_str());
-        return 0;
+      std::string files;
+      for (const std::string& f :
+           RunExperiment(experiment_config, experiment_out, commit, !quiet)) {
+        files += (files.empty() ? "" : ", ") + f;
       }
-      if (ExperimentKind(experiment_config) == "sensing") {
-        RunSensingExperiment(LoadSensingExperimentConfig(experiment_config), experiment_out,
-                             commit);
-        std::printf("wrote %s/{sensing.csv, manifest.json}\n", experiment_out.c_str());
-        return 0;
-      }
-      RunSolverExperiment(LoadSolverExperimentConfig(experiment_config), experiment_out, commit);
-      std::printf("wrote %s/{summary.csv, per_grasp.csv, manifest.json}\n", experiment_out.c_str());
+      std::printf("wrote %s/{%s}\n", experiment_out.c_str(), files.c_str());
       return 0;
     }
     if (*sweep_cmd) {
@@ -564,7 +567,8 @@ int Main(int argc, char** argv) {
       std::printf("wrote %s/{sweep.csv, manifest.json}\n", experiment_out.c_str());
       return 0;
     }
-    if (*demo_cmd) return RunDemo(task, demo_out);
+    if (*demo_cmd) return RunDemo(task, demo_out, quiet);
+    if (*view_cmd) return RunView(view_result, view_out);
     if (*sense_cmd) return RunSense(sense);
     if (*grasps_cmd) return RunGrasps(grasps);
     if (*inspect_cmd) {

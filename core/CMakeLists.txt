@@ -33,6 +33,7 @@ add_library(placegrasp_core
   procedural_meshes.cc
   progress_bar.cc
   result_output.cc
+  result_viewer.cc
   sample_tree.cc
   scene_loader.cc
   sensed_geometry.cc
@@ -42,6 +43,7 @@ add_library(placegrasp_core
   triangle_mesh.cc
   tsdf_volume.cc
   yaml_file.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
 )
 target_include_directories(placegrasp_core PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -55,3 +57,27 @@ target_sources(placegrasp_core PRIVATE $<TARGET_OBJECTS:placegrasp_cgal>)
 target_link_libraries(placegrasp_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fcl assimp::assimp yaml-cpp TBB::tbb PNG::PNG placegrasp_cholmod gmp mpfr)
+
+# The viewer page's parts (three.js from npm, installed by `make deps` from the committed lock
+# file), embedded so that `placegrasp view` writes a page that opens from disk with no network.
+set(viewer_dir ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+set(three_dir ${viewer_dir}/node_modules/three)
+set(viewer_files ${three_dir}/build/three.module.min.js
+  ${three_dir}/examples/jsm/controls/OrbitControls.js ${three_dir}/LICENSE ${viewer_dir}/viewer.js
+  ${viewer_dir}/view.html)
+foreach(file IN LISTS viewer_files)
+  if(NOT EXISTS ${file})
+    message(FATAL_ERROR "${file} is missing: run `make deps`, which runs npm ci in core/viewer")
+  endif()
+endforeach()
+set(viewer_assets "Three=${three_dir}/build/three.module.min.js"
+  "OrbitControls=${three_dir}/examples/jsm/controls/OrbitControls.js"
+  "ThreeLicense=${three_dir}/LICENSE" "ViewerScript=${viewer_dir}/viewer.js"
+  "PageTemplate=${viewer_dir}/view.html")
+string(REPLACE ";" "|" viewer_assets "${viewer_assets}")
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
+    "-DASSETS=${viewer_assets}" -P ${viewer_dir}/embed_assets.cmake
+  DEPENDS ${viewer_files} ${viewer_dir}/embed_assets.cmake
+  COMMENT "Embedding the viewer page's scripts"
+  VERBATIM)

@@ -66,13 +66,21 @@ double UnionSdf::DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* 
   return best;
 }
 
-void UnionSdf::SampleLattice(const GridLattice& lattice, double band,
-                             std::vector<float>* values) const {
+void UnionSdf::SampleLattice(const GridLattice& lattice, double band, std::vector<float>* values,
+                             const ProgressCallback& progress) const {
+  // Part i's nodes count after the i parts before it.
+  const auto part_progress = [&](size_t i) -> ProgressCallback {
+    if (!progress) return {};
+    const long parts = static_cast<long>(parts_.size());
+    return [&progress, i, parts](long done, long total) {
+      progress(static_cast<long>(i) * total + done, parts * total);
+    };
+  };
   // The minimum of lower bounds is a lower bound of the minimum.
-  parts_.front()->SampleLattice(lattice, band, values);
+  parts_.front()->SampleLattice(lattice, band, values, part_progress(0));
   std::vector<float> part_values;
   for (size_t i = 1; i < parts_.size(); ++i) {
-    parts_[i]->SampleLattice(lattice, band, &part_values);
+    parts_[i]->SampleLattice(lattice, band, &part_values, part_progress(i));
     for (size_t n = 0; n < values->size(); ++n) {
       (*values)[n] = std::min((*values)[n], part_values[n]);
     }

@@ -40,8 +40,8 @@ class UnionSdf final : public SignedDistanceField {
   double ErrorBound(const Eigen::Vector3d& p) const override;
   double MaxErrorBound() const override { return max_error_bound_; }
   /// Node-wise minimum of the parts' own lattice samples, so each part uses its fast path.
-  void SampleLattice(const GridLattice& lattice, double band,
-                     std::vector<float>* values) const override;
+  void SampleLattice(const GridLattice& lattice, double band, std::vector<float>* values,
+                     const ProgressCallback& progress = {}) const override;
 
  private:
   std::vector<std::shared_ptr<const SignedDistanceField>> parts_;

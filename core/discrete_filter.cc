@@ -67,6 +67,7 @@ DiscreteFilterResult RunDiscreteFilter(const std::vector<Grasp>& grasps,
   result.decisions.resize(grasps.size());
   tbb::parallel_for(size_t{0}, grasps.size(), [&](size_t i) {
     result.decisions[i] = DecideGrasp(grasps[i], placements, X_WO0, checker, options);
+    if (options.progress) options.progress->Advance();
   });
   for (size_t i = 0; i < grasps.size(); ++i) {
     if (result.decisions[i].feasible() &&

@@ -7,6 +7,7 @@
 #include "core/clearance.h"
 #include "core/grasp.h"
 #include "core/placing_set.h"
+#include "core/progress_bar.h"
 
 namespace placegrasp {
 
@@ -41,6 +42,7 @@ struct DiscreteFilterOptions {
   /// Check every placement (and count the feasible ones) instead of stopping at the first.
   /// The witness is then the placement with the largest clearance.
   bool all_placements = false;
+  ProgressBar* progress = nullptr;  ///< advanced once per grasp decided
 };
 
 struct DiscreteFilterResult {

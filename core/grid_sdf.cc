@@ -8,7 +8,8 @@ namespace placegrasp {
 
 std::shared_ptr<GridSdf> GridSdf::Build(std::shared_ptr<const SignedDistanceField> source,
                                         const Eigen::AlignedBox3d& region, double voxel,
-                                        size_t max_bytes, double exact_band) {
+                                        size_t max_bytes, double exact_band,
+                                        const ProgressCallback& progress) {
   if (!(voxel > 0) || !std::isfinite(voxel)) {
     throw std::invalid_argument("sdf voxel must be a positive length in metres, got " +
                                 std::to_string(voxel));
@@ -38,11 +39,11 @@ std::shared_ptr<GridSdf> GridSdf::Build(std::shared_ptr<const SignedDistanceFiel
     throw std::invalid_argument("the exact band of an SDF grid must be ≥ 0, got " +
                                 std::to_string(exact_band));
   }
-  return std::shared_ptr<GridSdf>(new GridSdf(std::move(source), lattice, exact_band));
+  return std::shared_ptr<GridSdf>(new GridSdf(std::move(source), lattice, exact_band, progress));
 }
 
 GridSdf::GridSdf(std::shared_ptr<const SignedDistanceField> source, const GridLattice& lattice,
-                 double exact_band)
+                 double exact_band, const ProgressCallback& progress)
     : source_(std::move(source)),
       lattice_(lattice),
       upper_(lattice.Box().max()),
@@ -50,7 +51,7 @@ GridSdf::GridSdf(std::shared_ptr<const SignedDistanceField> source, const GridLa
       interpolation_bound_(0.5 * std::sqrt(3.0) * lattice.voxel),
       error_bound_(interpolation_bound_ + source_->MaxErrorBound()),
       exact_band_(exact_band) {
-  source_->SampleLattice(lattice_, exact_band_, &values_);
+  source_->SampleLattice(lattice_, exact_band_, &values_, progress);
 }
 
 bool GridSdf::Contains(const Eigen::Vector3d& p) const {

@@ -39,7 +39,8 @@ class GridSdf final : public SignedDistanceField {
   static std::shared_ptr<GridSdf> Build(std::shared_ptr<const SignedDistanceField> source,
                                         const Eigen::AlignedBox3d& region, double voxel,
                                         size_t max_bytes = kDefaultGridMaxBytes,
-                                        double exact_band = kDefaultExactBand);
+                                        double exact_band = kDefaultExactBand,
+                                        const ProgressCallback& progress = {});
 
   double Distance(const Eigen::Vector3d& p) const override;
   /// The exact gradient of the trilinear interpolant (cell-wise, not normalised, so it matches
@@ -70,7 +71,7 @@ class GridSdf final : public SignedDistanceField {
 
  private:
   GridSdf(std::shared_ptr<const SignedDistanceField> source, const GridLattice& lattice,
-          double exact_band);
+          double exact_band, const ProgressCallback& progress);
   double Interpolate(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const;
 
   std::shared_ptr<const SignedDistanceField> source_;

@@ -3,6 +3,7 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -16,9 +17,12 @@ float FloatBelow(double value) {
 }
 
 void SignedDistanceField::SampleLattice(const GridLattice& lattice, double band,
-                                        std::vector<float>* values) const {
+                                        std::vector<float>* values,
+                                        const ProgressCallback& progress) const {
   constexpr int kBlock = 8;
   values->resize(lattice.NodeCount());
+  const long nodes = static_cast<long>(lattice.NodeCount());
+  std::atomic<long> done{0};
   const Eigen::Vector3i blocks = (lattice.dims.array() + kBlock - 1) / kBlock;
   tbb::parallel_for(
       tbb::blocked_range2d<int>(0, blocks.z(), 0, blocks.y()),
@@ -43,6 +47,7 @@ void SignedDistanceField::SampleLattice(const GridLattice& lattice, double band,
                   }
                 }
               }
+              if (progress) progress(done += (hi - lo + Eigen::Vector3i::Ones()).prod(), nodes);
             }
           }
         }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/grid_lattice.h"
+#include "core/progress_bar.h"
 
 namespace placegrasp {
 
@@ -39,9 +40,10 @@ class SignedDistanceField {
   /// at nodes within `band` of the surface (|f| ≤ band), Lipschitz lower bounds f(c) − |n − c|
   /// from a block centre c elsewhere. Exact values far from the surface buy nothing for
   /// clearance decisions, while the lower bounds keep grid_sdf.h's bound G valid and cut the
-  /// build to the cost of the surface's neighbourhood. Runs in parallel over 8³-node blocks.
-  virtual void SampleLattice(const GridLattice& lattice, double band,
-                             std::vector<float>* values) const;
+  /// build to the cost of the surface's neighbourhood. Runs in parallel over 8³-node blocks;
+  /// `progress` (optional) hears the nodes done.
+  virtual void SampleLattice(const GridLattice& lattice, double band, std::vector<float>* values,
+                             const ProgressCallback& progress = {}) const;
 };
 
 /// Largest float not above `value`: grids store lower bounds of the field, never upper bounds.

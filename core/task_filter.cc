@@ -82,8 +82,10 @@ TaskFilterRun PrepareTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
   run.exact_field = field;
   const auto grid_start = std::chrono::steady_clock::now();
   if (!region.isEmpty()) {
+    ProgressBar bar("sdf grid (nodes)", 0, options.progress);
     run.grid = GridSdf::Build(field, region, scene.sdf.voxel,
-                              static_cast<size_t>(scene.sdf.max_memory_mb * 1e6));
+                              static_cast<size_t>(scene.sdf.max_memory_mb * 1e6), kDefaultExactBand,
+                              bar.Callback());
     field = run.grid;
   }
   run.grid_seconds = SecondsSince(grid_start);
@@ -100,6 +102,8 @@ TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
   TaskFilterRun run = PrepareTaskFilter(scene, std::move(grasps), options);
   DiscreteFilterOptions filter_options;
   filter_options.all_placements = options.all_placements;
+  ProgressBar bar("filter (grasps)", static_cast<long>(run.grasps.size()), options.progress);
+  filter_options.progress = &bar;
   run.filter = RunDiscreteFilter(run.grasps, run.placements, scene.object.X_WO0, *run.checker,
                                  filter_options);
   run.total_seconds = SecondsSince(start);

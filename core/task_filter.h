@@ -20,6 +20,8 @@ struct TaskFilterOptions {
   std::optional<double> step_linear;  ///< replaces the step of every linear factor
   std::optional<double> step_angle;   ///< replaces the step of every rotation factor
   bool all_placements = false;
+  /// Progress bars on stderr for the grid build and the filter (drawn only on a terminal).
+  bool progress = false;
   /// @throws std::invalid_argument naming the option that is out of range.
   void Validate() const;
 };

@@ -3,6 +3,7 @@
 add_library(placegrasp_experiments
   config_reading.cc
   default_tasks.cc
+  experiment_runner.cc
   ground_truth_oracle.cc
   paper_experiment.cc
   paper_metrics.cc

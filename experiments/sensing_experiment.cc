@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/grasp_proposals.h"
+#include "core/progress_bar.h"
 #include "core/task_filter.h"
 #include "core/yaml_file.h"
 #include "experiments/config_reading.h"
@@ -103,13 +104,23 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
 }
 
 void RunSensingExperiment(const SensingExperimentConfig& config, const std::string& out_dir,
-                          const std::string& commit) {
+                          const std::string& commit, bool progress) {
   const auto start = std::chrono::steady_clock::now();
   std::ostringstream csv;
   csv << "task,cameras,noise,method,voxel,mode,grasps,feasible_true,feasible_sensed,agreement,"
          "false_feasible,missed,pick_rejected_true,pick_rejected_sensed,selected_truly_feasible,"
          "build_s,solve_s,grid_s,occupied_voxels,unobserved_voxels,points,triangles\n";
   nlohmann::json tasks = nlohmann::json::array(), failures = nlohmann::json::array();
+  long builds_per_capture = 0;
+  for (const std::string& method : config.methods) {
+    builds_per_capture +=
+        static_cast<long>(method == "tsdf" ? config.voxels.size() : config.poisson_cells.size());
+  }
+  ProgressBar bar(
+      "sensing (field builds)",
+      static_cast<long>(config.tasks.size() * config.cameras.size() * config.noise_levels.size()) *
+          builds_per_capture,
+      progress);
   for (const std::string& task : config.tasks) {
     const Scene scene = TaskScene(task, config.grasps);
     const std::vector<Grasp> grasps = CandidateGrasps(scene);
@@ -118,8 +129,8 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
     for (const std::string& mode : config.modes) {
       modes.emplace_back().mode = ClearanceModeFromString(mode);
       truth.push_back(RunTaskFilter(scene, grasps, modes.back()).filter);
-      std::printf("%s: %zu grasps, %d feasible on the true meshes (%s)\n", task.c_str(),
-                  grasps.size(), Compare(truth.back(), truth.back()).feasible_true, mode.c_str());
+      bar.Print("%s: %zu grasps, %d feasible on the true meshes (%s)\n", task.c_str(),
+                grasps.size(), Compare(truth.back(), truth.back()).feasible_true, mode.c_str());
     }
     tasks.push_back({{"task", task}, {"grasps", grasps.size()}});
     for (const int cameras : config.cameras) {
@@ -151,8 +162,9 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
                                   {"method", method},
                                   {"voxel", voxel},
                                   {"error", e.what()}});
-              std::printf("  noise %.2f %-17s voxel %.3f: failed: %s\n", noise, method.c_str(),
-                          voxel, e.what());
+              bar.Print("  noise %.2f %-17s voxel %.3f: failed: %s\n", noise, method.c_str(), voxel,
+                        e.what());
+              bar.Advance();
               continue;
             }
             for (size_t m = 0; m < modes.size(); ++m) {
@@ -170,13 +182,13 @@ void RunSensingExperiment(const SensingExperimentConfig& config, const std::stri
                   << run.grid_seconds << ',' << report.occupied_voxels << ','
                   << report.unobserved_voxels << ',' << report.poisson.used_points << ','
                   << report.triangles << '\n';
-              std::printf(
+              bar.Print(
                   "  noise %.2f %-17s voxel %.3f %-12s: agreement %.2f, false feasible %d, "
                   "missed %d, build %.2f s\n",
                   noise, method.c_str(), voxel, config.modes[m].c_str(), agreement,
                   a.false_feasible, a.missed, report.seconds);
             }
-            std::fflush(stdout);
+            bar.Advance();
           }
         }
       }

@@ -30,6 +30,6 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path);
 /// and its error in the manifest's failed_builds) and manifest.json into out_dir, all
 /// together; one line per run to stdout.
 void RunSensingExperiment(const SensingExperimentConfig& config, const std::string& out_dir,
-                          const std::string& commit);
+                          const std::string& commit, bool progress);
 
 }  // namespace placegrasp

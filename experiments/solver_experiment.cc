@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/grasp_proposals.h"
+#include "core/progress_bar.h"
 #include "core/scene.h"
 #include "core/task_filter.h"
 #include "core/yaml_file.h"
@@ -90,11 +91,18 @@ SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
 }
 
 void RunSolverExperiment(const SolverExperimentConfig& config, const std::string& out_dir,
-                         const std::string& commit) {
+                         const std::string& commit, bool progress) {
   const auto start = std::chrono::steady_clock::now();
   std::string summary = "scene,setting," + SummaryCsvHeader() + "\n";
   std::string per_grasp = "scene,setting," + PerGraspCsvHeader() + "\n";
   nlohmann::json scenes = nlohmann::json::array();
+  long settings_per_scene = 0;
+  for (const std::string& method : config.methods) {
+    settings_per_scene += static_cast<long>(
+        method == "discrete" ? config.discrete_step_scales.size() : config.tolerances.size());
+  }
+  ProgressBar bar("solver comparison (runs)",
+                  static_cast<long>(config.scenes.size()) * settings_per_scene, progress);
   for (const auto& entry : config.scenes) {
     const std::string name = entry.task.empty() ? entry.file : entry.task;
     if (!entry.file.empty() && !std::filesystem::is_regular_file(entry.file)) {
@@ -108,16 +116,16 @@ void RunSolverExperiment(const SolverExperimentConfig& config, const std::string
       if (entry.file.empty() || std::string(e.what()).find("does not exist") == std::string::npos) {
         throw;
       }
-      std::printf("skipping %s: %s\n", name.c_str(), e.what());
+      bar.Print("skipping %s: %s\n", name.c_str(), e.what());
+      bar.Advance(settings_per_scene);
       scenes.push_back({{"scene", name}, {"skipped", e.what()}});
       continue;
     }
     const std::string label = std::filesystem::path(name).stem().string();
     const TaskFilterRun run = PrepareTaskFilter(scene, CandidateGrasps(scene), TaskFilterOptions{});
     const ReferenceSearch reference = RunReferenceSearch(scene, run, config.reference_refinement);
-    std::printf("%s: %zu grasps, reference %ld placements, %ld feasible (%.1f s)\n", label.c_str(),
-                run.grasps.size(), reference.placements, reference.feasible_count,
-                reference.seconds);
+    bar.Print("%s: %zu grasps, reference %ld placements, %ld feasible (%.1f s)\n", label.c_str(),
+              run.grasps.size(), reference.placements, reference.feasible_count, reference.seconds);
     scenes.push_back({{"scene", name},
                       {"grasps", run.grasps.size()},
                       {"grasp_detector", scene.grasps.file.empty() ? "antipodal" : "file"},
@@ -169,14 +177,14 @@ void RunSolverExperiment(const SolverExperimentConfig& config, const std::string
           per_grasp += prefix + PerGraspCsvRow(row) + "\n";
         }
         if (m.available) {
-          std::printf(
+          bar.Print(
               "  %-13s %-10s feasible %3ld  missed %3ld  false %ld  median %8.3f ms  %6.1f s\n",
               method.c_str(), setting.name.c_str(), m.feasible, m.missed, m.false_feasible,
               m.median_ms_per_grasp, m.total_s);
         } else {
-          std::printf("  %-13s %s\n", method.c_str(), m.note.c_str());
+          bar.Print("  %-13s %s\n", method.c_str(), m.note.c_str());
         }
-        std::fflush(stdout);
+        bar.Advance();
       }
     }
   }

@@ -37,8 +37,8 @@ SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path);
 /// setting), out_dir/per_grasp.csv and out_dir/manifest.json (commit, seeds, options, machine,
 /// per-scene reference, skipped scenes with the reason). A scene file whose meshes are missing
 /// is skipped with its error in the manifest; every other error stops the run. One progress
-/// line per run goes to stdout.
+/// line per run goes to stdout (above the progress bar when `progress`).
 void RunSolverExperiment(const SolverExperimentConfig& config, const std::string& out_dir,
-                         const std::string& commit);
+                         const std::string& commit, bool progress);
 
 }  // namespace placegrasp

@@ -48,15 +48,18 @@ void ComparisonOptions::Validate() const {
   solver.Validate();
 }
 
-ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run,
-                                   double refinement) {
+ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run, double refinement,
+                                   bool progress) {
   CheckRefinement(refinement);
   ReferenceSearch reference;
   for (double s : run.steps) reference.steps.push_back(s / refinement);
   const std::vector<Placement> placements = scene.placing_set.Sample(reference.steps);
   reference.placements = static_cast<long>(placements.size());
+  ProgressBar bar("reference (grasps)", static_cast<long>(run.grasps.size()), progress);
+  DiscreteFilterOptions options;
+  options.progress = &bar;
   const DiscreteFilterResult filter =
-      RunDiscreteFilter(run.grasps, placements, scene.object.X_WO0, *run.checker);
+      RunDiscreteFilter(run.grasps, placements, scene.object.X_WO0, *run.checker, options);
   reference.seconds = filter.seconds;
   for (const GraspDecision& d : filter.decisions) {
     reference.feasible.push_back(d.feasible());
@@ -68,8 +71,9 @@ ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run,
 ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
                                 const ComparisonOptions& options) {
   options.Validate();  // before the reference search, which is the expensive part
-  return CompareMethods(scene, run, RunReferenceSearch(scene, run, options.reference_refinement),
-                        options);
+  return CompareMethods(
+      scene, run, RunReferenceSearch(scene, run, options.reference_refinement, options.progress),
+      options);
 }
 
 ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
@@ -80,6 +84,8 @@ ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
   out.reference = reference;
 
   const auto field = SolverFieldFor(run, options.field);
+  ProgressBar bar("compare (methods x grasps)",
+                  static_cast<long>(options.methods.size() * run.grasps.size()), options.progress);
   for (const std::string& method : options.methods) {
     MethodSummary summary;
     summary.method = method;
@@ -90,12 +96,13 @@ ComparisonResult CompareMethods(const Scene& scene, const TaskFilterRun& run,
       summary.available = false;
       summary.note = solver->unavailable_reason();
       out.summaries.push_back(summary);
+      bar.Advance(summary.grasps);
       continue;
     }
     std::vector<SolvedGrasp> solved;
     const DiscreteFilterResult filter =
         RunSolverFilter(run.grasps, scene.placing_set, scene.object.X_WO0, *run.checker, field,
-                        *solver, options.problem, &solved);
+                        *solver, options.problem, &solved, &bar);
     summary.total_s = filter.seconds;
     std::vector<double> ms;
     long evaluations = 0;

@@ -16,6 +16,8 @@ struct ComparisonOptions {
   SolverField field = SolverField::kCubic;
   /// The reference is the discrete search at every step divided by this.
   double reference_refinement = 10;
+  /// A progress bar over the methods' grasps on stderr (drawn only on a terminal).
+  bool progress = false;
   /// @throws std::invalid_argument for no or unknown methods or a refinement below 1.
   void Validate() const;
 };
@@ -63,7 +65,8 @@ struct ComparisonResult {
 
 /// The discrete search over the run's grasps at every one of its steps / refinement.
 /// @throws std::invalid_argument for a refinement below 1.
-ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run, double refinement);
+ReferenceSearch RunReferenceSearch(const Scene& scene, const TaskFilterRun& run, double refinement,
+                                   bool progress = false);
 
 /// Runs every method on the prepared run's grasps and compares each with `reference`. A method's
 /// feasible answers are re-checked here, from its θ alone, by the run's conservative-or-nominal

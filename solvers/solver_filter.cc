@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/cubic_grid_sdf.h"
+#include "solvers/solver_registry.h"
 
 namespace placegrasp {
 namespace {
@@ -47,7 +48,7 @@ DiscreteFilterResult RunSolverFilter(const std::vector<Grasp>& grasps, const Pla
                                      std::shared_ptr<const SignedDistanceField> field,
                                      const PlacementSolver& solver,
                                      const PlacementProblemOptions& problem_options,
-                                     std::vector<SolvedGrasp>* solved) {
+                                     std::vector<SolvedGrasp>* solved, ProgressBar* progress) {
   if (!solver.available()) throw std::invalid_argument(solver.unavailable_reason());
   if (!set.parametrised()) {
     throw std::invalid_argument("method '" + solver.name() +
@@ -59,6 +60,7 @@ DiscreteFilterResult RunSolverFilter(const std::vector<Grasp>& grasps, const Pla
   std::vector<SolvedGrasp> results(grasps.size());
   const auto decide = [&](size_t i) {
     results[i] = DecideGrasp(grasps[i], set, X_WO0, checker, field, solver, problem_options);
+    if (progress) progress->Advance();
   };
   if (solver.thread_safe()) {
     tbb::parallel_for(size_t{0}, grasps.size(), decide);
@@ -113,6 +115,27 @@ SolverOptions OptionsForRun(const std::string& method, SolverOptions options,
     for (double s : steps) options.discrete_steps.push_back(2 * s);
   }
   return options;
+}
+
+TaskFilterRun RunFilterMethod(const Scene& scene, std::vector<Grasp> grasps,
+                              const TaskFilterOptions& options, const FilterMethod& method) {
+  options.Validate();
+  method.solver.Validate();
+  const auto solver = MakePlacementSolver(method.name, method.solver);
+  if (!solver->available()) throw std::invalid_argument(solver->unavailable_reason());
+  if (method.name == "discrete") return RunTaskFilter(scene, std::move(grasps), options);
+  if (options.all_placements) {
+    throw std::invalid_argument("--all-placements applies to --method discrete only");
+  }
+  TaskFilterRun run = PrepareTaskFilter(scene, std::move(grasps), options);
+  const auto run_solver =
+      MakePlacementSolver(method.name, OptionsForRun(method.name, method.solver, run.steps));
+  ProgressBar bar("filter (grasps)", static_cast<long>(run.grasps.size()), options.progress);
+  run.filter = RunSolverFilter(run.grasps, scene.placing_set, scene.object.X_WO0, *run.checker,
+                               SolverFieldFor(run, method.field), *run_solver, method.problem,
+                               nullptr, &bar);
+  run.total_seconds += run.filter.seconds;
+  return run;
 }
 
 }  // namespace placegrasp

@@ -72,6 +72,41 @@ TEST(PlacegraspCli, DemoWritesFourFilesThatFilterReproduces) {
   }
 }
 
+// The data block of a viewer page, parsed back.
+nlohmann::json ViewerData(const std::string& page) {
+  const std::string open = "<script type=\"application/json\" id=\"placegrasp-data\">";
+  const size_t begin = page.find(open);
+  EXPECT_NE(begin, std::string::npos);
+  const size_t end = page.find("</script>", begin);
+  return nlohmann::json::parse(page.substr(begin + open.size(), end - begin - open.size()));
+}
+
+TEST(PlacegraspCli, ViewWritesTheResultAsOnePage) {
+  test::TemporaryDirectory dir;
+  ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
+  const CliRun view =
+      Cli("view " + dir.File("demo") + "/result.json --out " + dir.File("view.html"), dir);
+  ASSERT_EQ(view.exit_code, 0) << view.err;
+  const std::string page = ReadFile(dir.File("view.html"));
+  // The demo writes the same page (bar its title), three.js inline.
+  const nlohmann::json data = ViewerData(page);
+  EXPECT_EQ(data, ViewerData(ReadFile(dir.File("demo") + "/view.html")));
+  EXPECT_NE(page.find("\"three\":\"data:text/javascript;base64,"), std::string::npos);
+  const auto result = nlohmann::json::parse(ReadFile(dir.File("demo") + "/result.json"));
+  ASSERT_EQ(data["grasps"].size(), result["grasps"].size());
+  for (size_t i = 0; i < result["grasps"].size(); ++i) {
+    const auto& g = result["grasps"][i];
+    EXPECT_EQ(data["grasps"][i]["feasible"], g["feasible"]) << i;
+    EXPECT_EQ(data["grasps"][i]["boxes"].size(), 3u) << i;  // palm and two fingers
+    for (int r = 0; r < 3; ++r) {  // column-major g0 against the row-major matrix
+      EXPECT_NEAR(data["grasps"][i]["g0"][12 + r].get<double>(),
+                  g["pose"]["matrix"][r][3].get<double>(), 1e-8);
+    }
+  }
+  EXPECT_EQ(data["grasps"][data["selected"].get<int>()]["id"], result["selected"]["id"]);
+  EXPECT_EQ(data["placements_total"], result["counts"]["placements"]);
+}
+
 TEST(PlacegraspCli, FilterOptionsChangeTheRun) {
   test::TemporaryDirectory dir;
   ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
@@ -96,6 +131,14 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
   ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
   const std::string scene = dir.File("demo") + "/scene.yaml";
   std::ofstream(dir.File("bad.yaml")) << ReadFile(scene) + "colour: red\n";
+  std::ofstream(dir.File("not.json")) << "{\"grasps\": [";
+  std::ofstream(dir.File("no_scene.json")) << "{\"grasps\": []}";
+  auto result = nlohmann::json::parse(ReadFile(dir.File("demo") + "/result.json"));
+  result["grasps"][0].erase("width");
+  std::ofstream(dir.File("no_width.json")) << result.dump();
+  result = nlohmann::json::parse(ReadFile(dir.File("demo") + "/result.json"));
+  result["grasps"][3]["pose"]["matrix"][0][0] = 2.0;
+  std::ofstream(dir.File("skewed.json")) << result.dump();
   std::ofstream(dir.File("open.obj"))  // a tetrahedron without its fourth face
       << "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\nf 1 3 2\nf 1 2 4\nf 1 4 3\n";
   const std::pair<std::string, std::string> cases[] = {
@@ -135,6 +178,18 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
        "--kind 'bottle' is unknown; use auto, mug, connector or none"},
       {"grasps " + scene + " --detector multiview --views 0",
        "multiview detector: views must be between 1 and 64"},
+      {"view " + dir.File("missing.json"),
+       "cannot open result file '" + dir.File("missing.json") + "'"},
+      {"view " + dir.File("not.json"),
+       "result file '" + dir.File("not.json") + "' is not valid JSON"},
+      {"view " + dir.File("no_scene.json"),
+       "result file '" + dir.File("no_scene.json") +
+           "': the result has no 'scene'; give a result file written by placegrasp filter or "
+           "demo"},
+      {"view " + dir.File("no_width.json"),
+       "result file '" + dir.File("no_width.json") + "': the result's grasp 0 has no 'width'"},
+      {"view " + dir.File("skewed.json"),
+       "result file '" + dir.File("skewed.json") + "': the result's grasp 3 pose"},
       {"grasps " + dir.File("open.obj"),
        "the object mesh '" + dir.File("open.obj") +
            "' is not closed (3 boundary edges), so grasp contacts are undefined"},

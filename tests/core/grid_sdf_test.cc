@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <mutex>
 #include <random>
 #include <regex>
 
@@ -160,6 +161,34 @@ TEST(GridSdf, BuildsFromAMeshField) {
         region.min() + region.sizes().cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
     ASSERT_LE(grid->Distance(p) - grid->InterpolationErrorBound(), mesh->Distance(p));
   }
+}
+
+}  // namespace
+}  // namespace placegrasp
+
+namespace placegrasp {
+namespace {
+
+// The build reports every node of every part exactly once, ending at the total.
+TEST(GridSdf, BuildReportsItsProgressUpToTheTotal) {
+  const auto field =
+      std::make_shared<UnionSdf>(std::vector<std::shared_ptr<const SignedDistanceField>>{
+          std::make_shared<BoxSdf>(Eigen::Vector3d(0.1, 0.2, 0.3)),
+          std::make_shared<SphereSdf>(0.05), std::make_shared<SphereSdf>(0.02)});
+  std::mutex mutex;
+  long last_total = 0, reports = 0, largest = 0;
+  const auto grid = GridSdf::Build(
+      field, Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2)),
+      0.01, kDefaultGridMaxBytes, kDefaultExactBand, [&](long done, long total) {
+        std::lock_guard<std::mutex> lock(mutex);
+        last_total = total;
+        largest = std::max(largest, done);
+        ++reports;
+      });
+  const long nodes = static_cast<long>(grid->lattice().NodeCount());
+  EXPECT_EQ(last_total, 3 * nodes);
+  EXPECT_EQ(largest, 3 * nodes);
+  EXPECT_GT(reports, 3);
 }
 
 }  // namespace

@@ -51,7 +51,8 @@ TEST(SensingExperimentConfig, RefusesBadConfigsNamingTheKey) {
 TEST(SensingExperiment, WritesOneConsistentRowPerRun) {
   test::TemporaryDirectory dir;
   std::ofstream(dir.File("c.yaml")) << kConfig;
-  RunSensingExperiment(LoadSensingExperimentConfig(dir.File("c.yaml")), dir.File("out"), "test");
+  RunSensingExperiment(LoadSensingExperimentConfig(dir.File("c.yaml")), dir.File("out"), "test",
+                       false);
   std::ifstream csv(dir.File("out/sensing.csv"));
   std::string header, line;
   std::getline(csv, header);
@@ -67,8 +68,7 @@ TEST(SensingExperiment, WritesOneConsistentRowPerRun) {
               missed = std::stoi(cells[11]);
     EXPECT_EQ(sensed - truth, false_feasible - missed) << line;
     // The CSV holds 6 significant digits.
-    EXPECT_NEAR(std::stod(cells[9]), 1.0 - double(false_feasible + missed) / grasps, 1e-6)
-        << line;
+    EXPECT_NEAR(std::stod(cells[9]), 1.0 - double(false_feasible + missed) / grasps, 1e-6) << line;
     ++rows;
   }
   EXPECT_EQ(rows, 2);  // one per mode
