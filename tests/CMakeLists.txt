@@ -27,3 +27,21 @@ add_dependencies(cli_tests placegrasp)
 file(GLOB solvers_tests CONFIGURE_DEPENDS solvers/*_test.cc)
 placegrasp_test_suite(solvers_tests ${solvers_tests})
 target_link_libraries(solvers_tests PRIVATE placegrasp_solvers)
+
+# The Python bindings, the viewer page in headless Chromium and the notebook's script (pytest and
+# Python from Debian: python3-pytest, chromium, python3-pil, python3-matplotlib).
+set(python_environment "PYTHONPATH=$<TARGET_FILE_DIR:placegrasp_python>"
+  "PLACEGRASP_CLI=$<TARGET_FILE:placegrasp>" "PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME python.bindings COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+  ${PROJECT_SOURCE_DIR}/python/tests)
+add_test(NAME viewer.browser COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+  ${PROJECT_SOURCE_DIR}/tests/viewer)
+add_test(NAME notebooks.demo_analysis COMMAND ${Python3_EXECUTABLE}
+  ${PROJECT_SOURCE_DIR}/notebooks_data/demo_analysis.py)
+add_test(NAME notebooks.notebook_matches_script COMMAND ${Python3_EXECUTABLE}
+  ${PROJECT_SOURCE_DIR}/notebooks_data/make_notebook.py --check)
+set_tests_properties(python.bindings notebooks.demo_analysis PROPERTIES ENVIRONMENT
+  "${python_environment};PLACEGRASP_FIGURES=${CMAKE_CURRENT_BINARY_DIR}/figures")
+# The screenshot the README shows is this test's (build/tests/viewer.png).
+set_tests_properties(viewer.browser PROPERTIES ENVIRONMENT
+  "${python_environment};PLACEGRASP_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/viewer.png")
