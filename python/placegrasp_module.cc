@@ -167,6 +167,14 @@ struct FilterRun {
   size_t size() const { return run.grasps.size(); }
 };
 
+// One pose of every grasp's witness, N x 4 x 4 (NaN rows for grasps without one).
+py::array_t<double> WitnessPoses(const FilterRun& r, Eigen::Isometry3d Witness::*pose) {
+  return PosesArray(r.size(), [&](size_t i) -> std::optional<Eigen::Isometry3d> {
+    if (!r.decision(i).witness) return std::nullopt;
+    return (*r.decision(i).witness).*pose;
+  });
+}
+
 FilterRun Filter(const Scene& scene, const std::optional<Grasps>& grasps, const std::string& method,
                  const std::string& mode, std::optional<double> d_safe,
                  std::optional<double> step_linear, std::optional<double> step_angle,
@@ -477,22 +485,10 @@ PYBIND11_MODULE(placegrasp, m) {
           },
           "N x 4 x 4 grasp poses at x0.")
       .def_property_readonly(
-          "g_f",
-          [](const FilterRun& r) {
-            return PosesArray(r.size(), [&](size_t i) -> std::optional<Eigen::Isometry3d> {
-              if (!r.decision(i).witness) return std::nullopt;
-              return r.decision(i).witness->X_WGf;
-            });
-          },
+          "g_f", [](const FilterRun& r) { return WitnessPoses(r, &Witness::X_WGf); },
           "N x 4 x 4 witness gripper poses g_f (NaN without one).")
       .def_property_readonly(
-          "x_f",
-          [](const FilterRun& r) {
-            return PosesArray(r.size(), [&](size_t i) -> std::optional<Eigen::Isometry3d> {
-              if (!r.decision(i).witness) return std::nullopt;
-              return r.decision(i).witness->X_WOf;
-            });
-          },
+          "x_f", [](const FilterRun& r) { return WitnessPoses(r, &Witness::X_WOf); },
           "N x 4 x 4 witness object poses x_f (NaN without one).")
       .def_property_readonly(
           "selected",
