@@ -178,7 +178,7 @@ int RunFilter(const FilterArguments& a) {
   // The method is checked before the scene is loaded; RunFilterMethod checks the rest.
   const auto solver = MakePlacementSolver(method.name, method.solver);
   if (!solver->available()) throw std::invalid_argument(solver->unavailable_reason());
-  const Scene scene = LoadScene(a.scene);
+  const Scene scene = LoadScene(a.scene, !a.quiet);
   const TaskFilterRun run = RunFilterMethod(scene, CandidateGrasps(scene), options, method);
   OutputFiles outputs;
   WriteRunOutputs(scene, run, a.method, a.out, a.export_ply, &outputs);
@@ -241,7 +241,7 @@ int RunCompare(const CompareArguments& a) {
   comparison.reference_refinement = a.refinement;
   comparison.progress = !a.filter.quiet;
   comparison.Validate();
-  const Scene scene = LoadScene(a.filter.scene);
+  const Scene scene = LoadScene(a.filter.scene, !a.filter.quiet);
   const TaskFilterRun run = PrepareTaskFilter(scene, CandidateGrasps(scene), options);
   const ComparisonResult result = CompareMethods(scene, run, comparison);
   OutputFiles outputs;
@@ -276,6 +276,7 @@ struct GraspsArguments {
   std::optional<double> friction;
   std::string gripper = "generic", kind = "auto";
   double scale = 1.0;
+  bool quiet = false;
 };
 
 bool IsSceneFile(const std::string& path) {
@@ -308,7 +309,7 @@ int RunGrasps(const GraspsArguments& a) {
   }
   Scene scene;
   if (IsSceneFile(a.input)) {
-    scene = LoadScene(a.input);
+    scene = LoadScene(a.input, !a.quiet);
   } else {
     if (!(a.scale > 0)) throw std::invalid_argument("--scale must be positive");
     scene.object.mesh_O = LoadMesh(a.input).Scaled(a.scale);
@@ -514,6 +515,7 @@ int Main(int argc, char** argv) {
       ->capture_default_str();
   grasps_cmd->add_option("--export-ply", grasps.export_ply,
                          "also write a PLY of the grippers coloured by view");
+  grasps_cmd->add_flag("--quiet", grasps.quiet, "no progress bars");
 
   std::string view_result, view_out;
   CLI::App* view_cmd =

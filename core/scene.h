@@ -101,8 +101,9 @@ struct Scene {
 /// Loads and fully validates a scene file; relative paths are resolved against its folder.
 /// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong and what to do" for unknown keys,
 /// wrong types, NaN, non-orthonormal rotations, empty or reversed ranges, non-positive steps,
-/// missing files and implausible mesh units.
-Scene LoadScene(const std::string& path);
+/// missing files and implausible mesh units. `progress` draws progress bars while sensed fields
+/// are built (TSDF fusion, Poisson reconstruction).
+Scene LoadScene(const std::string& path, bool progress = false);
 
 /// The scene as YAML in the format LoadScene reads (poses as `matrix`, full precision). Paths
 /// are written as given; `grasps_file` replaces the grasp source when non-empty.

@@ -714,7 +714,7 @@ void SdfOptions::Validate() const {
   }
 }
 
-Scene LoadScene(const std::string& path) {
+Scene LoadScene(const std::string& path, bool progress) {
   const YAML::Node root = LoadYamlFile(path, "scene");
   const SceneReader in(path, std::filesystem::path(path).parent_path());
   if (!root.IsMap()) {
@@ -728,6 +728,7 @@ Scene LoadScene(const std::string& path) {
   Scene scene;
   scene.path = path;
   if (root["sensing"]) scene.sensing = ReadSensing(in, root["sensing"]);
+  scene.sensing.progress = scene.sensing.poisson.progress = progress;
   scene.object =
       ReadObject(in, in.Required(root, "object", ""), scene.sensing, &scene.object_sensing);
   const YAML::Node environment = in.Required(root, "environment", "");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/occupancy_sdf.h"
+#include "core/progress_bar.h"
 #include "core/wall_clock.h"
 
 namespace placegrasp {
@@ -113,7 +114,8 @@ EnvironmentPart BuildSensedEnvironment(const SensorData& data, const SensingOpti
     tsdf.region.max().array() += options.region_padding;
   }
   TsdfVolume volume(tsdf);
-  for (const DepthImage& view : data.views) volume.Integrate(view);
+  ProgressBar bar("tsdf fusion (views)", static_cast<long>(data.views.size()), options.progress);
+  for (const DepthImage& view : data.views) volume.Integrate(view), bar.Advance();
   const std::vector<std::uint8_t> occupied = volume.Occupancy(options.unobserved_occupied);
   r.region = tsdf.region;
   r.truncation = volume.truncation();

@@ -27,6 +27,9 @@ struct SensingOptions {
   /// Never-observed voxels are occupied (the conservative default) or free.
   bool unobserved_occupied = true;
   PoissonOptions poisson;
+  /// Progress bars on stderr over the fused views and the Poisson stages (set by the caller,
+  /// not a scene key; LoadScene sets it and poisson.progress from its argument).
+  bool progress = false;
 };
 
 /// What building a sensed body did.

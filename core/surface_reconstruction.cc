@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/progress_bar.h"
 #include "core/wall_clock.h"
 
 namespace placegrasp {
@@ -144,6 +145,8 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
                                 " m thick); Poisson reconstruction needs points around a volume, "
                                 "so use sensing.method: tsdf for a flat scene");
   }
+  // Normals, the Poisson solve, the mesher: seconds to a minute each on a scan.
+  ProgressBar bar("poisson reconstruction (stages)", 3, options.progress);
   auto start = std::chrono::steady_clock::now();
   if (!cloud.has_normals()) {
     r.estimated_normals = true;
@@ -154,6 +157,7 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
     }
   }
   r.normals_seconds = SecondsSince(start);
+  bar.Advance();
   r.spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(points, 6, params);
 
   start = std::chrono::steady_clock::now();
@@ -162,6 +166,7 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
                           ? function.compute_implicit_function(CholmodSolver(&r.solve_seconds))
                           : function.compute_implicit_function(IterativeSolver(&r.solve_seconds));
   r.function_seconds = SecondsSince(start);
+  bar.Advance();
   if (!solved) {
     throw std::invalid_argument(what + ": the Poisson system could not be solved with " +
                                 ToString(options.solver));
@@ -197,6 +202,7 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
   CGAL::Surface_mesh<Point> output;
   CGAL::facets_in_complex_2_to_triangle_mesh(complex, output);
   r.mesh_seconds = SecondsSince(start);
+  bar.Advance();
 
   TriangleMesh mesh;
   std::vector<int> index(output.number_of_vertices() + output.number_of_removed_vertices(), -1);

@@ -24,6 +24,7 @@ struct PoissonOptions {
   double angle = 20.0;         ///< smallest facet angle of the output mesh [degrees]
   double radius = 6.0;         ///< largest Delaunay-ball radius of a facet [× point spacing]
   double distance = 0.375;     ///< largest facet-to-surface distance [× point spacing]
+  bool progress = false;       ///< a bar over the stages on stderr (set by the caller)
   /// @throws std::invalid_argument naming the first field out of range.
   void Validate() const;
 };

@@ -259,8 +259,8 @@ PYBIND11_MODULE(placegrasp, m) {
 
   py::class_<Scene>(m, "Scene", "A task: object at x0, environment, placing set S_f, gripper.")
       .def_static(
-          "load", [](const std::string& path) { return LoadScene(path); }, py::arg("path"),
-          py::call_guard<py::gil_scoped_release>(),
+          "load", [](const std::string& path, bool progress) { return LoadScene(path, progress); },
+          py::arg("path"), py::arg("progress") = false, py::call_guard<py::gil_scoped_release>(),
           "Loads and validates a scene file (YAML, DESIGN section 6). Raises ValueError "
           "'FILE:LINE: KEY: what is wrong' for any bad entry.")
       .def_static(
