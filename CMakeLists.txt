@@ -12,6 +12,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 option(PLACEGRASP_BUILD_TESTS "Build the gtest suites" ON)
+option(PLACEGRASP_BUILD_FUZZERS "Build the libFuzzer targets (clang; see make fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
@@ -66,6 +67,10 @@ add_subdirectory(experiments)
 add_subdirectory(cli)
 add_subdirectory(python)
 add_subdirectory(bench)
+
+if(PLACEGRASP_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(PLACEGRASP_BUILD_TESTS)
   enable_testing()

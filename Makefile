@@ -6,7 +6,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DPython3_EXECUTABLE=/usr/bin/python3
 
 .PHONY: deps configure build python demo test sanitize clean format experiment-solvers \
-	experiment-paper experiment-sensing bench
+	experiment-paper experiment-sensing bench fuzz
 
 deps:
 	@scripts/install-deps
@@ -41,6 +41,21 @@ sanitize: deps
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) -E '^(python|notebooks)\.'
 
+# libFuzzer on the scene, grasps (JSON, .npy) and mesh parsers, built with clang, ASan and UBSan
+# in build-fuzz, FUZZ_SECONDS each (default 60), from tests/fuzz/seeds and the kept regressions.
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS = scene grasps_json grasps_npy mesh
+FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined \
+	-fno-omit-frame-pointer
+fuzz: deps
+	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx -DPython3_EXECUTABLE=/usr/bin/python3 \
+	  -DPLACEGRASP_BUILD_TESTS=OFF -DPLACEGRASP_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+	  > build-fuzz.configure.log 2>&1 || (cat build-fuzz.configure.log; exit 1)
+	cmake --build build-fuzz -j$(JOBS) --target $(FUZZ_TARGETS:%=%_fuzzer)
+	scripts/run-fuzzers build-fuzz $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 # The benchmark suite of notebooks_data/bench (about 2 minutes on 2 cores).
 bench: build
 	@mkdir -p notebooks_data/bench
@@ -71,4 +86,5 @@ format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log build-sanitize build-sanitize.configure.log demo_out
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log build-sanitize build-sanitize.configure.log \
+	  build-fuzz build-fuzz.configure.log demo_out

@@ -191,12 +191,12 @@ int RunFilter(const FilterArguments& a) {
 
 int RunDemo(const std::string& task, const std::string& out_dir, bool quiet) {
   Scene scene = DefaultTask(task);
-  std::filesystem::create_directories(out_dir);
   const std::filesystem::path dir(out_dir);
   scene.path = (dir / "scene.yaml").string();
   TaskFilterOptions options;
   options.progress = !quiet;
   const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), options);
+  std::filesystem::create_directories(out_dir);  // after the run: an interrupted one leaves none
   OutputFiles outputs;
   outputs.AddText((dir / "scene.yaml").string(), SceneToYaml(scene, "grasps.json"));
   outputs.AddText((dir / "grasps.json").string(), GraspsToJson(run.grasps));
@@ -587,4 +587,7 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace placegrasp
 
-int main(int argc, char** argv) { return placegrasp::Main(argc, argv); }
+int main(int argc, char** argv) {
+  placegrasp::RemoveTemporariesOnSignals();
+  return placegrasp::Main(argc, argv);
+}

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -26,8 +27,21 @@ class OutputFiles {
   void Commit();
 
  private:
-  std::vector<std::pair<std::string, std::string>> pending_;  // (temporary, target)
+  struct Pending {
+    std::string temporary, target;
+    int slot;  ///< its entry in the signal handler's list, or −1 when that list was full
+  };
+  std::vector<Pending> pending_;
 };
+
+/// Makes SIGINT, SIGTERM and SIGHUP (Ctrl-C, kill, a closed terminal) remove the temporaries of
+/// every OutputFiles still pending, then end the process by that signal (exit status 128 + n),
+/// so an interrupted command leaves no output and no temporary behind. Commit() holds these
+/// signals while it renames, so a set of outputs is never half renamed. Call once, from main.
+void RemoveTemporariesOnSignals();
+
+/// Removes every pending temporary now, as the signal handler does (async-signal-safe).
+void RemovePendingTemporaries();
 
 /// Writes `text` to `path` as an error-checked stream. @throws std::runtime_error.
 void WriteTextFile(const std::string& path, const std::string& text);

@@ -154,7 +154,7 @@ std::vector<Grasp> ImportContactGraspNetJson(const std::string& path,
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow
     throw std::invalid_argument("grasps file '" + path + "' is not valid JSON (" + e.what() + ")");
   }
   for (const char* key : {"poses", "widths", "scores"}) {
@@ -249,7 +249,7 @@ std::vector<Grasp> ImportGrasps(const std::string& path, const Eigen::Isometry3d
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {            // parse errors, number overflow
     return LoadGrasps(path, X_WO0, gripper.max_opening);  // reports the error in full
   }
   if (root.is_object() && root.contains("poses")) return ImportContactGraspNetJson(path, gripper);

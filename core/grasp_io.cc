@@ -52,7 +52,7 @@ std::vector<Grasp> LoadGrasps(const std::string& path, const Eigen::Isometry3d& 
   json root;
   try {
     root = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, number overflow
     throw std::invalid_argument("grasps file '" + path + "' is not valid JSON (" + e.what() + ")");
   }
   ExpectKeys(path, root, "(top level)", {"frame", "grasps"});

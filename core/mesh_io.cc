@@ -22,8 +22,12 @@ TriangleMesh LoadMesh(const std::string& path) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  // ValidateDataStructure first: malformed files (an OFF with fewer faces than its header
+  // declares) otherwise reach assertions that abort inside assimp's later steps (found by the
+  // mesh fuzzer; tests/fuzz/regressions/mesh/).
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                  aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw std::invalid_argument("mesh file '" + path +
                                 "' could not be read: " + importer.GetErrorString());

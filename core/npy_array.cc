@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -84,8 +85,16 @@ NpyArray ReadNpy(const std::string& path) {
       Fail(path, "has a malformed shape '(" + m[1].str() + ")'");
     }
     array.shape.push_back(value);
+    if (value != 0 && count > (size_t{1} << 32) / value) Fail(path, "is larger than 2^32 values");
     count *= value;
-    if (count > (size_t{1} << 32)) Fail(path, "is larger than 2^32 values");
+  }
+  // The data must be in the file before it is allocated: a header can claim any shape (found by
+  // the .npy fuzzer: a 100-byte file asking for gigabytes).
+  std::error_code ec;
+  const auto file_bytes = std::filesystem::file_size(path, ec);
+  const auto position = in.tellg();
+  if (ec || position < 0 || file_bytes - static_cast<std::uintmax_t>(position) < count * item) {
+    Fail(path, "holds fewer values than its shape says");
   }
   std::vector<char> raw(count * item);
   if (!in.read(raw.data(), static_cast<std::streamsize>(raw.size()))) {

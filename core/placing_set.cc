@@ -56,8 +56,15 @@ std::vector<double> PlacingFactor::Samples(double sample_step) const {
     throw std::invalid_argument("a placing-set step must be positive, got " +
                                 std::to_string(sample_step));
   }
-  const int intervals =
-      std::max(1, static_cast<int>(std::ceil((upper - lower) / sample_step - 1e-9)));
+  const double count = std::max(1.0, std::ceil((upper - lower) / sample_step - 1e-9)) + 1;
+  if (count > kMaxPlacements) {
+    std::ostringstream m;
+    m << "a placing-set step of " << sample_step << " over a range of " << upper - lower
+      << " gives " << static_cast<long long>(count) << " samples, more than the cap of "
+      << static_cast<long long>(kMaxPlacements) << " placements; use a larger step";
+    throw std::invalid_argument(m.str());
+  }
+  const int intervals = static_cast<int>(count) - 1;
   std::vector<double> samples(intervals + 1);
   for (int i = 0; i <= intervals; ++i) samples[i] = lower + (upper - lower) * i / intervals;
   return samples;
@@ -129,10 +136,20 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> PlacingSet::Jacobian(const Eigen::Vecto
 
 size_t PlacingSet::SampleCount(const std::vector<double>& steps) const {
   if (!parametrised()) return poses_.size();
-  size_t count = 1;
+  double count = 1;
   const std::vector<double> s = ResolvedSteps(factors_, steps);
-  for (int i = 0; i < dimension(); ++i) count *= factors_[i].Samples(s[i]).size();
-  return count;
+  for (int i = 0; i < dimension(); ++i)
+    count *= static_cast<double>(factors_[i].Samples(s[i]).size());
+  if (count > kMaxPlacements) {
+    std::ostringstream m;
+    m << "the placing set sampled at steps [";
+    for (size_t i = 0; i < s.size(); ++i) m << (i ? ", " : "") << s[i];
+    m << "] has " << static_cast<long long>(count) << " placements, more than the cap of "
+      << static_cast<long long>(kMaxPlacements)
+      << "; use larger steps (--step-linear, --step-angle or the scene's `step:`)";
+    throw std::invalid_argument(m.str());
+  }
+  return static_cast<size_t>(count);
 }
 
 std::vector<Placement> PlacingSet::Sample(const std::vector<double>& steps) const {

@@ -37,6 +37,10 @@ struct Placement {
 /// The task constraint x_f ∈ S_f (Eq. 1e): either parametrised,
 ///   X_WOf(θ) = M_k(θ_k) ⋯ M_1(θ_1) · N,
 /// or a discrete list of poses (e.g. predicted by a learned model).
+/// Most placements one sampling of a placing set may give (about 200 MB of poses): Sample() and
+/// SampleCount() refuse more, saying which steps to enlarge.
+inline constexpr double kMaxPlacements = 1e6;
+
 class PlacingSet {
  public:
   static PlacingSet Parametrised(const Eigen::Isometry3d& nominal,
@@ -64,6 +68,7 @@ class PlacingSet {
   std::vector<Placement> Sample(const std::vector<double>& steps = {}) const;
 
   /// Number of placements Sample(steps) returns, without building them.
+  /// @throws std::invalid_argument when it exceeds kMaxPlacements.
   size_t SampleCount(const std::vector<double>& steps = {}) const;
 
   /// Lower and upper parameter bounds. @pre parametrised().

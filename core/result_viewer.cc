@@ -229,7 +229,7 @@ std::string ResultFileViewerPage(const std::string& result_path) {
   json result;
   try {
     result = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, number overflow
     throw std::invalid_argument("result file '" + result_path + "' is not valid JSON (" + e.what() +
                                 ")");
   }

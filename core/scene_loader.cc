@@ -714,7 +714,9 @@ void SdfOptions::Validate() const {
   }
 }
 
-Scene LoadScene(const std::string& path, bool progress) {
+namespace {
+
+Scene ReadSceneFile(const std::string& path, bool progress) {
   const YAML::Node root = LoadYamlFile(path, "scene");
   const SceneReader in(path, std::filesystem::path(path).parent_path());
   if (!root.IsMap()) {
@@ -764,6 +766,20 @@ Scene LoadScene(const std::string& path, bool progress) {
   scene.grasps = ReadGraspSource(in, in.Required(root, "grasps", ""));
   if (root["sdf"]) scene.sdf = ReadSdf(in, root["sdf"]);
   return scene;
+}
+
+}  // namespace
+
+Scene LoadScene(const std::string& path, bool progress) {
+  try {
+    return ReadSceneFile(path, progress);
+  } catch (const YAML::Exception& e) {
+    // The readers check the shapes they expect; this is the backstop for a value of a shape
+    // they did not foresee (found by the scene fuzzer: tests/fuzz/regressions/scene/).
+    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) +
+                                ": a value here has the wrong type (yaml-cpp: " + e.msg +
+                                "); see README \"Scene files\" for what each key takes");
+  }
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/wall_clock.h"
@@ -99,6 +100,19 @@ TaskFilterRun PrepareTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
 TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
                             const TaskFilterOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  if (options.all_placements) {
+    const double poses = static_cast<double>(grasps.size()) *
+                         scene.placing_set.SampleCount(PlacingSteps(scene.placing_set, options));
+    if (poses > kMaxFullMapPoses) {
+      std::ostringstream m;
+      m << "--all-placements would check " << grasps.size() << " grasps x "
+        << static_cast<long long>(poses / grasps.size())
+        << " placements = " << static_cast<long long>(poses)
+        << " gripper poses, more than the cap of " << static_cast<long long>(kMaxFullMapPoses)
+        << "; use larger steps or fewer grasps, or drop --all-placements";
+      throw std::invalid_argument(m.str());
+    }
+  }
   TaskFilterRun run = PrepareTaskFilter(scene, std::move(grasps), options);
   DiscreteFilterOptions filter_options;
   filter_options.all_placements = options.all_placements;

@@ -13,6 +13,10 @@
 
 namespace placegrasp {
 
+/// Most gripper poses an --all-placements run may check (grasps × placements): at about a
+/// microsecond each on 2 cores, the cap is minutes, not days.
+inline constexpr double kMaxFullMapPoses = 1e8;
+
 /// Command-line style overrides of a scene's settings for one filter run.
 struct TaskFilterOptions {
   ClearanceMode mode = ClearanceMode::kConservative;
@@ -60,7 +64,8 @@ TaskFilterRun PrepareTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
                                 const TaskFilterOptions& options);
 
 /// PrepareTaskFilter, then the paper's discrete filter (Eq. 1a–1e).
-/// @throws std::invalid_argument for invalid options or a grid over the memory cap.
+/// @throws std::invalid_argument for invalid options, a grid over the memory cap, or an
+/// all_placements map over kMaxFullMapPoses.
 TaskFilterRun RunTaskFilter(const Scene& scene, std::vector<Grasp> grasps,
                             const TaskFilterOptions& options);
 

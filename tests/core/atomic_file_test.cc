@@ -1,10 +1,14 @@
 #include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include "test_utilities/test_data.h"
 
@@ -48,6 +52,50 @@ TEST(OutputFiles, AFailureLeavesNeitherTargetsNorTemporaries) {
     EXPECT_EQ(entry.path().filename(), "a.txt");
   }
   EXPECT_EQ(entries, 1);
+}
+
+// Ctrl-C in the middle of writing an output, in a child process: it ends by the signal, and
+// neither the output, nor its temporary, nor the one written before it is left.
+TEST(OutputFiles, AnInterruptLeavesNoTemporaries) {
+  test::TemporaryDirectory dir;
+  std::ofstream(dir.File("kept.txt")) << "old";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    RemoveTemporariesOnSignals();
+    OutputFiles outputs;
+    outputs.AddText(dir.File("kept.txt"), "new");
+    outputs.Add(dir.File("big.txt"), [](const std::string& temporary) {
+      std::ofstream out(temporary);
+      out << std::string(1 << 20, 'x') << std::flush;
+      std::raise(SIGINT);
+    });
+    outputs.Commit();
+    _exit(0);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status)) << status;
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_EQ(Read(dir.File("kept.txt")), "old");
+  std::vector<std::string> entries;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    entries.push_back(entry.path().filename().string());
+  }
+  EXPECT_EQ(entries, std::vector<std::string>{"kept.txt"});
+}
+
+TEST(OutputFiles, RemovePendingTemporariesLeavesCommittedFiles) {
+  test::TemporaryDirectory dir;
+  OutputFiles committed;
+  committed.AddText(dir.File("a.txt"), "alpha");
+  committed.Commit();
+  OutputFiles pending;
+  pending.AddText(dir.File("b.txt"), "beta");
+  ASSERT_TRUE(std::filesystem::exists(dir.File("b.txt") + ".tmp." + std::to_string(getpid())));
+  RemovePendingTemporaries();
+  EXPECT_FALSE(std::filesystem::exists(dir.File("b.txt") + ".tmp." + std::to_string(getpid())));
+  EXPECT_EQ(Read(dir.File("a.txt")), "alpha");
 }
 
 TEST(WriteTextFile, NamesTheFileItCannotWrite) {

@@ -1,0 +1,212 @@
+"""The malformed-input matrix (README "Guarantees"): scene files, meshes, grasp files, command-line
+arguments and resource limits, each refused with its exact one-sentence error on stderr, an exit
+code in 1..127, and no output file or temporary left behind."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+BASE = """object:
+  procedural: {type: mug}
+  pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+environment:
+  - {name: table, box: {size: [0.6, 0.6, 0.04]}, pose: {xyz: [0, 0, -0.02], rpy: [0, 0, 0]}}
+  - {name: post, cylinder: {radius: 0.01, length: 0.3}, pose: {xyz: [0.25, 0, 0.15], rpy: [0, 0, 0]}}
+placing_set:
+  nominal: {xyz: [0.2, 0, 0.25], rpy: [0, 0, 0]}
+  factors:
+    - linear: {axis: [1, 0, 0], range: [-0.02, 0.02], step: 0.01}
+    - rotation: {axis: [0, 0, 1], point: [0.2, 0, 0.25], range: [-0.5, 0.5], step: 0.25}
+gripper: {preset: generic}
+d_safe: 0.005
+grasps: {detector: antipodal, count: 20, seed: 1}
+sdf: {voxel: 0.004}
+"""
+TETRA = "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\n"
+CLOSED = "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+I = np.eye(4)
+I[:3, 3] = [0.1, 0, 0.2]
+ROW17 = np.concatenate([[0.8, 0.04, 0.02, 0.02], np.eye(3).ravel(), [0.1, 0, 0.2], [-1]])
+
+
+def scene(replacements=None, append=""):
+    text = BASE
+    for old, new in (replacements or {}).items():
+        assert old in text, old
+        text = text.replace(old, new)
+    return text + append
+
+
+def with_object_mesh(name):
+    return scene({"  procedural: {type: mug}\n": f"  mesh: {name}\n"})
+
+
+def with_grasps_file(name):
+    return scene({"grasps: {detector: antipodal, count: 20, seed: 1}": f"grasps: {{file: {name}}}"})
+
+
+def grasps_json(width=0.04, quality=0.5, pose=I):
+    return json.dumps({"frame": "world", "grasps": [
+        {"pose": {"matrix": pose.tolist()}, "width": width, "quality": quality}]})
+
+
+def skewed():
+    m = I.copy()
+    m[0, 0] = 1.3
+    return m
+
+
+def npy_with_nan():
+    rows = np.stack([ROW17, ROW17])
+    rows[1, 12] = np.nan
+    return rows
+
+
+# (name, files {name: text | bytes | array}, arguments, the sentence after "placegrasp: error: ")
+CASES = [
+    # Scene files.
+    ("scene: not YAML", {"s.yaml": "object: [unclosed\n"}, ["filter", "s.yaml"],
+     "s.yaml:2: not valid YAML: end of sequence flow not found"),
+    ("scene: unknown key", {"s.yaml": scene(append="colour: red\n")}, ["filter", "s.yaml"],
+     "s.yaml:16: colour: unknown key; expected one of d_safe, environment, grasps, gripper, "
+     "object, placing_set, sdf, sensing"),
+    ("scene: NaN d_safe", {"s.yaml": scene({"d_safe: 0.005": "d_safe: .nan"})}, ["filter", "s.yaml"],
+     "s.yaml:13: d_safe: must be a finite number, got .nan"),
+    ("scene: negative d_safe", {"s.yaml": scene({"d_safe: 0.005": "d_safe: -0.01"})},
+     ["filter", "s.yaml"], "s.yaml:13: d_safe: must be ≥ 0 metres"),
+    ("scene: non-orthonormal rotation",
+     {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}":
+                       "pose: {matrix: [[0.7, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}"})},
+     ["filter", "s.yaml"], "s.yaml:3: object.pose: has a rotation that is not orthonormal (error 0.51 > 1e-06); give an exact rotation, it is not repaired"),
+    ("scene: quaternion not of unit length",
+     {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}":
+                       "pose: {xyz: [0, 0, 0], quat_wxyz: [1, 1, 0, 0]}"})},
+     ["filter", "s.yaml"], "s.yaml:3: object.pose: .quat_wxyz has norm 1.41421356, not 1; give a unit quaternion, it is not normalised"),
+    ("scene: NaN position", {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy": "pose: {xyz: [.nan, 0, 0], rpy"})},
+     ["filter", "s.yaml"], "s.yaml:3: object.pose.xyz[0]: must be a finite number, got .nan"),
+    ("scene: reversed range", {"s.yaml": scene({"range: [-0.02, 0.02]": "range: [0.02, -0.02]"})},
+     ["filter", "s.yaml"],
+     "s.yaml:10: placing_set.factors[0].linear.range: is reversed; give [lower, upper] with "
+     "lower < upper"),
+    ("scene: empty range", {"s.yaml": scene({"range: [-0.02, 0.02]": "range: [0.02, 0.02]"})},
+     ["filter", "s.yaml"], "s.yaml:10: placing_set.factors[0].linear.range: is empty; give [lower, upper] with lower < upper"),
+    ("scene: zero step", {"s.yaml": scene({"step: 0.01": "step: 0"})}, ["filter", "s.yaml"],
+     "s.yaml:10: placing_set.factors[0].linear.step: must be positive, got 0"),
+    ("scene: axis not of unit length", {"s.yaml": scene({"axis: [1, 0, 0]": "axis: [1, 1, 0]"})},
+     ["filter", "s.yaml"], "s.yaml:10: placing_set.factors[0].linear.axis: must be a unit vector, got norm 1.41421; normalise it"),
+    ("scene: no object", {"s.yaml": BASE[BASE.index("environment:"):]}, ["filter", "s.yaml"],
+     "s.yaml:1: object: missing; this key is required"),
+    ("scene: missing mesh file", {"s.yaml": with_object_mesh("nowhere.obj")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: file 'nowhere.obj' does not exist"),
+    # Meshes.
+    ("mesh: empty file", {"m.obj": "", "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: mesh file 'm.obj' could not be read: OBJ-file is too small."),
+    ("mesh: degenerate", {"m.obj": "v 0 0 0\nv 0.05 0 0\nv 0.1 0 0\nf 1 2 3\nf 1 3 2\n",
+                          "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: mesh 'm.obj' has only degenerate (zero-area) triangles"),
+    ("mesh: NaN vertices", {"m.obj": TETRA.replace("v 0.05 0 0", "v nan 0 0") + CLOSED,
+                            "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: mesh 'm.obj' has NaN or infinite vertex coordinates; fix the file"),
+    ("mesh: not watertight", {"m.obj": TETRA + "f 1 3 2\nf 1 2 4\nf 1 4 3\n",
+                              "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"], "the object mesh 'm.obj' is not closed (3 boundary edges), so grasp contacts are undefined; close its holes, or give grasps from a file"),
+    # Non-manifold edges alone are accepted (scans have a few: the YCB mug has 3; README
+    # "Guarantees"); with holes too, the mesh is refused for having no inside.
+    ("mesh: non-manifold with holes",
+     {"m.obj": TETRA + "v 0.05 0.05 0.05\n" + CLOSED + "f 2 3 5\nf 2 5 4\n",
+      "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
+     "the object mesh 'm.obj' is not closed (2 boundary edges), so grasp contacts are undefined; "
+     "close its holes, or give grasps from a file"),
+    ("mesh: millimetres", {"m.obj": TETRA.replace("0.05", "50") + CLOSED,
+                           "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: mesh 'm.obj' spans 50 m, too large for a graspable object; it is "
+     "probably not in metres: set `scale: 0.001` (e.g. 0.001 for millimetres, 0.01 for "
+     "centimetres)"),
+    ("mesh: huge", {"m.obj": TETRA.replace("0.05", "500") + CLOSED,
+                    "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: mesh 'm.obj' spans 500 m, too large for a graspable object; it is "
+     "probably not in metres: set `scale: 0.0001` (e.g. 0.001 for millimetres, 0.01 for "
+     "centimetres)"),
+    ("mesh: not a mesh", {"m.stl": b"\x00\x01garbage\xff" * 10, "s.yaml": with_object_mesh("m.stl")},
+     ["filter", "s.yaml"], "s.yaml:2: object.mesh: mesh file 'm.stl' could not be read: Failed to determine STL storage representation for m.stl."),
+    ("mesh: inspect a missing file", {}, ["inspect", "nowhere.ply"], "mesh file 'nowhere.ply' does not exist or is not a file"),
+    # Grasp files.
+    ("grasps: .npy of the wrong shape", {"g.npy": np.zeros((3, 5)), "s.yaml": with_grasps_file("g.npy")},
+     ["filter", "s.yaml"],
+     "g.npy: a grasps .npy is N x 17 (graspnetAPI) or N x 18 (Contact-GraspNet), this one is (3, 5)"),
+    ("grasps: one-dimensional .npy", {"g.npy": np.zeros(17), "s.yaml": with_grasps_file("g.npy")},
+     ["filter", "s.yaml"],
+     "g.npy: a grasps .npy is N x 17 (graspnetAPI) or N x 18 (Contact-GraspNet), this one is (17)"),
+    ("grasps: NaN in a .npy", {"g.npy": npy_with_nan(), "s.yaml": with_grasps_file("g.npy")},
+     ["filter", "s.yaml"], "g.npy: row 1: not finite"),
+    ("grasps: non-orthonormal rotation", {"g.json": grasps_json(pose=skewed()),
+                                          "s.yaml": with_grasps_file("g.json")}, ["filter", "s.yaml"],
+     "g.json: grasps[0].pose has a rotation that is not orthonormal (error 0.69 > 1e-06); give an exact rotation, it is not repaired"),
+    ("grasps: width outside the opening", {"g.json": grasps_json(width=0.5),
+                                           "s.yaml": with_grasps_file("g.json")}, ["filter", "s.yaml"],
+     "g.json: grasps[0].width: is 0.5 m, outside the gripper's opening [0, 0.08]"),
+    ("grasps: quality above 1", {"g.json": grasps_json(quality=1.5),
+                                 "s.yaml": with_grasps_file("g.json")}, ["filter", "s.yaml"],
+     "g.json: grasps[0].quality: must be in [0, 1]"),
+    ("grasps: no grasps list", {"g.json": '{"frame": "world"}', "s.yaml": with_grasps_file("g.json")},
+     ["filter", "s.yaml"], "g.json: grasps: expected a list of grasps"),
+    ("grasps: not JSON", {"g.json": '{"grasps": [', "s.yaml": with_grasps_file("g.json")},
+     ["filter", "s.yaml"], "grasps file 'g.json' is not valid JSON ([json.exception.parse_error.101] parse error at line 1, column 13: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal)"),
+    # Command-line arguments.
+    ("cli: unknown method", {"s.yaml": scene()}, ["filter", "s.yaml", "--method", "simplex"],
+     "unknown --method 'simplex'; the methods are: discrete, ipopt, nlopt-slsqp, nlopt-mma, "
+     "nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, ceres, hybrid"),
+    ("cli: negative d_safe", {"s.yaml": scene()}, ["filter", "s.yaml", "--d-safe", "-0.01"],
+     "--d-safe must be a non-negative length in metres, got -0.010000"),
+    ("cli: zero linear step", {"s.yaml": scene()}, ["filter", "s.yaml", "--step-linear", "0"],
+     "--step-linear must be positive, got 0.000000"),
+    ("cli: zero angle step", {"s.yaml": scene()}, ["filter", "s.yaml", "--step-angle", "0"], "--step-angle must be positive, got 0.000000"),
+    ("cli: unknown mode", {"s.yaml": scene()}, ["filter", "s.yaml", "--mode", "exact"],
+     "unknown clearance mode 'exact'; use conservative or nominal"),
+    ("cli: zero solver time", {"s.yaml": scene()},
+     ["filter", "s.yaml", "--method", "hybrid", "--max-seconds", "0"], "solver max_seconds must be positive, got 0.000000"),
+    ("cli: a view of a file that is no result", {"r.json": '{"grasps": []}'}, ["view", "r.json"],
+     "result file 'r.json': the result has no 'scene'; give a result file written by placegrasp "
+     "filter or demo"),
+    # Resource limits.
+    ("limit: SDF grid memory", {"s.yaml": scene({"sdf: {voxel: 0.004}": "sdf: {voxel: 0.0001}"})},
+     ["filter", "s.yaml"], "the SDF grid at voxel 0.0001 m over a region of 0.450679 x 0.263209 x 0.352277 m needs 167377 MB, more than the 2048 MB cap; use `sdf: {voxel: 0.0005}` or larger, or raise the cap (sdf.max_memory_mb)"),
+    ("limit: placements", {"s.yaml": scene()}, ["filter", "s.yaml", "--step-linear", "1e-9"], "a placing-set step of 1e-09 over a range of 0.04 gives 40000001 samples, more than the cap of 1000000 placements; use a larger step"),
+    ("limit: grasps x placements of a full map",
+     {"s.yaml": scene({"count: 20": "count: 200"})},
+     ["filter", "s.yaml", "--all-placements", "--step-linear", "4e-5", "--step-angle", "0.0017"],
+     "--all-placements would check 200 grasps x 590590 placements = 118118000 gripper poses, more than the cap of 100000000; use larger steps or fewer grasps, or drop --all-placements"),
+]
+
+
+def write(folder, files):
+    for name, content in files.items():
+        path = os.path.join(folder, name)
+        if isinstance(content, np.ndarray):
+            np.save(path, content)
+        elif isinstance(content, bytes):
+            open(path, "wb").write(content)
+        else:
+            open(path, "w").write(content)
+
+
+@pytest.mark.parametrize("name, files, arguments, sentence", CASES, ids=[c[0] for c in CASES])
+def test_refused_with_one_sentence_and_no_output(tmp_path, name, files, arguments, sentence):
+    cli = os.environ.get("PLACEGRASP_CLI")
+    if not cli:
+        pytest.skip("PLACEGRASP_CLI is not set (run these tests through ctest / make test)")
+    write(tmp_path, files)
+    before = set(os.listdir(tmp_path))
+    out = "out.html" if arguments[0] == "view" else "out.json"
+    outputs = [] if arguments[0] == "inspect" else ["--out", out]
+    run = subprocess.run([cli, *arguments, *outputs, "--quiet"] if arguments[0] == "filter"
+                         else [cli, *arguments, *outputs], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=300)
+    assert 0 < run.returncode < 128, run.stderr
+    assert run.stderr == f"placegrasp: error: {sentence}\n"
+    assert set(os.listdir(tmp_path)) == before  # no output, no temporary
+
+
+def test_the_matrix_has_at_least_thirty_cases():
+    assert len(CASES) >= 30
