@@ -41,13 +41,14 @@ sanitize: deps
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) -E '^(python|notebooks)\.'
 
-# libFuzzer on the scene, grasps (JSON, .npy) and mesh parsers, built with clang, ASan and UBSan
+# libFuzzer on the scene, grasps (JSON, CSV, .npy) and mesh parsers, built with clang, ASan and UBSan
 # in build-fuzz, FUZZ_SECONDS each (default 60), from tests/fuzz/seeds and the kept regressions.
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS = scene grasps_json grasps_npy mesh
+FUZZ_TARGETS = scene grasps_json grasps_csv grasps_npy mesh
 FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined \
 	-fno-omit-frame-pointer
-fuzz: deps
+fuzz:
+	@scripts/install-deps --fuzz
 	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx -DPython3_EXECUTABLE=/usr/bin/python3 \
 	  -DPLACEGRASP_BUILD_TESTS=OFF -DPLACEGRASP_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \

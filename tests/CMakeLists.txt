@@ -36,10 +36,14 @@ add_test(NAME python.bindings COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:c
   ${PROJECT_SOURCE_DIR}/python/tests)
 add_test(NAME viewer.browser COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${PROJECT_SOURCE_DIR}/tests/viewer)
-# The malformed-input matrix: the CLI only, so the sanitizer build runs it too.
+# The malformed-input matrix and the interrupts: the CLI only, so the sanitizer build runs them
+# too.
 add_test(NAME cli.malformed_inputs COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${PROJECT_SOURCE_DIR}/tests/cli/test_malformed_inputs.py)
-set_tests_properties(cli.malformed_inputs PROPERTIES ENVIRONMENT "${python_environment}")
+add_test(NAME cli.interrupts COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+  ${PROJECT_SOURCE_DIR}/tests/cli/test_interrupts.py)
+set_tests_properties(cli.malformed_inputs cli.interrupts PROPERTIES ENVIRONMENT
+  "${python_environment}")
 add_test(NAME notebooks.demo_analysis COMMAND ${Python3_EXECUTABLE}
   ${PROJECT_SOURCE_DIR}/notebooks_data/demo_analysis.py)
 add_test(NAME notebooks.notebook_matches_script COMMAND ${Python3_EXECUTABLE}

@@ -36,6 +36,7 @@ TEST(FuzzRegressions, SceneInputs) { EXPECT_GT(Replay("scene", fuzz::FuzzScene),
 TEST(FuzzRegressions, GraspsJsonInputs) {
   EXPECT_GT(Replay("grasps_json", fuzz::FuzzGraspsJson), 0);
 }
+TEST(FuzzRegressions, GraspsCsvInputs) { EXPECT_GT(Replay("grasps_csv", fuzz::FuzzGraspsCsv), 0); }
 TEST(FuzzRegressions, GraspsNpyInputs) { EXPECT_GT(Replay("grasps_npy", fuzz::FuzzGraspsNpy), 0); }
 TEST(FuzzRegressions, MeshInputs) { EXPECT_GT(Replay("mesh", fuzz::FuzzMesh), 0); }
 

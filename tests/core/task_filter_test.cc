@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 
 #include "core/grasp_proposals.h"
 #include "core/result_output.h"
+#include "test_utilities/scene_builders.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -70,13 +70,8 @@ grasps: {file: grasps.json}
 // to the repository layout, so with PLACEGRASP_DATA elsewhere it is rewritten to point there.
 TEST(RunTaskFilter, RealMeshConfigRuns) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
-  std::ifstream in(std::string(PLACEGRASP_SOURCE_DIR) +
-                   "/experiments/configs/ycb_mug_ndf_rack.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
-  test::TemporaryDirectory dir;
-  std::ofstream(dir.File("scene.yaml")) << text;
-  Scene scene = LoadScene(dir.File("scene.yaml"));
+  const test::TemporaryDirectory dir;
+  Scene scene = test::LoadRealMeshConfig(data, dir);
   scene.grasps.count = 40;  // enough to exercise the pipeline; the CLI runs the full config
   const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), TaskFilterOptions{});
   EXPECT_GE(run.grasps.size(), 10u);

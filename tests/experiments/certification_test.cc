@@ -5,9 +5,7 @@
 // poses without the shared data; the tightest margin seen is printed and recorded.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <random>
-#include <regex>
 
 #include "core/exact_clearance.h"
 #include "core/grasp_proposals.h"
@@ -15,6 +13,7 @@
 #include "core/task_filter.h"
 #include "experiments/default_tasks.h"
 #include "experiments/task_scenarios.h"
+#include "test_utilities/scene_builders.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -113,13 +112,8 @@ TEST(Certification, ConservativeModeOnTheDefaultScenes) {
 
 TEST(Certification, ConservativeModeOnTheRealMeshConfig) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
-  std::ifstream in(std::string(PLACEGRASP_SOURCE_DIR) +
-                   "/experiments/configs/ycb_mug_ndf_rack.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
-  test::TemporaryDirectory dir;
-  std::ofstream(dir.File("scene.yaml")) << text;
-  Scene scene = LoadScene(dir.File("scene.yaml"));
+  const test::TemporaryDirectory dir;
+  Scene scene = test::LoadRealMeshConfig(data, dir);
   scene.grasps.count = 60;
   Report("real-mesh config (YCB mug, NDF rack)", Certify(scene, 7));
 }

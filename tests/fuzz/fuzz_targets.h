@@ -55,6 +55,13 @@ inline int FuzzGraspsJson(const std::uint8_t* data, size_t size) {
   });
 }
 
+/// Grasps files in CSV (one grasp per row: pose, width, quality).
+inline int FuzzGraspsCsv(const std::uint8_t* data, size_t size) {
+  return RunOnInput(data, size, ".csv", [](const std::string& path) {
+    ImportGrasps(path, Eigen::Isometry3d::Identity(), GripperGeometry{});
+  });
+}
+
 /// .npy arrays, and the grasp importers that read them (graspnetAPI N x 17, Contact-GraspNet
 /// N x 18).
 inline int FuzzGraspsNpy(const std::uint8_t* data, size_t size) {
