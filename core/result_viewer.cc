@@ -249,6 +249,10 @@ std::string ResultFileViewerPage(const std::string& result_path) {
     return ResultViewerPage(scene, result, "placegrasp: " + result_path);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("result file '" + result_path + "': " + e.what());
+  } catch (const json::exception& e) {  // a field of another type than the result format's
+    throw std::invalid_argument("result file '" + result_path +
+                                "' has a value of the wrong type (" + e.what() +
+                                "); give a result file written by placegrasp filter or demo");
   }
 }
 

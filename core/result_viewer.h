@@ -13,7 +13,9 @@ namespace placegrasp {
 /// behind toggles, the selected grasp at its witness g_f holding the object at x_f and a frame at
 /// every sampled x_f of the placing set (at most kMaxPlacementFrames, evenly spaced).
 /// `result` is what ResultToJson writes; `scene` is the scene it was run on.
-/// @throws std::invalid_argument naming the field of `result` that is missing or malformed.
+/// @throws std::invalid_argument naming the field of `result` that is missing or malformed
+/// (nlohmann::json::type_error for a field of another type; ResultFileViewerPage turns it into
+/// a sentence).
 std::string ResultViewerPage(const Scene& scene, const nlohmann::json& result,
                              const std::string& title);
 

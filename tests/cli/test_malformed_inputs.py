@@ -169,6 +169,12 @@ CASES = [
     ("cli: a view of a file that is no result", {"r.json": '{"grasps": []}'}, ["view", "r.json"],
      "result file 'r.json': the result has no 'scene'; give a result file written by placegrasp "
      "filter or demo"),
+    ("cli: a view of a result whose method is a number",
+     {"r.json": '{"scene": "s.yaml", "method": 3, "mode": "nominal", "d_safe": 0.005, '
+                '"selected": null, "placing_set": {"steps": [0.01, 0.25]}, "grasps": []}',
+      "s.yaml": scene()}, ["view", "r.json"],
+     "result file 'r.json' has a value of the wrong type ([json.exception.type_error.302] type "
+     "must be string, but is number); give a result file written by placegrasp filter or demo"),
     # Resource limits.
     ("limit: SDF grid memory", {"s.yaml": scene({"sdf: {voxel: 0.004}": "sdf: {voxel: 0.0001}"})},
      ["filter", "s.yaml"], "the SDF grid at voxel 0.0001 m over a region of 0.450679 x 0.263209 x 0.352277 m needs 167377 MB, more than the 2048 MB cap; use `sdf: {voxel: 0.0005}` or larger, or raise the cap (sdf.max_memory_mb)"),
