@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/json_pose.h"
 #include "core/npy_array.h"
 #include "core/pose.h"
 
@@ -151,12 +152,7 @@ std::vector<Grasp> ImportContactGraspNetJson(const std::string& path,
                                              double fingertip_depth) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("grasps file '" + path + "' cannot be opened");
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow
-    throw std::invalid_argument("grasps file '" + path + "' is not valid JSON (" + e.what() + ")");
-  }
+  nlohmann::json root = ParseJson(in, "grasps file '" + path + "'");
   for (const char* key : {"poses", "widths", "scores"}) {
     if (!root.contains(key) || !root[key].is_array()) {
       throw std::invalid_argument(path + ": " + key + ": expected a list");

@@ -49,12 +49,7 @@ std::vector<Grasp> LoadGrasps(const std::string& path, const Eigen::Isometry3d& 
                               double max_opening) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("grasps file '" + path + "' cannot be opened");
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::exception& e) {  // parse errors, number overflow
-    throw std::invalid_argument("grasps file '" + path + "' is not valid JSON (" + e.what() + ")");
-  }
+  const json root = ParseJson(in, "grasps file '" + path + "'");
   ExpectKeys(path, root, "(top level)", {"frame", "grasps"});
   std::string frame = "world";
   if (root.contains("frame")) {

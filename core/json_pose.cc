@@ -19,6 +19,14 @@ std::vector<double> Numbers(const nlohmann::json& value, const std::string& what
 
 }  // namespace
 
+nlohmann::json ParseJson(std::istream& in, const std::string& what) {
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow
+    throw std::invalid_argument(what + " is not valid JSON (" + e.what() + ")");
+  }
+}
+
 Eigen::Isometry3d PoseFromJson(const nlohmann::json& value, const std::string& what) {
   if (!value.is_object()) {
     throw std::invalid_argument(what +

@@ -1,10 +1,15 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <istream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 namespace placegrasp {
+
+/// The JSON document in `in`. @throws std::invalid_argument "`what` is not valid JSON (...)" on
+/// parse errors and number overflow.
+nlohmann::json ParseJson(std::istream& in, const std::string& what);
 
 /// A pose in a JSON file, in any form of DESIGN §2. @throws std::invalid_argument naming `what`.
 Eigen::Isometry3d PoseFromJson(const nlohmann::json& value, const std::string& what);

@@ -226,13 +226,7 @@ std::string ResultViewerPage(const Scene& scene, const json& result, const std::
 std::string ResultFileViewerPage(const std::string& result_path) {
   std::ifstream in(result_path);
   if (!in) throw std::invalid_argument("cannot open result file '" + result_path + "'");
-  json result;
-  try {
-    result = json::parse(in);
-  } catch (const json::exception& e) {  // parse errors, number overflow
-    throw std::invalid_argument("result file '" + result_path + "' is not valid JSON (" + e.what() +
-                                ")");
-  }
+  const json result = ParseJson(in, "result file '" + result_path + "'");
   try {
     const json& scene_field = Field(result, "scene", "the result");
     if (!scene_field.is_string() || scene_field.get<std::string>().empty()) {
