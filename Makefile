@@ -39,6 +39,7 @@ sanitize: deps
 	  > build-sanitize.configure.log 2>&1 || (cat build-sanitize.configure.log; exit 1)
 	cmake --build build-sanitize -j$(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan_suppressions.txt \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) -E '^(python|notebooks)\.'
 
 # libFuzzer on the scene, grasps (JSON, CSV, .npy) and mesh parsers, built with clang, ASan and UBSan
