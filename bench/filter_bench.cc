@@ -16,14 +16,16 @@
 #include <thread>
 #include <vector>
 
-#include "core/atomic_file.h"
-#include "core/cubic_grid_sdf.h"
-#include "core/exact_clearance.h"
-#include "core/grasp_proposals.h"
-#include "core/task_filter.h"
-#include "experiments/default_tasks.h"
-#include "solvers/solver_filter.h"
-#include "solvers/solver_registry.h"
+#include "core/io/atomic_file.h"
+#include "core/sdf/cubic_grid_sdf.h"
+#include "core/placement/exact_clearance.h"
+#include "core/placement/discrete_search.h"
+#include "core/placement/held_grasp.h"
+#include "core/scene/grasp_proposals.h"
+#include "core/filter/filter_run.h"
+#include "experiments/fixtures/default_tasks.h"
+#include "solvers/filter_request.h"
+#include "solvers/placement_methods.h"
 
 namespace placegrasp {
 namespace {
@@ -49,10 +51,10 @@ PairMap FullMap(const std::vector<Grasp>& grasps, const std::vector<Placement>& 
   const auto start = Clock::now();
   tbb::parallel_for(size_t{0}, grasps.size(), [&](size_t g) {
     const PreparedGripper gripper = checker.Prepare(grasps[g].width);
-    const Eigen::Isometry3d X_O0G = X_WO0.inverse() * grasps[g].X_WG;
+    const HeldGrasp held(X_WO0, grasps[g].X_WG);
     for (size_t p = 0; p < placements.size(); ++p) {
       map.clear[g * placements.size() + p] =
-          checker.IsClear(gripper, placements[p].X_WOf * X_O0G, &queries[g]);
+          checker.IsClear(gripper, held.GripperAt(placements[p].X_WOf), &queries[g]);
     }
   });
   map.seconds = SecondsSince(start);
@@ -136,13 +138,14 @@ nlohmann::json ScalingRow(Scene scene, const std::vector<Grasp>& all_grasps, siz
   scene.sdf.voxel = voxel;
   const std::vector<Grasp> grasps(all_grasps.begin(),
                                   all_grasps.begin() + std::min(grasp_count, all_grasps.size()));
-  TaskFilterOptions options;
-  options.step_linear = step_linear;
-  options.step_angle = step_angle;
-  const TaskFilterRun run = PrepareTaskFilter(scene, grasps, options);
+  FilterSettings settings;
+  settings.step_linear = step_linear;
+  settings.step_angle = step_angle;
+  const FilterRun run = PrepareFilter(scene, grasps, settings);
   const PairMap map = FullMap(grasps, run.placements, scene.object.X_WO0, *run.checker);
+  const DiscreteSearch search(run.placements);
   const auto start = Clock::now();
-  RunDiscreteFilter(grasps, run.placements, scene.object.X_WO0, *run.checker);
+  (void)FilterGrasps(grasps, scene.object.X_WO0, *run.checker, search);
   const double first = SecondsSince(start);
   return {{"grasps", grasps.size()},
           {"placements", run.placements.size()},
@@ -160,31 +163,28 @@ nlohmann::json ScalingRow(Scene scene, const std::vector<Grasp>& all_grasps, siz
 // run's steps and the CLI's solver defaults but a `max_seconds` cap. The solver filter runs in
 // parallel over grasps (serially for backends that are not thread-safe); each grasp's time is
 // the solver's own clock, so the figures are per grasp, not per wall second.
-nlohmann::json SolverTimes(const Scene& scene, const TaskFilterRun& run, size_t count,
+nlohmann::json SolverTimes(const Scene& scene, const FilterRun& run, size_t count,
                            double max_seconds) {
   const std::vector<Grasp> grasps(run.grasps.begin(),
                                   run.grasps.begin() + std::min(count, run.grasps.size()));
-  const auto field = SolverFieldFor(run, SolverField::kCubic);
   nlohmann::json rows = nlohmann::json::array();
-  for (const std::string& method : PlacementSolverNames()) {
-    SolverOptions options;
-    options.max_seconds = max_seconds;
-    const auto solver = MakePlacementSolver(method, OptionsForRun(method, options, run.steps));
-    if (!solver->available()) {
-      rows.push_back({{"method", method}, {"skipped", solver->unavailable_reason()}});
+  for (const std::string& method : PlacementMethodNames()) {
+    MethodSettings settings;
+    settings.solver.max_seconds = max_seconds;
+    const auto search = MakePlacementSearch(method, scene, run, settings);
+    if (!search->available()) {
+      rows.push_back({{"method", method}, {"skipped", search->unavailable_reason()}});
       continue;
     }
-    std::vector<SolvedGrasp> solved;
     const auto start = Clock::now();
-    RunSolverFilter(grasps, scene.placing_set, scene.object.X_WO0, *run.checker, field, *solver, {},
-                    &solved);
+    const FilterResult result = FilterGrasps(grasps, scene.object.X_WO0, *run.checker, *search);
     const double wall = SecondsSince(start);
     std::vector<double> seconds;
     long feasible = 0;
-    for (const SolvedGrasp& s : solved) {
-      if (!s.searched) continue;
-      seconds.push_back(s.result.seconds);
-      feasible += s.result.feasible();
+    for (const GraspDecision& d : result.decisions) {
+      if (!d.searched) continue;
+      seconds.push_back(d.search.seconds);
+      feasible += d.feasible();
     }
     std::sort(seconds.begin(), seconds.end());
     const auto quantile = [&](double q) {
@@ -222,10 +222,10 @@ struct Arguments {
 // The map figures of one scene: both full maps, the first-feasible filter, and FCL over the
 // same pairs (all, or `fcl_pairs` evenly spread). `run` receives the conservative preparation.
 nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
-                          TaskFilterOptions options, long fcl_pairs, TaskFilterRun* run) {
-  *run = PrepareTaskFilter(scene, grasps, options);
-  options.mode = ClearanceMode::kNominal;
-  const TaskFilterRun nominal_run = PrepareTaskFilter(scene, grasps, options);
+                          FilterSettings settings, long fcl_pairs, FilterRun* run) {
+  *run = PrepareFilter(scene, grasps, settings);
+  settings.mode = ClearanceMode::kNominal;
+  const FilterRun nominal_run = PrepareFilter(scene, grasps, settings);
   const std::vector<Placement>& placements = run->placements;
   const size_t pairs = grasps.size() * placements.size();
   std::fprintf(stderr, "%zu grasps x %zu placements = %zu pairs; grid %.2f s\n", grasps.size(),
@@ -233,8 +233,9 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
 
   const PairMap conservative = FullMap(grasps, placements, scene.object.X_WO0, *run->checker);
   const PairMap nominal = FullMap(grasps, placements, scene.object.X_WO0, *nominal_run.checker);
+  const DiscreteSearch search(placements);
   auto start = Clock::now();
-  RunDiscreteFilter(grasps, placements, scene.object.X_WO0, *run->checker);
+  (void)FilterGrasps(grasps, scene.object.X_WO0, *run->checker, search);
   const double first_feasible_seconds = SecondsSince(start);
 
   const size_t fcl_count = fcl_pairs > 0 ? std::min<size_t>(fcl_pairs, pairs) : pairs;
@@ -246,7 +247,7 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
     const size_t pair = n * pairs / fcl_count;
     const Grasp& g = grasps[pair / placements.size()];
     const Placement& p = placements[pair % placements.size()];
-    exact[n] = fcl.Distance(gripper, g.width, p.X_WOf * scene.object.X_WO0.inverse() * g.X_WG);
+    exact[n] = fcl.Distance(gripper, g.width, GripperAtPlacement(p.X_WOf, scene.object.X_WO0, g.X_WG));
   });
   const double fcl_seconds = SecondsSince(start);
   long agree = 0, false_feasible = 0, fcl_clear = 0, nominal_false_feasible = 0;
@@ -319,10 +320,10 @@ int Run(const Arguments& a) {
   Scene scene = MugHangingTask();
   scene.grasps.count = a.grasps;
   const std::vector<Grasp> grasps = CandidateGrasps(scene);
-  TaskFilterOptions options;
+  FilterSettings options;
   options.step_linear = a.step_linear;
   options.step_angle = a.step_angle;
-  TaskFilterRun run;
+  FilterRun run;
   nlohmann::json j = MapFigures(scene, grasps, options, a.fcl_pairs, &run);
   const std::vector<Placement>& placements = run.placements;
   PrintMapFigures(j);
@@ -334,7 +335,7 @@ int Run(const Arguments& a) {
     for (size_t n = 0; points.size() < 400000; ++n) {
       const Grasp& g = grasps[n % grasps.size()];
       const Placement& p = placements[(n * 7919) % placements.size()];
-      const Eigen::Isometry3d X_WG = p.X_WOf * scene.object.X_WO0.inverse() * g.X_WG;
+      const Eigen::Isometry3d X_WG = GripperAtPlacement(p.X_WOf, scene.object.X_WO0, g.X_WG);
       for (const Eigen::Vector3d& q : prepared.tree.samples()) points.push_back(X_WG * q);
     }
   }
@@ -381,7 +382,7 @@ int Run(const Arguments& a) {
   try {
     const Scene real = LoadScene(a.real_config);
     const std::vector<Grasp> real_grasps = CandidateGrasps(real);
-    TaskFilterRun real_run;
+    FilterRun real_run;
     std::printf("\nreal-mesh config %s\n", a.real_config.c_str());
     j["real_mesh"] = MapFigures(real, real_grasps, options, a.real_fcl_pairs, &real_run);
     j["real_mesh"]["config"] = a.real_config;

@@ -1,7 +1,5 @@
 // The `placegrasp` command line: parse, call the libraries, print. Errors are one sentence on
 // stderr and a non-zero exit; outputs appear whole or not at all.
-#include <tbb/parallel_for.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -13,123 +11,86 @@
 #include <sstream>
 #include <string>
 
-#include "core/antipodal_check.h"
-#include "core/atomic_file.h"
-#include "core/grasp_proposals.h"
-#include "core/mesh_io.h"
-#include "core/mesh_report.h"
-#include "core/mesh_sdf.h"
-#include "core/result_output.h"
-#include "core/result_viewer.h"
-#include "core/scene.h"
-#include "core/task_filter.h"
-#include "experiments/default_tasks.h"
-#include "experiments/experiment_runner.h"
-#include "experiments/paper_experiment.h"
-#include "experiments/scene_sensing.h"
-#include "experiments/task_scenarios.h"
-#include "solvers/solver_comparison.h"
-#include "solvers/solver_filter.h"
-#include "solvers/solver_registry.h"
+#include "core/filter/result_json.h"
+#include "core/geometry/mesh_io.h"
+#include "core/geometry/mesh_report.h"
+#include "core/io/atomic_file.h"
+#include "core/scene/grasp_proposals.h"
+#include "core/scene/grasps_request.h"
+#include "core/scene/scene.h"
+#include "core/util/invalid_field.h"
+#include "experiments/fixtures/default_tasks.h"
+#include "experiments/runners/experiment_runner.h"
+#include "experiments/runners/paper_experiment.h"
+#include "experiments/fixtures/scene_sensing.h"
+#include "experiments/fixtures/task_scenarios.h"
+#include "experiments/runners/solver_comparison.h"
+#include "output/result_mesh.h"
+#include "output/result_viewer.h"
+#include "solvers/filter_request.h"
+#include "solvers/placement_methods.h"
 
 namespace placegrasp {
 namespace {
 
 constexpr int kInputError = 2;
 
-struct FilterArguments {
-  std::string scene;
-  std::string method = "discrete";
-  std::string mode = "conservative";
-  std::optional<double> d_safe, step_linear, step_angle;
-  bool all_placements = false, quiet = false;
-  std::string out, export_ply;
-  // Continuous solvers: the options bind straight to the structs, whose defaults stand.
-  SolverOptions solver;
-  PlacementProblemOptions problem;
-  std::string objective = ToString(PlacementProblemOptions{}.objective), solver_field = "cubic";
+// An InvalidField's field as this front end names it: its flag.
+std::string Flag(const std::string& field) {
+  std::string flag = "--" + field;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+
+// The command-line words of the enums, parsed into the request after CLI11 has read them.
+struct EnumArguments {
+  std::string mode = ToString(ClearanceMode::kConservative);
+  std::string objective = ToString(PlacementProblemOptions{}.objective);
+  std::string solver_field = ToString(SolverField::kCubic);
 };
 
-std::string MethodList() {
-  std::string names;
-  for (const std::string& n : PlacementSolverNames()) names += (names.empty() ? "" : " | ") + n;
-  return names;
-}
-
-void AddSolverOptions(CLI::App* command, FilterArguments* a) {
+void AddSolverOptions(CLI::App* command, MethodSettings* m, EnumArguments* e) {
   const std::string group = "Continuous solvers";
-  command->add_option("--objective", a->objective, "feasibility | max-margin | closest")
-      ->capture_default_str()
-      ->group(group);
-  command
-      ->add_option("--margin-cap", a->problem.margin_cap,
-                   "max-margin: stop improving once every constraint clears by this [m]")
-      ->capture_default_str()
-      ->group(group);
-  command
-      ->add_option("--buffer", a->problem.buffer,
-                   "clearance asked beyond the checker's bound, against interpolation error [m]")
-      ->capture_default_str()
-      ->group(group);
-  command->add_option("--solver-field", a->solver_field, "cubic | trilinear | exact")
-      ->capture_default_str()
-      ->group(group);
-  command->add_option("--max-iterations", a->solver.max_iterations, "per local solve")
-      ->capture_default_str()
-      ->group(group);
-  command->add_option("--max-seconds", a->solver.max_seconds, "per grasp")
-      ->capture_default_str()
-      ->group(group);
-  command->add_option("--tolerance", a->solver.tolerance, "convergence tolerance")
-      ->capture_default_str()
-      ->group(group);
-  command->add_option("--starts", a->solver.starts, "hybrid: seeds refined")
-      ->capture_default_str()
-      ->group(group);
-  command->add_option("--local", a->solver.local, "hybrid and nlopt-direct: the local refiner")
-      ->capture_default_str()
-      ->group(group);
+  const auto add = [&](const std::string& flag, auto* value, const std::string& help) {
+    command->add_option(flag, *value, help)->capture_default_str()->group(group);
+  };
+  add("--objective", &e->objective, NameList(kPlacementObjectiveNames));
+  add("--margin-cap", &m->problem.margin_cap,
+      "max-margin: stop improving once every constraint clears by this [m]");
+  add("--buffer", &m->problem.buffer,
+      "clearance asked beyond the checker's bound, against interpolation error [m]");
+  add("--solver-field", &e->solver_field, NameList(kSolverFieldNames));
+  add("--max-iterations", &m->solver.max_iterations, "per local solve");
+  add("--max-seconds", &m->solver.max_seconds, "per grasp");
+  add("--tolerance", &m->solver.tolerance, "convergence tolerance");
+  add("--starts", &m->solver.starts, "hybrid: seeds refined");
+  add("--local", &m->solver.local, "hybrid and nlopt-direct: the local refiner");
 }
 
-SolverOptions ToSolverOptions(const FilterArguments& a) {
-  a.solver.Validate();
-  return a.solver;
-}
-
-PlacementProblemOptions ToProblemOptions(const FilterArguments& a) {
-  PlacementProblemOptions options = a.problem;
-  options.objective = PlacementObjectiveFromString(a.objective);
-  return options;
-}
-
-void AddFilterOptions(CLI::App* command, FilterArguments* a) {
-  command->add_option("--method", a->method, "placement search: " + MethodList())
+void AddSettingsOptions(CLI::App* command, FilterSettings* s, EnumArguments* e, bool* quiet) {
+  command->add_option("--mode", e->mode, "clearance decision: " + NameList(kClearanceModeNames))
       ->capture_default_str();
-  command->add_option("--mode", a->mode, "clearance decision: conservative | nominal")
-      ->capture_default_str();
-  command->add_option("--d-safe", a->d_safe, "clearance margin in metres (overrides the scene)");
-  command->add_option("--step-linear", a->step_linear, "step of every linear factor [m]");
-  command->add_option("--step-angle", a->step_angle, "step of every rotation factor [rad]");
-  command->add_flag("--all-placements", a->all_placements,
-                    "check every placement instead of stopping at the first feasible one");
-  command->add_option("--export-ply", a->export_ply, "also write a coloured PLY of the result");
-  command->add_flag("--quiet", a->quiet, "no progress bars");
-  AddSolverOptions(command, a);
+  command->add_option("--d-safe", s->d_safe, "clearance margin in metres (overrides the scene)");
+  command->add_option("--step-linear", s->step_linear, "step of every linear factor [m]");
+  command->add_option("--step-angle", s->step_angle, "step of every rotation factor [rad]");
+  command->add_flag("--quiet", *quiet, "no progress bars");
 }
 
-TaskFilterOptions ToOptions(const FilterArguments& a) {
-  TaskFilterOptions options;
-  options.mode = ClearanceModeFromString(a.mode);
-  options.d_safe = a.d_safe;
-  options.step_linear = a.step_linear;
-  options.step_angle = a.step_angle;
-  options.all_placements = a.all_placements;
-  options.progress = !a.quiet;
-  options.Validate();
-  return options;
+void ApplyEnums(const EnumArguments& e, bool quiet, FilterSettings* s, MethodSettings* m) {
+  s->mode = FieldValue(kClearanceModeNames, e.mode, "mode");
+  s->progress = !quiet;
+  m->problem.objective = FieldValue(kPlacementObjectiveNames, e.objective, "objective");
+  m->field = FieldValue(kSolverFieldNames, e.solver_field, "solver_field");
 }
 
-void PrintSummary(const TaskFilterRun& run) {
+struct FilterArguments {
+  std::string scene, out, export_ply;
+  FilterRequest request;
+  EnumArguments enums;
+  bool quiet = false;
+};
+
+void PrintSummary(const FilterRun& run) {
   long feasible = 0, pick = 0, place = 0;
   for (const auto& d : run.filter.decisions) {
     feasible += d.verdict == GraspVerdict::kOk;
@@ -157,10 +118,9 @@ void PrintSummary(const TaskFilterRun& run) {
   std::printf("%-28s %.3f s (total %.3f s)\n", "filter", run.filter.seconds, run.total_seconds);
 }
 
-void WriteRunOutputs(const Scene& scene, const TaskFilterRun& run, const std::string& method,
-                     const std::string& result_path, const std::string& ply_path,
-                     OutputFiles* outputs) {
-  outputs->AddText(result_path, ResultToJson(scene, run, method).dump(1) + "\n");
+void WriteRunOutputs(const Scene& scene, const FilterRun& run, const std::string& result_path,
+                     const std::string& ply_path, OutputFiles* outputs) {
+  outputs->AddText(result_path, ResultToJson(scene, run).dump(1) + "\n");
   if (!ply_path.empty()) {
     outputs->Add(ply_path, [&](const std::string& temporary) {
       WritePly(ResultVisualisation(scene, run), temporary);
@@ -168,20 +128,13 @@ void WriteRunOutputs(const Scene& scene, const TaskFilterRun& run, const std::st
   }
 }
 
-int RunFilter(const FilterArguments& a) {
-  FilterMethod method;
-  method.name = a.method;
-  method.solver = ToSolverOptions(a);
-  method.problem = ToProblemOptions(a);
-  method.field = SolverFieldFromString(a.solver_field);
-  const TaskFilterOptions options = ToOptions(a);
-  // The method is checked before the scene is loaded; RunFilterMethod checks the rest.
-  const auto solver = MakePlacementSolver(method.name, method.solver);
-  if (!solver->available()) throw std::invalid_argument(solver->unavailable_reason());
+int RunFilterCommand(FilterArguments a) {
+  ApplyEnums(a.enums, a.quiet, &a.request.settings, &a.request.method_settings);
+  a.request.Validate();  // before the scene is loaded
   const Scene scene = LoadScene(a.scene, !a.quiet);
-  const TaskFilterRun run = RunFilterMethod(scene, CandidateGrasps(scene), options, method);
+  const FilterRun run = RunFilter(scene, CandidateGrasps(scene), a.request);
   OutputFiles outputs;
-  WriteRunOutputs(scene, run, a.method, a.out, a.export_ply, &outputs);
+  WriteRunOutputs(scene, run, a.out, a.export_ply, &outputs);
   outputs.Commit();
   PrintSummary(run);
   std::printf("wrote %s%s%s\n", a.out.c_str(), a.export_ply.empty() ? "" : " and ",
@@ -193,18 +146,17 @@ int RunDemo(const std::string& task, const std::string& out_dir, bool quiet) {
   Scene scene = DefaultTask(task);
   const std::filesystem::path dir(out_dir);
   scene.path = (dir / "scene.yaml").string();
-  TaskFilterOptions options;
-  options.progress = !quiet;
-  const TaskFilterRun run = RunTaskFilter(scene, CandidateGrasps(scene), options);
+  FilterRequest request;
+  request.settings.progress = !quiet;
+  const FilterRun run = RunFilter(scene, CandidateGrasps(scene), request);
   std::filesystem::create_directories(out_dir);  // after the run: an interrupted one leaves none
   OutputFiles outputs;
   outputs.AddText((dir / "scene.yaml").string(), SceneToYaml(scene, "grasps.json"));
   outputs.AddText((dir / "grasps.json").string(), GraspsToJson(run.grasps));
-  WriteRunOutputs(scene, run, "discrete", (dir / "result.json").string(),
-                  (dir / "scene.ply").string(), &outputs);
-  outputs.AddText(
-      (dir / "view.html").string(),
-      ResultViewerPage(scene, ResultToJson(scene, run, "discrete"), "placegrasp demo: " + task));
+  WriteRunOutputs(scene, run, (dir / "result.json").string(), (dir / "scene.ply").string(),
+                  &outputs);
+  outputs.AddText((dir / "view.html").string(),
+                  ResultViewerPage(scene, ResultToJson(scene, run), "placegrasp demo: " + task));
   outputs.Commit();
   std::printf("task %s\n", task.c_str());
   PrintSummary(run);
@@ -216,42 +168,36 @@ int RunDemo(const std::string& task, const std::string& out_dir, bool quiet) {
 }
 
 struct CompareArguments {
-  FilterArguments filter;
-  std::string methods, per_grasp;
-  double refinement = 10;
+  std::string scene, out, per_grasp, methods;
+  CompareRequest request;
+  EnumArguments enums;
+  bool quiet = false;
 };
 
 std::vector<std::string> SplitMethods(const std::string& list) {
+  if (list == "all") return PlacementMethodNames();
   std::vector<std::string> methods;
   std::stringstream stream(list);
   for (std::string m; std::getline(stream, m, ',');) {
     if (!m.empty()) methods.push_back(m);
   }
-  if (list == "all") return PlacementSolverNames();
   return methods;
 }
 
-int RunCompare(const CompareArguments& a) {
-  const TaskFilterOptions options = ToOptions(a.filter);
-  ComparisonOptions comparison;
-  comparison.methods = SplitMethods(a.methods);
-  comparison.solver = ToSolverOptions(a.filter);
-  comparison.problem = ToProblemOptions(a.filter);
-  comparison.field = SolverFieldFromString(a.filter.solver_field);
-  comparison.reference_refinement = a.refinement;
-  comparison.progress = !a.filter.quiet;
-  comparison.Validate();
-  const Scene scene = LoadScene(a.filter.scene, !a.filter.quiet);
-  const TaskFilterRun run = PrepareTaskFilter(scene, CandidateGrasps(scene), options);
-  const ComparisonResult result = CompareMethods(scene, run, comparison);
+int RunCompareCommand(CompareArguments a) {
+  ApplyEnums(a.enums, a.quiet, &a.request.settings, &a.request.method_settings);
+  a.request.methods = SplitMethods(a.methods);
+  a.request.Validate();  // before the scene is loaded
+  const Scene scene = LoadScene(a.scene, !a.quiet);
+  const ComparisonResult result = RunComparison(scene, CandidateGrasps(scene), a.request);
   OutputFiles outputs;
-  outputs.AddText(a.filter.out, SummaryCsv(result));
+  outputs.AddText(a.out, SummaryCsv(result));
   if (!a.per_grasp.empty()) outputs.AddText(a.per_grasp, PerGraspCsv(result));
   outputs.Commit();
   std::printf(
-      "%zu grasps; reference: discrete at steps / %g (%ld placements), %ld feasible, %.2f s\n",
-      run.grasps.size(), a.refinement, result.reference.placements, result.reference.feasible_count,
-      result.reference.seconds);
+      "%ld grasps; reference: discrete at steps / %g (%ld placements), %ld feasible, %.2f s\n",
+      result.grasps, a.request.reference_refinement, result.reference.placements,
+      result.reference.feasible_count, result.reference.seconds);
   std::printf("%-14s %8s %6s %8s %6s %6s %9s %11s %8s\n", "method", "feasible", "agree", "false_f",
               "missed", "extra", "median_ms", "sdf/grasp", "total_s");
   for (const MethodSummary& m : result.summaries) {
@@ -263,94 +209,28 @@ int RunCompare(const CompareArguments& a) {
                 m.agree_with_reference, m.false_feasible, m.missed, m.extra, m.median_ms_per_grasp,
                 m.sdf_evals_per_grasp, m.total_s);
   }
-  std::printf("wrote %s%s%s\n", a.filter.out.c_str(), a.per_grasp.empty() ? "" : " and ",
+  std::printf("wrote %s%s%s\n", a.out.c_str(), a.per_grasp.empty() ? "" : " and ",
               a.per_grasp.c_str());
   return 0;
 }
 
 struct GraspsArguments {
-  std::string input, out, export_ply;
-  std::optional<std::string> detector;
-  std::optional<int> count, views;
-  std::optional<long> seed;
-  std::optional<double> friction;
-  std::string gripper = "generic", kind = "auto";
-  double scale = 1.0;
+  GraspsRequest request;
+  std::string out, export_ply;
   bool quiet = false;
 };
 
-bool IsSceneFile(const std::string& path) {
-  const std::string extension = std::filesystem::path(path).extension().string();
-  return extension == ".yaml" || extension == ".yml";
-}
-
-ObjectKind KindOption(const std::string& kind, const TriangleMesh& mesh) {
-  if (kind == "auto") return LooksLikeMug(mesh) ? ObjectKind::kMug : ObjectKind::kNone;
-  try {
-    return ObjectKindFromString(kind);
-  } catch (const std::invalid_argument&) {
-    throw std::invalid_argument("--kind '" + kind +
-                                "' is unknown; use auto, mug, connector or none");
-  }
-}
-
 // `placegrasp grasps`: propose grasps on a scene's object or a bare mesh (frame O = world).
-int RunGrasps(const GraspsArguments& a) {
-  // The command's own options are checked before anything is loaded.
-  if (a.count && (*a.count < 1 || *a.count > 1000000)) {
-    throw std::invalid_argument("--count must be between 1 and 1000000");
-  }
-  if (a.seed && *a.seed < 0) throw std::invalid_argument("--seed must be ≥ 0");
-  if (a.friction && !(*a.friction > 0 && std::isfinite(*a.friction))) {
-    throw std::invalid_argument("--friction must be positive");
-  }
-  if (a.views && a.detector && *a.detector != "multiview") {
-    throw std::invalid_argument("--views applies to --detector multiview only");
-  }
-  Scene scene;
-  if (IsSceneFile(a.input)) {
-    scene = LoadScene(a.input, !a.quiet);
-  } else {
-    if (!(a.scale > 0)) throw std::invalid_argument("--scale must be positive");
-    scene.object.mesh_O = LoadMesh(a.input).Scaled(a.scale);
-    CheckMeshPlausible(AnalyseMesh(scene.object.mesh_O), MeshRole::kObject,
-                       "object mesh '" + a.input + "'");
-    scene.object.mesh_path = a.input;
-    scene.gripper = GripperGeometry::FromPreset(a.gripper);
-    scene.grasps.detector = "multiview";
-  }
-  if (a.kind != "auto" || !IsSceneFile(a.input)) {
-    scene.object.kind = KindOption(a.kind, scene.object.mesh_O);
-  }
-  GraspSource& source = scene.grasps;
-  if (a.detector) source.file.clear(), source.detector = *a.detector;
-  if (a.count) source.count = *a.count;
-  if (a.seed) source.seed = static_cast<std::uint64_t>(*a.seed);
-  if (a.friction) source.friction = *a.friction;
-  if (a.views) source.views = *a.views;
-  MultiviewReport report;
-  const std::vector<Grasp> grasps = ProposeGrasps(scene.object, scene.gripper, source, &report);
-
-  // The independent check on the exact mesh, and what came from where.
-  const MeshSdf object(scene.object.mesh_O, "the object mesh");
-  const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
-  AntipodalCheckOptions check;
-  check.friction = source.friction;
-  std::vector<std::string> verdicts(grasps.size());
-  const Eigen::Isometry3d X_O0W = scene.object.X_WO0.inverse();
-  tbb::parallel_for(size_t{0}, grasps.size(), [&](size_t i) {
-    verdicts[i] =
-        CheckAntipodal(object, gripper, X_O0W * grasps[i].X_WG, grasps[i].width, check).reason;
-  });
-  std::map<std::string, int> by_source, by_part, by_verdict;
-  for (const Grasp& g : grasps) ++by_source[g.source], ++by_part[g.part.empty() ? "-" : g.part];
-  for (const std::string& v : verdicts) ++by_verdict[v];
-  std::printf("%-28s %zu of %d requested (%s)\n", "grasps", grasps.size(), source.count,
+int RunGraspsCommand(GraspsArguments a) {
+  a.request.progress = !a.quiet;
+  const GraspsRun run = ProposeGrasps(a.request);
+  const GraspSource& source = run.scene.grasps;
+  std::printf("%-28s %zu of %d requested (%s)\n", "grasps", run.grasps.size(), source.count,
               source.file.empty() ? source.detector.c_str() : source.file.c_str());
-  if (report.views.empty()) {
-    for (const auto& [name, n] : by_source) std::printf("  %-26s %d\n", name.c_str(), n);
+  if (run.report.views.empty()) {
+    for (const auto& [name, n] : run.by_source) std::printf("  %-26s %d\n", name.c_str(), n);
   }
-  for (const ViewReport& v : report.views) {
+  for (const ViewReport& v : run.report.views) {
     std::printf(
         "  %-40s %4d kept; %d planar, %d lifted and examined, dropped: %d under the "
         "support, %d holding a seen point, %d failing the mesh antipodal test\n",
@@ -358,21 +238,23 @@ int RunGrasps(const GraspsArguments& a) {
         v.failed_verification);
   }
   std::printf("%-28s", "parts");
-  for (const auto& [name, n] : by_part) std::printf(" %s %d", name.c_str(), n);
+  for (const auto& [name, n] : run.by_part) std::printf(" %s %d", name.c_str(), n);
+  const auto ok = run.by_verdict.find("ok");
   std::printf("\n%-28s %d of %zu pass (exact mesh, friction %.2f)", "antipodal check",
-              by_verdict["ok"], grasps.size(), source.friction);
-  for (const auto& [name, n] : by_verdict) {
+              ok == run.by_verdict.end() ? 0 : ok->second, run.grasps.size(), source.friction);
+  for (const auto& [name, n] : run.by_verdict) {
     if (name != "ok") std::printf(", %s %d", name.c_str(), n);
   }
   std::printf("\n");
 
   OutputFiles outputs;
-  outputs.AddText(a.out, GraspsToJson(grasps));
+  outputs.AddText(a.out, GraspsToJson(run.grasps));
   if (!a.export_ply.empty()) {
+    const GripperModel gripper(run.scene.gripper, run.scene.sdf.sample_spacing);
     outputs.Add(a.export_ply, [&](const std::string& temporary) {
-      WritePly(
-          GraspsVisualisation(scene.object.mesh_O.Transformed(scene.object.X_WO0), grasps, gripper),
-          temporary);
+      WritePly(GraspsVisualisation(run.scene.object.mesh_O.Transformed(run.scene.object.X_WO0),
+                                   run.grasps, gripper),
+               temporary);
     });
   }
   outputs.Commit();
@@ -449,29 +331,33 @@ int Main(int argc, char** argv) {
   CLI::App* filter_cmd = app.add_subcommand("filter", "decide which grasps are task-feasible");
   filter_cmd->add_option("scene", filter.scene, "scene file (YAML)")->required();
   filter_cmd->add_option("--out", filter.out, "result file (JSON)")->required();
-  AddFilterOptions(filter_cmd, &filter);
+  filter_cmd
+      ->add_option("--method", filter.request.method,
+                   "placement search: " + PlacementMethodList(" | "))
+      ->capture_default_str();
+  AddSettingsOptions(filter_cmd, &filter.request.settings, &filter.enums, &filter.quiet);
+  filter_cmd->add_flag("--all-placements", filter.request.method_settings.all_placements,
+                       "check every placement instead of stopping at the first feasible one");
+  filter_cmd->add_option("--export-ply", filter.export_ply,
+                         "also write a coloured PLY of the result");
+  AddSolverOptions(filter_cmd, &filter.request.method_settings, &filter.enums);
 
   CompareArguments compare;
   CLI::App* compare_cmd =
       app.add_subcommand("compare", "run several placement methods on the same grasps");
-  compare_cmd->add_option("scene", compare.filter.scene, "scene file (YAML)")->required();
+  compare_cmd->add_option("scene", compare.scene, "scene file (YAML)")->required();
   compare_cmd
-      ->add_option("--methods", compare.methods, "comma-separated methods, or all: " + MethodList())
+      ->add_option("--methods", compare.methods,
+                   "comma-separated methods, or all: " + PlacementMethodList(" | "))
       ->required();
-  compare_cmd->add_option("--out", compare.filter.out, "summary, one row per method (CSV)")
-      ->required();
+  compare_cmd->add_option("--out", compare.out, "summary, one row per method (CSV)")->required();
   compare_cmd->add_option("--per-grasp", compare.per_grasp, "one row per grasp and method (CSV)");
   compare_cmd
-      ->add_option("--reference-refinement", compare.refinement,
+      ->add_option("--reference-refinement", compare.request.reference_refinement,
                    "the reference is the discrete search at every step divided by this")
       ->capture_default_str();
-  compare_cmd->add_option("--mode", compare.filter.mode, "conservative | nominal")
-      ->capture_default_str();
-  compare_cmd->add_option("--d-safe", compare.filter.d_safe, "clearance margin [m]");
-  compare_cmd->add_option("--step-linear", compare.filter.step_linear, "linear step [m]");
-  compare_cmd->add_option("--step-angle", compare.filter.step_angle, "rotation step [rad]");
-  compare_cmd->add_flag("--quiet", compare.filter.quiet, "no progress bars");
-  AddSolverOptions(compare_cmd, &compare.filter);
+  AddSettingsOptions(compare_cmd, &compare.request.settings, &compare.enums, &compare.quiet);
+  AddSolverOptions(compare_cmd, &compare.request.method_settings, &compare.enums);
 
   std::string experiment_config, experiment_out, commit = "unknown";
   bool quiet = false;
@@ -497,21 +383,23 @@ int Main(int argc, char** argv) {
   demo_cmd->add_flag("--quiet", quiet, "no progress bars");
 
   GraspsArguments grasps;
+  GraspsRequest& proposal = grasps.request;
   CLI::App* grasps_cmd =
       app.add_subcommand("grasps", "propose grasp candidates on a scene's object or a mesh");
-  grasps_cmd->add_option("input", grasps.input, "scene file (YAML) or object mesh")->required();
+  grasps_cmd->add_option("input", proposal.input, "scene file (YAML) or object mesh")->required();
   grasps_cmd->add_option("--out", grasps.out, "grasps file (JSON, world frame)")->required();
-  grasps_cmd->add_option("--detector", grasps.detector,
+  grasps_cmd->add_option("--detector", proposal.detector,
                          "multiview | antipodal (default: the scene's, or multiview for a mesh)");
-  grasps_cmd->add_option("--count", grasps.count, "grasps wanted (default: the scene's, or 200)");
-  grasps_cmd->add_option("--seed", grasps.seed, "random seed (default: the scene's, or 0)");
-  grasps_cmd->add_option("--friction", grasps.friction, "Coulomb friction coefficient (0.5)");
-  grasps_cmd->add_option("--views", grasps.views, "multiview: views, one from the top (3)");
-  grasps_cmd->add_option("--kind", grasps.kind, "part labels: auto | mug | connector | none")
+  grasps_cmd->add_option("--count", proposal.count, "grasps wanted (default: the scene's, or 200)");
+  grasps_cmd->add_option("--seed", proposal.seed, "random seed (default: the scene's, or 0)");
+  grasps_cmd->add_option("--friction", proposal.friction, "Coulomb friction coefficient (0.5)");
+  grasps_cmd->add_option("--views", proposal.views, "multiview: views, one from the top (3)");
+  grasps_cmd
+      ->add_option("--kind", proposal.kind, "part labels: auto | " + NameList(kObjectKindNames))
       ->capture_default_str();
-  grasps_cmd->add_option("--gripper", grasps.gripper, "mesh input: gripper preset")
+  grasps_cmd->add_option("--gripper", proposal.gripper, "mesh input: gripper preset")
       ->capture_default_str();
-  grasps_cmd->add_option("--scale", grasps.scale, "mesh input: scale applied to the vertices")
+  grasps_cmd->add_option("--scale", proposal.scale, "mesh input: scale applied to the vertices")
       ->capture_default_str();
   grasps_cmd->add_option("--export-ply", grasps.export_ply,
                          "also write a PLY of the grippers coloured by view");
@@ -553,8 +441,8 @@ int Main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (*filter_cmd) return RunFilter(filter);
-    if (*compare_cmd) return RunCompare(compare);
+    if (*filter_cmd) return RunFilterCommand(filter);
+    if (*compare_cmd) return RunCompareCommand(compare);
     if (*experiment_cmd) {
       std::string files;
       for (const std::string& f :
@@ -572,11 +460,14 @@ int Main(int argc, char** argv) {
     if (*demo_cmd) return RunDemo(task, demo_out, quiet);
     if (*view_cmd) return RunView(view_result, view_out);
     if (*sense_cmd) return RunSense(sense);
-    if (*grasps_cmd) return RunGrasps(grasps);
+    if (*grasps_cmd) return RunGraspsCommand(grasps);
     if (*inspect_cmd) {
       if (!(scale > 0)) throw std::invalid_argument("--scale must be positive");
       return RunInspect(mesh_path, scale);
     }
+  } catch (const InvalidField& e) {
+    std::fprintf(stderr, "placegrasp: error: %s %s\n", Flag(e.field()).c_str(), e.problem().c_str());
+    return kInputError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "placegrasp: error: %s\n", e.what());
     return kInputError;

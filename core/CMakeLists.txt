@@ -1,87 +1,47 @@
-# placegrasp_core: geometry, meshes, SDFs, gripper, placing sets, scene files, grasps,
-# clearance constraints and the discrete filter. No solver headers here (DESIGN §4).
-add_library(placegrasp_core
-  antipodal_check.cc
-  antipodal_sampler.cc
-  atomic_file.cc
-  clearance.cc
-  composite_sdf.cc
-  cubic_grid_sdf.cc
-  depth_camera.cc
-  depth_image_io.cc
-  discrete_filter.cc
-  distance_transform.cc
-  environment.cc
-  exact_clearance.cc
-  grasp_importers.cc
-  grasp_proposals.cc
-  grasp_io.cc
-  grid_sdf.cc
-  gripper.cc
-  json_pose.cc
-  mesh_io.cc
-  mesh_report.cc
-  multiview_detector.cc
-  npy_array.cc
-  occupancy_sdf.cc
-  part_labels.cc
-  placement_problem.cc
-  placing_set.cc
-  point_cloud.cc
-  pose.cc
-  primitive_sdf.cc
-  procedural_meshes.cc
-  progress_bar.cc
-  result_output.cc
-  result_viewer.cc
-  sample_tree.cc
-  scene_loader.cc
-  sensed_geometry.cc
-  signed_distance_field.cc
-  simulated_camera.cc
-  task_filter.cc
-  triangle_mesh.cc
-  tsdf_volume.cc
-  yaml_file.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
-)
-target_include_directories(placegrasp_core PUBLIC ${PROJECT_SOURCE_DIR})
+# The model, one library per part, bottom-up (DESIGN §4). Each part links the parts it stands on
+# and may include only their headers: placegrasp_library checks every include before compiling.
+# No part includes a solver, physics or presentation header.
+function(core_part part)
+  cmake_parse_arguments(ARG "" "" "USES;CGAL;PUBLIC_LINK;PRIVATE_LINK" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cc)
+  set(cgal_sources)
+  foreach(file IN LISTS ARG_CGAL)
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${part}/${file})
+    list(APPEND cgal_sources ${CMAKE_CURRENT_SOURCE_DIR}/${part}/${file})
+  endforeach()
+  placegrasp_library(placegrasp_${part} FOLDER ${part} USES ${ARG_USES} SOURCES ${sources}
+    CGAL_SOURCES ${cgal_sources} PUBLIC_LINK ${ARG_PUBLIC_LINK} PRIVATE_LINK ${ARG_PRIVATE_LINK})
+endfunction()
 
-# CGAL stays in these two translation units: it is slow to compile and its -frounding-math
-# should not reach the hot loops of the other files.
-add_library(placegrasp_cgal OBJECT mesh_sdf.cc surface_reconstruction.cc)
-target_include_directories(placegrasp_cgal PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(placegrasp_cgal PRIVATE CGAL::CGAL Eigen3::Eigen placegrasp_cholmod)
-set_target_properties(placegrasp_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# util: progress bars, clocks, enum names, field errors.
+core_part(util)
+# geometry: poses, triangle meshes, mesh files and reports, procedural meshes.
+core_part(geometry USES placegrasp_util PUBLIC_LINK Eigen3::Eigen PRIVATE_LINK assimp::assimp)
+# io: the YAML reader, JSON poses, .npy arrays, atomic output files.
+core_part(io USES placegrasp_geometry PUBLIC_LINK yaml-cpp nlohmann_json::nlohmann_json)
+# sdf: the field interface, every field, distance transforms, the environment as one field.
+core_part(sdf USES placegrasp_io CGAL mesh_sdf.cc PRIVATE_LINK TBB::tbb)
+# sensing: cameras, depth and cloud files, TSDF fusion, Poisson reconstruction, sensed bodies.
+core_part(sensing USES placegrasp_sdf CGAL surface_reconstruction.cc
+  PRIVATE_LINK TBB::tbb PNG::PNG assimp::assimp placegrasp_cholmod)
+# grasps: grasps and their files, the gripper, detectors, the antipodal test, part labels.
+core_part(grasps USES placegrasp_sensing PRIVATE_LINK TBB::tbb)
+# placement: placing sets, clearance (Eq. 1c/1d), the exact check, the placement problem, the
+# PlacementSearch interface and the discrete search.
+core_part(placement USES placegrasp_grasps PRIVATE_LINK fcl TBB::tbb)
+# scene: the scene aggregate, its reader and writer, building its sensed parts, its grasps.
+core_part(scene USES placegrasp_placement PRIVATE_LINK TBB::tbb)
+# filter: the one loop over grasps (Eq. 1a-1e) given a PlacementSearch, and the result file.
+core_part(filter USES placegrasp_scene PRIVATE_LINK TBB::tbb)
+
 # CGAL 5.5's Poisson_reconstruction_function::Cell_hint::get() binds *nullptr to a reference on
 # its first call (in the header; the null cell then means "no hint"). UBSan's null check stops
 # every sanitizer run there, so that one check is off in this file (make sanitize).
-set_source_files_properties(surface_reconstruction.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=null)
-target_sources(placegrasp_core PRIVATE $<TARGET_OBJECTS:placegrasp_cgal>)
-target_link_libraries(placegrasp_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE fcl assimp::assimp yaml-cpp TBB::tbb PNG::PNG placegrasp_cholmod gmp mpfr)
+set_source_files_properties(sensing/surface_reconstruction.cc PROPERTIES COMPILE_OPTIONS
+  -fno-sanitize=null)
 
-# The viewer page's parts (three.js from npm, installed by `make deps` from the committed lock
-# file), embedded so that `placegrasp view` writes a page that opens from disk with no network.
-set(viewer_dir ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
-set(three_dir ${viewer_dir}/node_modules/three)
-set(viewer_files ${three_dir}/build/three.module.min.js
-  ${three_dir}/examples/jsm/controls/OrbitControls.js ${three_dir}/LICENSE ${viewer_dir}/viewer.js
-  ${viewer_dir}/view.html)
-foreach(file IN LISTS viewer_files)
-  if(NOT EXISTS ${file})
-    message(FATAL_ERROR "${file} is missing: run `make deps`, which runs npm ci in core/viewer")
-  endif()
-endforeach()
-set(viewer_assets "Three=${three_dir}/build/three.module.min.js"
-  "OrbitControls=${three_dir}/examples/jsm/controls/OrbitControls.js"
-  "ThreeLicense=${three_dir}/LICENSE" "ViewerScript=${viewer_dir}/viewer.js"
-  "PageTemplate=${viewer_dir}/view.html")
-string(REPLACE ";" "|" viewer_assets "${viewer_assets}")
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
-  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
-    "-DASSETS=${viewer_assets}" -P ${viewer_dir}/embed_assets.cmake
-  DEPENDS ${viewer_files} ${viewer_dir}/embed_assets.cmake
-  COMMENT "Embedding the viewer page's scripts"
-  VERBATIM)
+# Everything in core, for the executables and tests that use all of it.
+add_library(placegrasp_core INTERFACE)
+target_link_libraries(placegrasp_core INTERFACE placegrasp_filter)
+get_property(core_parts GLOBAL PROPERTY PLACEGRASP_ALLOWED_placegrasp_filter)
+set_property(GLOBAL PROPERTY PLACEGRASP_ALLOWED_placegrasp_core "${core_parts}")

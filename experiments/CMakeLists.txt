@@ -1,17 +1,6 @@
-# placegrasp_experiments: task scene generators, the ground-truth oracle and the published
-# experiments' runners.
-add_library(placegrasp_experiments
-  config_reading.cc
-  default_tasks.cc
-  experiment_runner.cc
-  ground_truth_oracle.cc
-  paper_experiment.cc
-  paper_metrics.cc
-  scene_building.cc
-  scene_sensing.cc
-  sensing_experiment.cc
-  solver_experiment.cc
-  task_scenarios.cc
-)
-target_link_libraries(placegrasp_experiments PUBLIC placegrasp_solvers placegrasp_core
-  PRIVATE yaml-cpp TBB::tbb)
+# placegrasp_experiments: the task fixtures (fixtures/: scenarios, default tasks, scene building,
+# simulated sensing), the evaluation (evaluation/: the exact geometric oracle and the paper's
+# metrics) and the runners of the published experiments (runners/), above solvers and core.
+file(GLOB_RECURSE experiment_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+placegrasp_library(placegrasp_experiments USES placegrasp_solvers placegrasp_core
+  SOURCES ${experiment_sources} PRIVATE_LINK yaml-cpp TBB::tbb)

@@ -11,19 +11,23 @@
 #include <string>
 #include <vector>
 
-#include "core/atomic_file.h"
-#include "core/environment.h"
-#include "core/grasp_proposals.h"
-#include "core/json_pose.h"
-#include "core/result_output.h"
-#include "core/result_viewer.h"
-#include "core/scene.h"
-#include "core/task_filter.h"
-#include "experiments/default_tasks.h"
-#include "experiments/experiment_runner.h"
-#include "solvers/solver_comparison.h"
-#include "solvers/solver_filter.h"
-#include "solvers/solver_registry.h"
+#include "core/io/atomic_file.h"
+#include "core/sdf/environment.h"
+#include "core/scene/grasp_proposals.h"
+#include "core/io/json_pose.h"
+#include "core/filter/result_json.h"
+#include "output/result_viewer.h"
+#include "core/scene/scene.h"
+#include "core/filter/filter_run.h"
+#include "core/geometry/mesh_io.h"
+#include "core/util/invalid_field.h"
+#include "core/placement/held_grasp.h"
+#include "output/result_mesh.h"
+#include "experiments/fixtures/default_tasks.h"
+#include "experiments/runners/experiment_runner.h"
+#include "experiments/runners/solver_comparison.h"
+#include "solvers/filter_request.h"
+#include "solvers/placement_methods.h"
 
 namespace py = pybind11;
 
@@ -143,13 +147,11 @@ Grasps GraspsFromArrays(const Array& poses, const Array& widths, const Array& qu
     g.X_WG = Pose(pose, what + " pose");
     g.width = widths.at(i);
     g.quality = qualities.at(i);
-    if (!(g.width >= 0 && g.width <= scene.gripper.max_opening)) {
-      throw std::invalid_argument(what + ": width " + std::to_string(g.width) +
-                                  " m is outside [0, " + std::to_string(scene.gripper.max_opening) +
-                                  "], the gripper's opening");
-    }
-    if (!(g.quality >= 0 && g.quality <= 1)) {
-      throw std::invalid_argument(what + ": quality must be in [0, 1]");
+    try {
+      CheckGraspWidth(g.width, scene.gripper.max_opening);
+      CheckGraspQuality(g.quality);
+    } catch (const InvalidField& e) {
+      throw std::invalid_argument(what + ": " + e.what());
     }
     out.grasps.push_back(g);
   }
@@ -157,57 +159,70 @@ Grasps GraspsFromArrays(const Array& poses, const Array& widths, const Array& qu
 }
 
 // One filter run with the scene it ran on, for the result file and the viewer.
-struct FilterRun {
+struct SceneRun {  // exposed as FilterRun
   Scene scene;
-  TaskFilterRun run;
-  std::string method;
+  FilterRun run;
 
-  nlohmann::json Json() const { return ResultToJson(scene, run, method); }
+  nlohmann::json Json() const { return ResultToJson(scene, run); }
   const GraspDecision& decision(size_t i) const { return run.filter.decisions[i]; }
   size_t size() const { return run.grasps.size(); }
 };
 
 // One pose of every grasp's witness, N x 4 x 4 (NaN rows for grasps without one).
-py::array_t<double> WitnessPoses(const FilterRun& r, Eigen::Isometry3d Witness::*pose) {
+py::array_t<double> WitnessPoses(const SceneRun& r, Eigen::Isometry3d Witness::*pose) {
   return PosesArray(r.size(), [&](size_t i) -> std::optional<Eigen::Isometry3d> {
-    if (!r.decision(i).witness) return std::nullopt;
-    return (*r.decision(i).witness).*pose;
+    if (!r.decision(i).witness()) return std::nullopt;
+    return (*r.decision(i).witness()).*pose;
   });
 }
 
-FilterRun Filter(const Scene& scene, const std::optional<Grasps>& grasps, const std::string& method,
-                 const std::string& mode, std::optional<double> d_safe,
-                 std::optional<double> step_linear, std::optional<double> step_angle,
-                 bool all_placements, const SolverOptions& solver, const std::string& objective,
-                 const std::string& solver_field, bool progress) {
-  TaskFilterOptions options;
-  options.mode = ClearanceModeFromString(mode);
-  options.d_safe = d_safe;
-  options.step_linear = step_linear;
-  options.step_angle = step_angle;
-  options.all_placements = all_placements;
-  options.progress = progress;
-  FilterMethod filter_method;
-  filter_method.name = method;
-  filter_method.solver = solver;
-  filter_method.problem.objective = PlacementObjectiveFromString(objective);
-  filter_method.field = SolverFieldFromString(solver_field);
-  std::vector<Grasp> candidates = grasps ? grasps->grasps : CandidateGrasps(scene);
-  FilterRun out{scene, {}, method};
-  out.run = RunFilterMethod(scene, std::move(candidates), options, filter_method);
-  return out;
+// The keywords of filter() and compare() that the command line's flags map to (the parity
+// test, python/tests/test_parity.py, holds the two together): the run's overrides and the
+// method's settings, each keyword a request field of the same name.
+FilterSettings MakeSettings(const std::string& mode, std::optional<double> d_safe,
+                            std::optional<double> step_linear, std::optional<double> step_angle,
+                            bool progress) {
+  FilterSettings settings;
+  settings.mode = FieldValue(kClearanceModeNames, mode, "mode");
+  settings.d_safe = d_safe;
+  settings.step_linear = step_linear;
+  settings.step_angle = step_angle;
+  settings.progress = progress;
+  return settings;
 }
 
-SolverOptions MakeSolverOptions(int max_iterations, double max_seconds, double tolerance,
-                                int starts, const std::string& local) {
-  SolverOptions o;
-  o.max_iterations = max_iterations;
-  o.max_seconds = max_seconds;
-  o.tolerance = tolerance;
-  o.starts = starts;
-  o.local = local;
-  o.Validate();
-  return o;
+MethodSettings MakeMethodSettings(bool all_placements, const std::string& objective,
+                                  double margin_cap, double buffer,
+                                  const std::string& solver_field, int max_iterations,
+                                  double max_seconds, double tolerance, int starts,
+                                  const std::string& local) {
+  MethodSettings m;
+  m.all_placements = all_placements;
+  m.problem.objective = FieldValue(kPlacementObjectiveNames, objective, "objective");
+  m.problem.margin_cap = margin_cap;
+  m.problem.buffer = buffer;
+  m.field = FieldValue(kSolverFieldNames, solver_field, "solver_field");
+  m.solver.max_iterations = max_iterations;
+  m.solver.max_seconds = max_seconds;
+  m.solver.tolerance = tolerance;
+  m.solver.starts = starts;
+  m.solver.local = local;
+  return m;
+}
+
+py::dict PerGraspDict(const GraspComparison& row) {
+  py::dict d;
+  d["grasp_id"] = row.grasp_id;
+  d["method"] = row.method;
+  d["status"] = row.status;
+  d["feasible"] = row.feasible;
+  d["reference_feasible"] = row.reference_feasible;
+  d["clearance"] = row.clearance;
+  d["theta"] = std::vector<double>(row.theta.data(), row.theta.data() + row.theta.size());
+  d["iterations"] = row.iterations;
+  d["sdf_evaluations"] = row.sdf_evaluations;
+  d["ms"] = row.ms;
+  return d;
 }
 
 py::dict SummaryDict(const MethodSummary& m) {
@@ -243,20 +258,6 @@ PYBIND11_MODULE(placegrasp, m) {
       "and radians. Bad input raises ValueError with the command line's sentence.";
   m.attr("__version__") = "0.1.0";
 
-  const SolverOptions defaults;
-  py::class_<SolverOptions>(m, "SolverOptions", "Settings of the continuous solvers.")
-      .def_readonly("max_iterations", &SolverOptions::max_iterations)
-      .def_readonly("max_seconds", &SolverOptions::max_seconds)
-      .def_readonly("tolerance", &SolverOptions::tolerance)
-      .def_readonly("starts", &SolverOptions::starts)
-      .def_readonly("local", &SolverOptions::local);
-  m.def("solver_options", &MakeSolverOptions, py::arg("max_iterations") = defaults.max_iterations,
-        py::arg("max_seconds") = defaults.max_seconds, py::arg("tolerance") = defaults.tolerance,
-        py::arg("starts") = defaults.starts, py::arg("local") = defaults.local,
-        "Continuous solver settings: iterations per local solve, seconds per grasp, convergence "
-        "tolerance, the hybrid's seeds and the local refiner. Raises ValueError when out of "
-        "range.");
-
   py::class_<Scene>(m, "Scene", "A task: object at x0, environment, placing set S_f, gripper.")
       .def_static(
           "load", [](const std::string& path, bool progress) { return LoadScene(path, progress); },
@@ -271,9 +272,7 @@ PYBIND11_MODULE(placegrasp, m) {
       .def_property(
           "d_safe", [](const Scene& s) { return s.d_safe; },
           [](Scene& s, double d) {
-            if (!(d >= 0) || !std::isfinite(d)) {
-              throw std::invalid_argument("d_safe must be a finite distance ≥ 0 in metres");
-            }
+            CheckDSafe(d);
             s.d_safe = d;
           },
           "The clearance margin [m] the filter requires at g0 and g_f.")
@@ -306,10 +305,7 @@ PYBIND11_MODULE(placegrasp, m) {
           "gripper_mesh",
           [](const Scene& s, double width, const Array& pose) {
             const GripperModel gripper(s.gripper, s.sdf.sample_spacing);
-            if (!(width >= 0 && width <= s.gripper.max_opening)) {
-              throw std::invalid_argument("width must be in [0, " +
-                                          std::to_string(s.gripper.max_opening) + "] m");
-            }
+            CheckGraspWidth(width, s.gripper.max_opening);
             return MeshArrays(gripper.Mesh(width).Transformed(Pose(pose, "gripper pose")));
           },
           py::arg("width"), py::arg("pose"),
@@ -445,18 +441,20 @@ PYBIND11_MODULE(placegrasp, m) {
       "Proposes grasps on the scene's object at x0 with the antipodal sampler or the multi-view "
       "detector, as `placegrasp grasps` does.");
 
-  py::class_<FilterRun>(m, "FilterRun", "What one filter run decided, grasp by grasp.")
-      .def("__len__", &FilterRun::size)
-      .def_readonly("method", &FilterRun::method, "The placement search that decided.")
+  py::class_<SceneRun>(m, "FilterRun", "What one filter run decided, grasp by grasp.")
+      .def("__len__", &SceneRun::size)
+      .def_property_readonly(
+          "method", [](const SceneRun& r) { return r.run.method; },
+          "The placement search that decided.")
       .def_property_readonly(
           "feasible",
-          [](const FilterRun& r) {
+          [](const SceneRun& r) {
             return VectorArray<bool>(r.size(), [&](size_t i) { return r.decision(i).feasible(); });
           },
           "Task-feasible mask (N booleans).")
       .def_property_readonly(
           "reasons",
-          [](const FilterRun& r) {
+          [](const SceneRun& r) {
             std::vector<std::string> out;
             for (const GraspDecision& d : r.run.filter.decisions)
               out.push_back(ToString(d.verdict));
@@ -465,55 +463,55 @@ PYBIND11_MODULE(placegrasp, m) {
           "Per grasp: ok, pick_collision or no_feasible_placement.")
       .def_property_readonly(
           "pick_clearance",
-          [](const FilterRun& r) {
+          [](const SceneRun& r) {
             return VectorArray<double>(r.size(),
                                        [&](size_t i) { return r.decision(i).pick_clearance; });
           },
           "Clearance estimate [m] at g0, per grasp.")
       .def_property_readonly(
           "place_clearance",
-          [](const FilterRun& r) {
+          [](const SceneRun& r) {
             return VectorArray<double>(r.size(), [&](size_t i) {
-              return r.decision(i).witness ? r.decision(i).witness->place_clearance : kNaN;
+              return r.decision(i).witness() ? r.decision(i).witness()->place_clearance : kNaN;
             });
           },
           "Clearance [m] at the witness g_f, per grasp (NaN without one).")
       .def_property_readonly(
           "g0",
-          [](const FilterRun& r) {
+          [](const SceneRun& r) {
             return PosesArray(r.size(), [&](size_t i) { return r.run.grasps[i].X_WG; });
           },
           "N x 4 x 4 grasp poses at x0.")
       .def_property_readonly(
-          "g_f", [](const FilterRun& r) { return WitnessPoses(r, &Witness::X_WGf); },
+          "g_f", [](const SceneRun& r) { return WitnessPoses(r, &Witness::X_WGf); },
           "N x 4 x 4 witness gripper poses g_f (NaN without one).")
       .def_property_readonly(
-          "x_f", [](const FilterRun& r) { return WitnessPoses(r, &Witness::X_WOf); },
+          "x_f", [](const SceneRun& r) { return WitnessPoses(r, &Witness::X_WOf); },
           "N x 4 x 4 witness object poses x_f (NaN without one).")
       .def_property_readonly(
           "selected",
-          [](const FilterRun& r) -> std::optional<int> {
+          [](const SceneRun& r) -> std::optional<int> {
             if (r.run.filter.selected < 0) return std::nullopt;
             return r.run.filter.selected;
           },
           "Index of the executed grasp (max quality among the feasible), or None.")
       .def_property_readonly(
-          "grasps", [](const FilterRun& r) { return Grasps{r.run.grasps}; }, "The grasps decided.")
+          "grasps", [](const SceneRun& r) { return Grasps{r.run.grasps}; }, "The grasps decided.")
       .def_property_readonly(
           "placements",
-          [](const FilterRun& r) {
+          [](const SceneRun& r) {
             return PosesArray(r.run.placements.size(),
                               [&](size_t i) { return r.run.placements[i].X_WOf; });
           },
           "P x 4 x 4 sampled placing set X_WOf of the run.")
       .def_property_readonly(
-          "d_safe", [](const FilterRun& r) { return r.run.d_safe; }, "The margin used [m].")
+          "d_safe", [](const SceneRun& r) { return r.run.d_safe; }, "The margin used [m].")
       .def_property_readonly(
-          "mode", [](const FilterRun& r) { return std::string(ToString(r.run.mode)); },
+          "mode", [](const SceneRun& r) { return std::string(ToString(r.run.mode)); },
           "conservative or nominal.")
       .def_property_readonly(
           "timings",
-          [](const FilterRun& r) {
+          [](const SceneRun& r) {
             py::dict d;
             d["grid_build_s"] = r.run.grid_seconds;
             d["filter_s"] = r.run.filter.seconds;
@@ -523,7 +521,7 @@ PYBIND11_MODULE(placegrasp, m) {
           "Seconds spent building the grid, filtering, and in all.")
       .def(
           "field",
-          [](const FilterRun& r) {
+          [](const SceneRun& r) {
             return Field{r.run.grid ? std::shared_ptr<const SignedDistanceField>(r.run.grid)
                                     : r.run.exact_field,
                          r.run.grid ? "grid" : "exact environment"};
@@ -531,19 +529,19 @@ PYBIND11_MODULE(placegrasp, m) {
           "The field the clearance checks read: the run's grid, or the exact field without one.")
       .def(
           "placement_clearances",
-          [](const FilterRun& r, int grasp) {
+          [](const SceneRun& r, int grasp) {
             if (grasp < 0 || grasp >= static_cast<int>(r.size())) {
               throw std::invalid_argument("grasp index " + std::to_string(grasp) +
                                           " is outside [0, " + std::to_string(r.size()) + ")");
             }
             const Grasp& g = r.run.grasps[grasp];
             const PreparedGripper prepared = r.run.checker->Prepare(g.width);
-            const Eigen::Isometry3d X_O0G = r.scene.object.X_WO0.inverse() * g.X_WG;
+            const HeldGrasp held(r.scene.object.X_WO0, g.X_WG);
             py::array_t<double> out(static_cast<py::ssize_t>(r.run.placements.size()));
             double* d = out.mutable_data();
             py::gil_scoped_release release;
             for (size_t i = 0; i < r.run.placements.size(); ++i) {
-              d[i] = r.run.checker->Clearance(prepared, r.run.placements[i].X_WOf * X_O0G);
+              d[i] = r.run.checker->Clearance(prepared, held.GripperAt(r.run.placements[i].X_WOf));
             }
             return out;
           },
@@ -551,72 +549,121 @@ PYBIND11_MODULE(placegrasp, m) {
           "Clearance estimate [m] of one grasp at g_f = x_f x0^-1 g0 for every sampled x_f "
           "(the run's mode; compare with d_safe).")
       .def(
-          "to_json", [](const FilterRun& r) { return r.Json().dump(1); },
+          "to_json", [](const SceneRun& r) { return r.Json().dump(1); },
           "The result file's text (README 'Result format').")
       .def(
           "write",
-          [](const FilterRun& r, const std::string& path) {
+          [](const SceneRun& r, const std::string& path) {
             OutputFiles out;
             out.AddText(path, r.Json().dump(1) + "\n");
             out.Commit();
           },
           py::arg("path"), "Writes the result file (whole or not at all).")
       .def(
+          "write_ply",
+          [](const SceneRun& r, const std::string& path) {
+            OutputFiles out;
+            out.Add(path, [&](const std::string& temporary) {
+              WritePly(ResultVisualisation(r.scene, r.run), temporary);
+            });
+            out.Commit();
+          },
+          py::arg("path"),
+          "Writes the coloured PLY of the run (`placegrasp filter --export-ply`).")
+      .def(
           "write_view",
-          [](const FilterRun& r, const std::string& path) {
+          [](const SceneRun& r, const std::string& path) {
             OutputFiles out;
             out.AddText(path, ResultViewerPage(r.scene, r.Json(), "placegrasp: " + path));
             out.Commit();
           },
           py::arg("path"), "Writes the self-contained viewer page (HTML) of this run.");
 
-  m.def("filter", &Filter, py::arg("scene"), py::arg("grasps") = py::none(),
-        py::arg("method") = "discrete", py::arg("mode") = "conservative",
-        py::arg("d_safe") = py::none(), py::arg("step_linear") = py::none(),
-        py::arg("step_angle") = py::none(), py::arg("all_placements") = false,
-        py::arg("solver") = SolverOptions{}, py::arg("objective") = "max-margin",
-        py::arg("solver_field") = "cubic", py::arg("progress") = false,
-        py::call_guard<py::gil_scoped_release>(),
-        "Decides which grasps are task-feasible (`placegrasp filter`): the scene's candidates, "
-        "or `grasps`; `method` is discrete or a continuous solver (solver_names()); `solver` "
-        "from solver_options().");
+  const FilterSettings settings;
+  const MethodSettings method;
+  m.def(
+      "filter",
+      [](const Scene& scene, const std::optional<Grasps>& grasps, const std::string& method,
+         const std::string& mode, std::optional<double> d_safe, std::optional<double> step_linear,
+         std::optional<double> step_angle, bool all_placements, const std::string& objective,
+         double margin_cap, double buffer, const std::string& solver_field, int max_iterations,
+         double max_seconds, double tolerance, int starts, const std::string& local,
+         bool progress) {
+        FilterRequest request;
+        request.method = method;
+        request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, progress);
+        request.method_settings =
+            MakeMethodSettings(all_placements, objective, margin_cap, buffer, solver_field,
+                               max_iterations, max_seconds, tolerance, starts, local);
+        request.Validate();
+        SceneRun out{scene, {}};
+        out.run = RunFilter(scene, grasps ? grasps->grasps : CandidateGrasps(scene), request);
+        return out;
+      },
+      py::arg("scene"), py::arg("grasps") = py::none(), py::arg("method") = kDiscreteMethod,
+      py::arg("mode") = ToString(settings.mode), py::arg("d_safe") = py::none(),
+      py::arg("step_linear") = py::none(), py::arg("step_angle") = py::none(),
+      py::arg("all_placements") = method.all_placements,
+      py::arg("objective") = ToString(method.problem.objective),
+      py::arg("margin_cap") = method.problem.margin_cap, py::arg("buffer") = method.problem.buffer,
+      py::arg("solver_field") = ToString(method.field),
+      py::arg("max_iterations") = method.solver.max_iterations,
+      py::arg("max_seconds") = method.solver.max_seconds,
+      py::arg("tolerance") = method.solver.tolerance, py::arg("starts") = method.solver.starts,
+      py::arg("local") = method.solver.local, py::arg("progress") = false,
+      py::call_guard<py::gil_scoped_release>(),
+      "Decides which grasps are task-feasible (`placegrasp filter`; every flag is a keyword of "
+      "the same name): the scene's candidates, or `grasps`; `method` is discrete or a "
+      "continuous solver (solver_names()).");
 
-  m.def("solver_names", &PlacementSolverNames, "Every placement method's name.");
+  m.def("solver_names", &PlacementMethodNames, "Every placement method's name.");
   m.def("default_task_names", &DefaultTaskNames, "The built-in tasks' names.");
 
   m.def(
       "compare",
-      [](const Scene& s, const std::vector<std::string>& methods, double refinement,
-         const std::string& mode, const SolverOptions& solver, bool progress) {
-        TaskFilterOptions options;
-        options.mode = ClearanceModeFromString(mode);
-        ComparisonOptions comparison;
-        comparison.methods = methods;
-        comparison.solver = solver;
-        comparison.reference_refinement = refinement;
-        comparison.progress = progress;
-        comparison.Validate();
+      [](const Scene& scene, const std::vector<std::string>& methods, double reference_refinement,
+         const std::string& mode, std::optional<double> d_safe, std::optional<double> step_linear,
+         std::optional<double> step_angle, const std::string& objective, double margin_cap,
+         double buffer, const std::string& solver_field, int max_iterations, double max_seconds,
+         double tolerance, int starts, const std::string& local, bool progress) {
+        CompareRequest request;
+        request.methods = methods;
+        request.reference_refinement = reference_refinement;
+        request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, progress);
+        request.method_settings =
+            MakeMethodSettings(false, objective, margin_cap, buffer, solver_field, max_iterations,
+                               max_seconds, tolerance, starts, local);
         ComparisonResult result;
         {
           py::gil_scoped_release release;
-          const TaskFilterRun run = PrepareTaskFilter(s, CandidateGrasps(s), options);
-          result = CompareMethods(s, run, comparison);
+          result = RunComparison(scene, CandidateGrasps(scene), request);
         }
         py::list summaries;
         for (const MethodSummary& m : result.summaries) summaries.append(SummaryDict(m));
+        py::list per_grasp;
+        for (const GraspComparison& row : result.per_grasp) per_grasp.append(PerGraspDict(row));
         py::dict out;
         out["reference"] = py::dict(py::arg("placements") = result.reference.placements,
                                     py::arg("feasible") = result.reference.feasible_count,
                                     py::arg("seconds") = result.reference.seconds);
         out["methods"] = summaries;
+        out["per_grasp"] = per_grasp;
         return out;
       },
-      py::arg("scene"), py::arg("methods"), py::arg("refinement") = 10.0,
-      py::arg("mode") = "conservative", py::arg("solver") = SolverOptions{},
-      py::arg("progress") = false,
+      py::arg("scene"), py::arg("methods"), py::arg("reference_refinement") = 10.0,
+      py::arg("mode") = ToString(settings.mode), py::arg("d_safe") = py::none(),
+      py::arg("step_linear") = py::none(), py::arg("step_angle") = py::none(),
+      py::arg("objective") = ToString(method.problem.objective),
+      py::arg("margin_cap") = method.problem.margin_cap, py::arg("buffer") = method.problem.buffer,
+      py::arg("solver_field") = ToString(method.field),
+      py::arg("max_iterations") = method.solver.max_iterations,
+      py::arg("max_seconds") = method.solver.max_seconds,
+      py::arg("tolerance") = method.solver.tolerance, py::arg("starts") = method.solver.starts,
+      py::arg("local") = method.solver.local, py::arg("progress") = false,
       "Runs several methods on the scene's grasps against the discrete search at steps / "
-      "refinement (`placegrasp compare`): {'reference': {...}, 'methods': [one dict per "
-      "method, the summary.csv columns]}.");
+      "reference_refinement (`placegrasp compare`; every flag is a keyword of the same name): "
+      "{'reference': {...}, 'methods': [one dict per method, the summary.csv columns], "
+      "'per_grasp': [one dict per grasp and method, the per_grasp.csv columns]}.");
 
   m.def("run_experiment", &RunExperiment, py::arg("config"), py::arg("out_dir"),
         py::arg("commit") = "python", py::arg("progress") = false,

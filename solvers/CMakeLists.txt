@@ -1,15 +1,13 @@
 # placegrasp_solvers: one PlacementSolver interface and its backends, each in its own file; a
 # backend's library is linked PRIVATE to it (DESIGN §4). A backend whose library is missing is
 # replaced by an UnavailableSolver that says what to install.
-add_library(placegrasp_solvers
-  discrete_search_solver.cc
+placegrasp_library(placegrasp_solvers USES placegrasp_core PRIVATE_LINK TBB::tbb SOURCES
+  continuous_search.cc
+  filter_request.cc
   hybrid_solver.cc
+  placement_methods.cc
   placement_solver.cc
-  solver_comparison.cc
-  solver_filter.cc
-  solver_registry.cc
 )
-target_link_libraries(placegrasp_solvers PUBLIC placegrasp_core PRIVATE TBB::tbb)
 
 if(PLACEGRASP_WITH_IPOPT)
   target_sources(placegrasp_solvers PRIVATE ipopt_solver.cc)

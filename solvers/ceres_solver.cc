@@ -69,7 +69,7 @@ SolverResult CeresSolver::Search(const PlacementProblem& problem,
   SolverResult result = ClassifyPoint(problem, theta, static_cast<int>(summary.iterations.size()),
                                       hit_limit, "Ceres: " + summary.message);
   if (summary.termination_type == ceres::FAILURE && !result.feasible()) {
-    result.status = SolverStatus::kFailed;
+    result.status = SearchStatus::kFailed;
   }
   return result;
 }

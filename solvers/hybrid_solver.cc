@@ -4,16 +4,16 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "solvers/solver_registry.h"
+#include "solvers/placement_methods.h"
 
 namespace placegrasp {
 
 HybridSolver::HybridSolver(SolverOptions options) : options_(std::move(options)) {
-  if (options_.local == "hybrid" || options_.local == "discrete") {
+  local_ = MakeLocalRefiner(options_, name());
+  if (!local_) {
     throw std::invalid_argument("the hybrid's local solver must be a continuous method, got '" +
                                 options_.local + "'");
   }
-  local_ = MakePlacementSolver(options_.local, options_);
 }
 
 bool HybridSolver::available() const { return local_->available(); }
@@ -37,7 +37,7 @@ SolverResult HybridSolver::Search(const PlacementProblem& problem,
     // The checker decides each seed exactly as the discrete search would, so the hybrid is
     // never worse than the discrete search at the seeds' steps.
     if (problem.VerifiedFeasible(placement.theta)) {
-      result.status = SolverStatus::kFeasible;
+      result.status = SearchStatus::kFeasible;
       result.theta = placement.theta;
       result.message = "seed " + std::to_string(placement.index) + " is clear";
       return result;
@@ -47,13 +47,13 @@ SolverResult HybridSolver::Search(const PlacementProblem& problem,
   const size_t refined = std::min<size_t>(options_.starts, seeds.size());
   std::partial_sort(seeds.begin(), seeds.begin() + refined, seeds.end(),
                     [](const Seed& a, const Seed& b) { return a.smallest > b.smallest; });
-  result.status = SolverStatus::kInfeasible;
+  result.status = SearchStatus::kInfeasible;
   result.message = "no seed is clear";
   for (size_t s = 0; s < refined; ++s) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
     if (elapsed > options_.max_seconds) {
-      result.status = SolverStatus::kLimitReached;
+      result.status = SearchStatus::kLimitReached;
       result.message += "; max_seconds reached";
       break;
     }
@@ -63,7 +63,7 @@ SolverResult HybridSolver::Search(const PlacementProblem& problem,
                      " with " + local_->name() + ": " + local.message;
     if (result.theta.size() == 0) result.theta = local.theta;
     if (local.feasible()) {
-      result.status = SolverStatus::kFeasible;
+      result.status = SearchStatus::kFeasible;
       result.theta = local.theta;
       return result;
     }

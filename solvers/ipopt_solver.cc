@@ -190,7 +190,7 @@ SolverResult IpoptSolver::Search(const PlacementProblem& problem,
       tnlp->stopped_done() ? "Ipopt stopped: nothing left to gain" : Describe(status);
   if (theta.size() == 0) theta = start;
   SolverResult result = ClassifyPoint(problem, theta, iterations, hit_limit, description);
-  if (status < 0 && !hit_limit && !result.feasible()) result.status = SolverStatus::kFailed;
+  if (status < 0 && !hit_limit && !result.feasible()) result.status = SearchStatus::kFailed;
   return result;
 }
 

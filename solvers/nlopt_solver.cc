@@ -5,7 +5,7 @@
 #include <nlopt.hpp>
 #include <string>
 
-#include "solvers/solver_registry.h"
+#include "solvers/placement_methods.h"
 
 namespace placegrasp {
 namespace {
@@ -110,8 +110,9 @@ NloptSolver::NloptSolver(NloptAlgorithm algorithm, std::string name, SolverOptio
     : algorithm_(algorithm), name_(std::move(name)), options_(std::move(options)) {}
 
 bool NloptSolver::thread_safe() const {
-  return algorithm_ != NloptAlgorithm::kDirect || options_.local.empty() ||
-         options_.local == name() || MakePlacementSolver(options_.local, options_)->thread_safe();
+  if (algorithm_ != NloptAlgorithm::kDirect) return true;
+  const auto refiner = MakeLocalRefiner(options_, name());
+  return !refiner || refiner->thread_safe();
 }
 
 SolverResult NloptSolver::Search(const PlacementProblem& problem,
@@ -202,10 +203,11 @@ SolverResult NloptSolver::Direct(const PlacementProblem& problem,
   SolverResult result =
       ClassifyPoint(problem, theta, callbacks.evaluations,
                     r == nlopt::MAXEVAL_REACHED || r == nlopt::MAXTIME_REACHED, message);
-  if (result.feasible() || options_.local.empty() || options_.local == name()) return result;
+  if (result.feasible()) return result;
   // Polish DIRECT's best point with the local refiner.
-  const SolverResult polished =
-      MakePlacementSolver(options_.local, options_)->Solve(problem, theta);
+  const auto refiner = MakeLocalRefiner(options_, name());
+  if (!refiner) return result;
+  const SolverResult polished = refiner->Solve(problem, theta);
   SolverResult out = polished;
   out.iterations += result.iterations;
   out.message = result.message + "; then " + options_.local + ": " + polished.message;

@@ -6,45 +6,18 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace placegrasp {
+#include "core/util/invalid_field.h"
 
-const char* ToString(SolverStatus status) {
-  switch (status) {
-    case SolverStatus::kFeasible:
-      return "feasible";
-    case SolverStatus::kInfeasible:
-      return "infeasible";
-    case SolverStatus::kRejectedByVerification:
-      return "rejected_by_verification";
-    case SolverStatus::kLimitReached:
-      return "limit_reached";
-    case SolverStatus::kFailed:
-      return "failed";
-  }
-  return "?";
-}
+namespace placegrasp {
 
 void SolverOptions::Validate() const {
   if (max_iterations < 1) {
-    throw std::invalid_argument("solver max_iterations must be at least 1, got " +
-                                std::to_string(max_iterations));
+    throw InvalidField("max_iterations", "must be at least 1, got " + std::to_string(max_iterations));
   }
-  if (!(max_seconds > 0)) {
-    throw std::invalid_argument("solver max_seconds must be positive, got " +
-                                std::to_string(max_seconds));
-  }
-  if (!(tolerance > 0) || !std::isfinite(tolerance)) {
-    throw std::invalid_argument("solver tolerance must be positive and finite, got " +
-                                std::to_string(tolerance));
-  }
-  for (double step : discrete_steps) {
-    if (!(step > 0) || !std::isfinite(step)) {
-      throw std::invalid_argument("discrete step must be positive, got " + std::to_string(step));
-    }
-  }
-  if (starts < 1) {
-    throw std::invalid_argument("solver starts must be at least 1, got " + std::to_string(starts));
-  }
+  RequirePositive(max_seconds, "max_seconds");
+  RequirePositive(tolerance, "tolerance");
+  for (double step : discrete_steps) CheckStep(step, "discrete_steps");
+  if (starts < 1) throw InvalidField("starts", "must be at least 1, got " + std::to_string(starts));
 }
 
 std::string FormatTheta(const Eigen::VectorXd& theta) {
@@ -89,9 +62,9 @@ SolverResult ClassifyPoint(const PlacementProblem& problem, const Eigen::VectorX
   m << message << "; smallest constraint " << smallest << " m at θ = " << FormatTheta(result.theta);
   result.message = m.str();
   if (smallest >= -kConstraintTolerance) {
-    result.status = SolverStatus::kFeasible;
+    result.status = SearchStatus::kFeasible;
   } else {
-    result.status = hit_limit ? SolverStatus::kLimitReached : SolverStatus::kInfeasible;
+    result.status = hit_limit ? SearchStatus::kLimitReached : SearchStatus::kInfeasible;
   }
   return result;
 }
@@ -102,7 +75,7 @@ SolverResult PlacementSolver::Solve(const PlacementProblem& problem,
   const long evaluations_before = problem.sdf_evaluations();
   SolverResult result;
   if (!available()) {
-    result.status = SolverStatus::kFailed;
+    result.status = SearchStatus::kFailed;
     result.message = unavailable_reason();
   } else if (start.size() != 0 && start.size() != problem.num_parameters()) {
     throw std::invalid_argument("a start θ needs " + std::to_string(problem.num_parameters()) +
@@ -117,7 +90,7 @@ SolverResult PlacementSolver::Solve(const PlacementProblem& problem,
     if (!result.feasible() && verified) {
       // The backend stopped short of its own constraints (which ask for a buffer beyond the
       // check), yet the check accepts its point: the check decides.
-      result.status = SolverStatus::kFeasible;
+      result.status = SearchStatus::kFeasible;
       result.message += "; the verifying check accepts this θ";
     } else if (result.feasible() && !verified) {
       std::ostringstream m;
@@ -125,11 +98,11 @@ SolverResult PlacementSolver::Solve(const PlacementProblem& problem,
       m << name() << " ended at θ = " << FormatTheta(result.theta)
         << ", which meets its constraints, but the verifying check gives clearance "
         << result.clearance << " m against d_safe " << problem.d_safe() << " m";
-      result.status = SolverStatus::kRejectedByVerification;
+      result.status = SearchStatus::kRejectedByVerification;
       result.message = m.str();
     }
   } else if (result.feasible()) {
-    result.status = SolverStatus::kFailed;
+    result.status = SearchStatus::kFailed;
     result.message = name() + " claimed a placement without a valid θ";
   }
   result.sdf_evaluations = problem.sdf_evaluations() - evaluations_before;

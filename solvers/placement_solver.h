@@ -4,20 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "core/placement_problem.h"
+#include "core/placement/placement_problem.h"
+#include "core/placement/placement_search.h"
 
 namespace placegrasp {
-
-/// How a search ended. Only kFeasible means task-feasible, and only after the verifying
-/// checker confirmed the point (PlacementSolver::Solve).
-enum class SolverStatus {
-  kFeasible,                ///< a θ that passed the verifying clearance check
-  kInfeasible,              ///< the backend ended at a point that violates the constraints
-  kRejectedByVerification,  ///< the backend's point met its constraints; the check refused it
-  kLimitReached,            ///< iteration or time cap hit before a feasible point was found
-  kFailed,                  ///< numerical failure or backend not available (see message)
-};
-const char* ToString(SolverStatus status);
 
 /// Options shared by the backends; each reads what applies to it.
 struct SolverOptions {
@@ -26,29 +16,29 @@ struct SolverOptions {
   /// Convergence tolerance (relative, on θ and the objective; absolute on constraints, metres).
   double tolerance = 1e-6;
   /// Steps per placing-set factor for the discrete search and the hybrid's seeds; empty means
-  /// the set's own steps (the hybrid then uses twice them, see hybrid_solver.h).
+  /// the run's steps for the discrete search and twice them for the hybrid's seeds.
   std::vector<double> discrete_steps;
   int starts = 3;                     ///< hybrid: seeds refined (best first)
   std::string local = "nlopt-slsqp";  ///< hybrid and nlopt-direct: the local refiner
-  /// @throws std::invalid_argument naming the field that is wrong.
+  /// @throws InvalidField naming the field that is wrong (`local` is checked by the registry).
   void Validate() const;
 };
 
 /// What Solve returns: status, message, θ (the feasible point, or the best point seen),
 /// the verified clearance at θ (NaN when θ is empty), iterations, field evaluations and time.
 struct [[nodiscard]] SolverResult {
-  SolverStatus status = SolverStatus::kFailed;
+  SearchStatus status = SearchStatus::kFailed;
   std::string message;
   Eigen::VectorXd theta;
   double clearance = 0;
   int iterations = 0;
   long sdf_evaluations = 0;
   double seconds = 0;
-  bool feasible() const { return status == SolverStatus::kFeasible; }
+  bool feasible() const { return status == SearchStatus::kFeasible; }
 };
 
-/// One interface for every placement search (DESIGN §7): the paper's discrete search, the
-/// continuous backends and the hybrid. Solve() wraps the backend's Search() and re-verifies:
+/// One interface for the continuous backends and the hybrid, over one grasp's PlacementProblem
+/// (θ in a parametrised S_f); ContinuousSearch makes any of them a PlacementSearch. Solve() wraps the backend's Search() and re-verifies:
 /// a backend's kFeasible stands only when PlacementProblem::VerifiedFeasible(θ) holds, else it
 /// becomes kRejectedByVerification. So no backend can report an unverified placement. A point
 /// the backend did not claim but the check accepts (the constraints' buffer asks for more than
@@ -61,8 +51,7 @@ class PlacementSolver {
   /// says what to install.
   virtual bool available() const { return true; }
   virtual std::string unavailable_reason() const { return {}; }
-  /// False when solves must not run concurrently (Ipopt's MUMPS); RunSolverFilter then decides
-  /// grasps one after another, so per-grasp times do not include waiting.
+  /// False when solves must not run concurrently (Ipopt's MUMPS).
   virtual bool thread_safe() const { return true; }
 
   /// Searches from `start` (local backends; empty: the centre of the ranges) and verifies.

@@ -9,22 +9,22 @@ function(placegrasp_test_suite name)
     PLACEGRASP_DEFAULT_DATA_DIR="${PLACEGRASP_DEFAULT_DATA_DIR}"
     PLACEGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PLACEGRASP_CLI="$<TARGET_FILE:placegrasp>")
-  target_link_libraries(${name} PRIVATE placegrasp_experiments placegrasp_core GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE placegrasp_experiments placegrasp_output placegrasp_core GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB core_tests CONFIGURE_DEPENDS core/*_test.cc)
+file(GLOB_RECURSE core_tests CONFIGURE_DEPENDS core/*_test.cc)
 placegrasp_test_suite(core_tests ${core_tests})
 target_link_libraries(core_tests PRIVATE fcl)
 
-file(GLOB experiments_tests CONFIGURE_DEPENDS experiments/*_test.cc)
+file(GLOB_RECURSE experiments_tests CONFIGURE_DEPENDS experiments/*_test.cc)
 placegrasp_test_suite(experiments_tests ${experiments_tests})
 
-file(GLOB cli_tests CONFIGURE_DEPENDS cli/*_test.cc)
+file(GLOB_RECURSE cli_tests CONFIGURE_DEPENDS cli/*_test.cc)
 placegrasp_test_suite(cli_tests ${cli_tests})
 add_dependencies(cli_tests placegrasp)
 
-file(GLOB solvers_tests CONFIGURE_DEPENDS solvers/*_test.cc)
+file(GLOB_RECURSE solvers_tests CONFIGURE_DEPENDS solvers/*_test.cc)
 placegrasp_test_suite(solvers_tests ${solvers_tests})
 target_link_libraries(solvers_tests PRIVATE placegrasp_solvers)
 
@@ -53,3 +53,9 @@ set_tests_properties(python.bindings notebooks.demo_analysis PROPERTIES ENVIRONM
 # The screenshot the README shows is this test's (build/tests/viewer.png).
 set_tests_properties(viewer.browser PROPERTIES ENVIRONMENT
   "${python_environment};PLACEGRASP_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/viewer.png")
+# Decisions against the baseline committed before the redesign (tests/regression/baseline/):
+# the same feasibility, reasons, witnesses and clearances for the demo, an all-placements
+# nominal run, a hybrid run, a comparison and the real-mesh config (when ../shared/data is there).
+add_test(NAME regression.decisions COMMAND ${Python3_EXECUTABLE}
+  ${PROJECT_SOURCE_DIR}/tests/regression/decisions.py check)
+set_tests_properties(regression.decisions PROPERTIES ENVIRONMENT "${python_environment}")

@@ -150,7 +150,7 @@ def test_python_and_cli_decide_the_same(tmp_path, cli):
     assert json.loads(run.to_json())["counts"] == result["counts"]
 
 
-def test_errors_carry_the_cli_sentences(tmp_path, cli):
+def test_errors_carry_the_cli_sentences_with_the_keyword_for_the_flag(tmp_path, cli):
     scene_path = write_box_scene(str(tmp_path))
     cases = [
         (["--method", "simplex"], dict(method="simplex")),
@@ -163,6 +163,9 @@ def test_errors_carry_the_cli_sentences(tmp_path, cli):
         completed = cli("filter", scene_path, "--out", str(out), *args)
         assert completed.returncode == 2 and not out.exists()
         sentence = completed.stderr.strip().removeprefix("placegrasp: error: ")
+        keyword = next(iter(kwargs))
+        if sentence.startswith(args[0]):  # a field's error: the CLI names the flag
+            sentence = keyword + sentence[len(args[0]):]
         with pytest.raises(ValueError) as raised:
             placegrasp.filter(placegrasp.Scene.load(scene_path), **kwargs)
         assert str(raised.value) == sentence
@@ -210,22 +213,24 @@ def test_a_continuous_solver_verifies_its_placements(demo_scene):
     grasps = placegrasp.scene_grasps(demo_scene)
     few = placegrasp.Grasps.from_arrays(grasps.poses[:24], grasps.widths[:24],
                                         grasps.qualities[:24], demo_scene)
-    options = placegrasp.solver_options(max_seconds=0.5)
-    run = placegrasp.filter(demo_scene, few, method="ipopt", solver=options)
+    run = placegrasp.filter(demo_scene, few, method="ipopt", max_seconds=0.5)
     assert run.method == "ipopt" and len(run) == 24
     assert run.feasible.any()
     assert (run.place_clearance[run.feasible] >= run.d_safe).all()
-    with pytest.raises(ValueError):
-        placegrasp.solver_options(max_iterations=0)
+    with pytest.raises(ValueError, match="^max_iterations must be at least 1, got 0$"):
+        placegrasp.filter(demo_scene, few, method="ipopt", max_iterations=0)
 
 
 def test_compare_reports_every_method(demo_scene):
-    result = placegrasp.compare(demo_scene, ["discrete", "nlopt-slsqp"], refinement=2)
+    result = placegrasp.compare(demo_scene, ["discrete", "nlopt-slsqp"], reference_refinement=2)
     names = [m["method"] for m in result["methods"]]
     assert names == ["discrete", "nlopt-slsqp"]
     assert result["reference"]["placements"] > 0
     discrete = result["methods"][0]
     assert discrete["false_feasible"] == 0 and discrete["grasps"] == 200
+    assert len(result["per_grasp"]) == 2 * 200
+    strict = placegrasp.compare(demo_scene, ["discrete"], reference_refinement=2, d_safe=0.2)
+    assert strict["methods"][0]["feasible"] == 0  # the keywords reach the run, d_safe included
 
 
 def test_results_and_views_are_written_whole(tmp_path, demo_run):

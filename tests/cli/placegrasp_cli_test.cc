@@ -10,10 +10,10 @@
 #include <set>
 #include <sstream>
 
-#include "core/antipodal_check.h"
-#include "core/grasp.h"
-#include "core/mesh_io.h"
-#include "core/mesh_sdf.h"
+#include "core/grasps/antipodal_check.h"
+#include "core/grasps/grasp.h"
+#include "core/geometry/mesh_io.h"
+#include "core/sdf/mesh_sdf.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -145,28 +145,28 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
       {"filter " + dir.File("missing.yaml"),
        "scene file '" + dir.File("missing.yaml") + "' does not exist or is not a file"},
       {"filter " + scene + " --method simplex",
-       "unknown --method 'simplex'; the methods are: discrete, ipopt, nlopt-slsqp, nlopt-mma, "
+       "--method 'simplex' is unknown; the methods are: discrete, ipopt, nlopt-slsqp, nlopt-mma, "
        "nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, ceres, hybrid"},
       {"filter " + scene + " --method ipopt --all-placements",
        "--all-placements applies to --method discrete only"},
       {"filter " + scene + " --method ceres --objective best",
-       "unknown objective 'best'; use feasibility, max-margin or closest"},
+       "--objective 'best' is unknown; use feasibility, max-margin or closest"},
       {"filter " + scene + " --method ceres --margin-cap 0",
-       "margin_cap must be a positive length in metres (or infinity), got 0.000000"},
+       "--margin-cap must be a positive length in metres (or infinity), got 0"},
       {"filter " + scene + " --method ceres --solver-field quadratic",
-       "unknown --solver-field 'quadratic'; use cubic, trilinear or exact"},
+       "--solver-field 'quadratic' is unknown; use cubic, trilinear or exact"},
       {"filter " + scene + " --method hybrid --max-iterations 0",
-       "solver max_iterations must be at least 1, got 0"},
-      {"compare " + scene + " --methods discrete,simplex", "unknown --method 'simplex'"},
+       "--max-iterations must be at least 1, got 0"},
+      {"filter " + scene + " --method hybrid --local discrete",
+       "--local must name a continuous method other than hybrid, got 'discrete'"},
+      {"compare " + scene + " --methods discrete,simplex", "--methods 'simplex' is unknown"},
       {"compare " + scene + " --methods ,", "--methods names no method"},
       {"compare " + scene + " --methods discrete --reference-refinement 0.5",
-       "the reference refinement must be at least 1, got 0.500000"},
+       "--reference-refinement must be at least 1, got 0.5"},
       {"filter " + scene + " --d-safe -0.01",
-       "--d-safe must be a non-negative length in metres, got -0.010000"},
-      {"filter " + scene + " --step-linear 0", "--step-linear must be positive, got 0.000000"},
-      {"filter " + scene + " --mode exact",
-       "unknown clearance mode 'exact'; use conservative or "
-       "nominal"},
+       "--d-safe must be a non-negative length in metres, got -0.01"},
+      {"filter " + scene + " --step-linear 0", "--step-linear must be positive, got 0"},
+      {"filter " + scene + " --mode exact", "--mode 'exact' is unknown; use conservative or nominal"},
       {"filter " + dir.File("bad.yaml"), dir.File("bad.yaml") + ":"},
       {"grasps " + dir.File("missing.obj"), "mesh file '" + dir.File("missing.obj")},
       {"grasps " + scene + " --detector gg-cnn",
@@ -232,9 +232,9 @@ TEST(PlacegraspCli, FilterRunsAContinuousSolver) {
   EXPECT_GT(result["counts"]["feasible"].get<int>(), 0);
   for (const auto& g : result["grasps"]) {
     if (g["reason"] == "pick_collision") continue;
-    EXPECT_TRUE(g.contains("solver")) << g;
+    EXPECT_TRUE(g.contains("search")) << g;
     if (g["feasible"]) {
-      EXPECT_EQ(g["solver"]["status"], "feasible");
+      EXPECT_EQ(g["search"]["status"], "feasible");
       EXPECT_EQ(g["witness"]["placement_index"], -1);
       EXPECT_GE(g["witness"]["place_clearance"].get<double>(), result["d_safe"].get<double>());
     }
@@ -381,7 +381,7 @@ TEST(PlacegraspCli, ExperimentWritesThePaperTablesAndSweepWritesItsCsv) {
   const CliRun bad = Cli("experiment " + dir.File("bad.yaml") + " --out " + dir.File("bad"), dir);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(bad.err,
-            "placegrasp: error: " + dir.File("bad.yaml") + ":2: top_k: must be from 1 to 100000\n");
+            "placegrasp: error: " + dir.File("bad.yaml") + ":2: top_k: expected a whole number in [1, 100000], got 0\n");
   EXPECT_FALSE(Exists(dir.File("bad")));
 }
 

@@ -15,11 +15,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/grasp_importers.h"
-#include "core/mesh_io.h"
-#include "core/mesh_report.h"
-#include "core/npy_array.h"
-#include "core/scene.h"
+#include "core/grasps/grasp_importers.h"
+#include "core/geometry/mesh_io.h"
+#include "core/geometry/mesh_report.h"
+#include "core/io/npy_array.h"
+#include "core/scene/scene.h"
 
 namespace placegrasp::fuzz {
 

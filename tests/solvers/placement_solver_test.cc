@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solvers/solver_registry.h"
+#include "solvers/placement_methods.h"
 #include "solvers/unavailable_solver.h"
 #include "test_utilities/reference_problems.h"
 
@@ -12,7 +12,7 @@ namespace {
 // A backend that ends at a given θ with a given claim.
 class Fixed final : public PlacementSolver {
  public:
-  Fixed(Eigen::VectorXd theta, SolverStatus claim) : theta_(std::move(theta)), claim_(claim) {}
+  Fixed(Eigen::VectorXd theta, SearchStatus claim) : theta_(std::move(theta)), claim_(claim) {}
   std::string name() const override { return "fixed"; }
 
  protected:
@@ -25,18 +25,18 @@ class Fixed final : public PlacementSolver {
 
  private:
   Eigen::VectorXd theta_;
-  SolverStatus claim_;
+  SearchStatus claim_;
 };
 
 Fixed Overconfident(double theta) {
-  return Fixed(Eigen::VectorXd::Constant(1, theta), SolverStatus::kFeasible);
+  return Fixed(Eigen::VectorXd::Constant(1, theta), SearchStatus::kFeasible);
 }
 
 TEST(PlacementSolver, AClaimThatFailsVerificationIsRejected) {
   const auto reference = test::MakeSlotProblem("slot", 0.06, false);
   const PlacementProblem problem = reference->Problem();
   const SolverResult wrong = Overconfident(0.0).Solve(problem);
-  EXPECT_EQ(wrong.status, SolverStatus::kRejectedByVerification);
+  EXPECT_EQ(wrong.status, SearchStatus::kRejectedByVerification);
   EXPECT_FALSE(wrong.feasible());
   EXPECT_NE(wrong.message.find("verifying check gives clearance"), std::string::npos);
   EXPECT_LT(wrong.clearance, 0.0);
@@ -52,9 +52,9 @@ TEST(PlacementSolver, APointTheCheckAcceptsIsFeasibleWhateverTheBackendClaimed) 
   const auto reference = test::MakeSlotProblem("slot", 0.06, false);
   const PlacementProblem problem = reference->Problem();
   const SolverResult r =
-      Fixed(Eigen::VectorXd::Constant(1, 0.05), SolverStatus::kInfeasible).Solve(problem);
+      Fixed(Eigen::VectorXd::Constant(1, 0.05), SearchStatus::kInfeasible).Solve(problem);
   EXPECT_TRUE(r.feasible()) << r.message;
-  EXPECT_FALSE(Fixed(Eigen::VectorXd::Constant(1, 0.0), SolverStatus::kInfeasible)
+  EXPECT_FALSE(Fixed(Eigen::VectorXd::Constant(1, 0.0), SearchStatus::kInfeasible)
                    .Solve(problem)
                    .feasible());
 }
@@ -65,21 +65,25 @@ TEST(PlacementSolver, AnUnbuiltBackendSaysWhatToInstall) {
   const UnavailableSolver missing("ipopt", "coinor-libipopt-dev");
   EXPECT_FALSE(missing.available());
   const SolverResult r = missing.Solve(problem);
-  EXPECT_EQ(r.status, SolverStatus::kFailed);
+  EXPECT_EQ(r.status, SearchStatus::kFailed);
   EXPECT_EQ(r.message,
             "method 'ipopt' was not built: install coinor-libipopt-dev and rebuild placegrasp");
 }
 
 TEST(PlacementSolver, RegistryNamesEveryMethodAndRejectsUnknownOnes) {
-  const auto names = PlacementSolverNames();
+  const auto names = PlacementMethodNames();
   EXPECT_EQ(names.size(), 10u);
-  for (const std::string& name : names) EXPECT_EQ(MakePlacementSolver(name)->name(), name);
+  for (const std::string& name : names) {
+    if (KindOf(name) == MethodKind::kContinuous) {
+      EXPECT_EQ(MakePlacementSolver(name)->name(), name);
+    }
+  }
   try {
     MakePlacementSolver("gradient-descent");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
-              "unknown --method 'gradient-descent'; the methods are: discrete, ipopt, "
+              "method 'gradient-descent' is unknown; the methods are: discrete, ipopt, "
               "nlopt-slsqp, nlopt-mma, nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, "
               "ceres, hybrid");
   }
@@ -103,7 +107,7 @@ TEST(SolverOptions, ValidateNamesTheField) {
 TEST(PlacementSolver, AStartOfTheWrongSizeIsAnError) {
   const auto reference = test::MakeSlotProblem("slot", 0.06, false);
   const PlacementProblem problem = reference->Problem();
-  EXPECT_THROW((void)MakePlacementSolver("discrete")->Solve(problem, Eigen::VectorXd::Zero(3)),
+  EXPECT_THROW((void)MakePlacementSolver("hybrid")->Solve(problem, Eigen::VectorXd::Zero(3)),
                std::invalid_argument);
 }
 

@@ -1,77 +1,91 @@
-// Every backend on the shared reference problems (test_utilities/reference_problems.h): the
-// feasible answers lie in the hand-computed interval, infeasible problems are never reported
-// feasible. Backends that were not built are skipped with a message.
+// Every placement method, through the PlacementSearch interface the filter uses, on the shared
+// reference problems (test_utilities/reference_problems.h): the feasible answers lie in the
+// hand-computed interval, infeasible problems are never reported feasible. Backends that were
+// not built are skipped with a message.
 #include "test_utilities/reference_problems.h"
 
 #include <gtest/gtest.h>
 
-#include "solvers/solver_registry.h"
+#include "core/placement/discrete_search.h"
+#include "solvers/continuous_search.h"
+#include "solvers/placement_methods.h"
 
 namespace placegrasp {
 namespace {
 
-class EveryBackend : public ::testing::TestWithParam<std::string> {
- protected:
-  std::unique_ptr<PlacementSolver> Solver(const std::vector<double>& fine_steps) {
-    SolverOptions options;
-    // The discrete search needs a step finer than the feasible interval to be a fair entrant.
-    if (GetParam() == "discrete") options.discrete_steps = fine_steps;
-    auto solver = MakePlacementSolver(GetParam(), options);
-    return solver;
+// The search `method` stands for on one reference problem; the discrete search samples at
+// `steps` (finer than the feasible interval, to be a fair entrant).
+std::unique_ptr<PlacementSearch> SearchFor(const std::string& method,
+                                           const test::ReferenceProblem& reference,
+                                           const std::vector<double>& steps,
+                                           PlacementProblemOptions options = {}) {
+  if (KindOf(method) == MethodKind::kSampling) {
+    return std::make_unique<DiscreteSearch>(reference.set.Sample(steps));
   }
-};
+  return std::make_unique<ContinuousSearch>(MakePlacementSolver(method), reference.set,
+                                            reference.cubic, std::move(options));
+}
 
-TEST_P(EveryBackend, FindsAPlacementInsideTheHandComputedInterval) {
+SearchOutcome Solve(const PlacementSearch& search, const test::ReferenceProblem& reference) {
+  Grasp grasp;
+  grasp.X_WG = reference.X_WG0;
+  grasp.width = reference.width;
+  return search.Search(PickedGrasp{grasp, reference.X_WO0, *reference.checker, *reference.gripper});
+}
+
+class EveryMethod : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryMethod, FindsAPlacementInsideTheHandComputedInterval) {
   for (bool rotation : {false, true}) {
     const auto reference = test::MakeSlotProblem("slot", 0.06, rotation);
     ASSERT_TRUE(reference->feasible);
-    const auto solver =
-        Solver(rotation ? std::vector<double>{0.05, 0.0025} : std::vector<double>{0.0025});
-    if (!solver->available()) GTEST_SKIP() << solver->unavailable_reason();
-    const PlacementProblem problem = reference->Problem();
-    const SolverResult result = solver->Solve(problem);
+    const auto search = SearchFor(
+        GetParam(), *reference,
+        rotation ? std::vector<double>{0.05, 0.0025} : std::vector<double>{0.0025});
+    if (!search->available()) GTEST_SKIP() << search->unavailable_reason();
+    const SearchOutcome result = Solve(*search, *reference);
     ASSERT_TRUE(result.feasible()) << GetParam() << " (rotation " << rotation
                                    << "): " << ToString(result.status) << ": " << result.message;
+    ASSERT_TRUE(result.witness.has_value());
     // Verified by the conservative checker, so the exact clearance (the hand formula) clears.
-    EXPECT_GE(reference->ExactClearance(result.theta), reference->d_safe)
-        << FormatTheta(result.theta);
-    EXPECT_GE(result.clearance, reference->d_safe);
-    EXPECT_GT(result.sdf_evaluations, 0);
+    EXPECT_GE(reference->ExactClearance(result.witness->theta), reference->d_safe)
+        << FormatTheta(result.witness->theta);
+    EXPECT_GE(result.witness->place_clearance, reference->d_safe);
+    EXPECT_GT(result.sdf_queries, 0);
     EXPECT_GT(result.iterations, 0);
   }
 }
 
-TEST_P(EveryBackend, NeverReportsAnInfeasibleProblemFeasible) {
+TEST_P(EveryMethod, NeverReportsAnInfeasibleProblemFeasible) {
   for (bool rotation : {false, true}) {
     // The gap is narrower than the palm plus 2·d_safe: no placement is clear.
     const auto reference = test::MakeSlotProblem("narrow slot", 0.035, rotation);
     ASSERT_FALSE(reference->feasible);
-    const auto solver =
-        Solver(rotation ? std::vector<double>{0.05, 0.0025} : std::vector<double>{0.0025});
-    if (!solver->available()) GTEST_SKIP() << solver->unavailable_reason();
-    const PlacementProblem problem = reference->Problem();
-    const SolverResult result = solver->Solve(problem);
+    const auto search = SearchFor(
+        GetParam(), *reference,
+        rotation ? std::vector<double>{0.05, 0.0025} : std::vector<double>{0.0025});
+    if (!search->available()) GTEST_SKIP() << search->unavailable_reason();
+    const SearchOutcome result = Solve(*search, *reference);
     EXPECT_FALSE(result.feasible()) << GetParam() << ": " << result.message;
-    EXPECT_NE(result.status, SolverStatus::kFeasible);
+    EXPECT_FALSE(result.witness.has_value());
   }
 }
 
-TEST_P(EveryBackend, EveryObjectiveEndsInsideTheInterval) {
+TEST_P(EveryMethod, EveryObjectiveEndsInsideTheInterval) {
   const auto reference = test::MakeSlotProblem("slot", 0.06, false);
-  const auto solver = Solver({0.0025});
-  if (!solver->available()) GTEST_SKIP() << solver->unavailable_reason();
   for (auto objective : {PlacementObjective::kFeasibility, PlacementObjective::kMaxMargin,
                          PlacementObjective::kClosestToPreferred}) {
     PlacementProblemOptions options;
     options.objective = objective;
-    const PlacementProblem problem = reference->Problem(options);
-    const SolverResult result = solver->Solve(problem);
+    const auto search = SearchFor(GetParam(), *reference, {0.0025}, options);
+    if (!search->available()) GTEST_SKIP() << search->unavailable_reason();
+    const SearchOutcome result = Solve(*search, *reference);
     ASSERT_TRUE(result.feasible()) << ToString(objective) << ": " << result.message;
-    EXPECT_GE(reference->ExactClearance(result.theta), reference->d_safe);
+    EXPECT_GE(reference->ExactClearance(result.witness->theta), reference->d_safe);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, EveryBackend, ::testing::ValuesIn(PlacementSolverNames()),
+INSTANTIATE_TEST_SUITE_P(Solvers, EveryMethod, ::testing::ValuesIn(PlacementMethodNames()),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name) c = c == '-' ? '_' : c;
@@ -82,13 +96,10 @@ INSTANTIATE_TEST_SUITE_P(Solvers, EveryBackend, ::testing::ValuesIn(PlacementSol
 // the narrow feasible interval [0.04, 0.06] (conservatively narrower still) and misses it.
 TEST(DiscreteSearch, MissesTheNarrowIntervalAtTheSetsStepAndFindsItFiner) {
   const auto reference = test::MakeSlotProblem("slot", 0.06, false);
-  const PlacementProblem problem = reference->Problem();
-  EXPECT_FALSE(MakePlacementSolver("discrete")->Solve(problem).feasible());
-  SolverOptions fine;
-  fine.discrete_steps = {0.0025};
-  const SolverResult found = MakePlacementSolver("discrete", fine)->Solve(problem);
+  EXPECT_FALSE(Solve(DiscreteSearch(reference->set.Sample()), *reference).feasible());
+  const SearchOutcome found = Solve(DiscreteSearch(reference->set.Sample({0.0025})), *reference);
   ASSERT_TRUE(found.feasible());
-  EXPECT_GE(reference->ExactClearance(found.theta), reference->d_safe);
+  EXPECT_GE(reference->ExactClearance(found.witness->theta), reference->d_safe);
 }
 
 }  // namespace

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "core/clearance.h"
-#include "core/cubic_grid_sdf.h"
-#include "core/environment.h"
-#include "core/grid_sdf.h"
-#include "core/placement_problem.h"
+#include "core/placement/clearance.h"
+#include "core/sdf/cubic_grid_sdf.h"
+#include "core/sdf/environment.h"
+#include "core/sdf/grid_sdf.h"
+#include "core/placement/placement_problem.h"
 #include "test_utilities/scene_builders.h"
 
 namespace placegrasp::test {

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <vector>
+
+#include "core/grasps/grasp.h"
+#include "core/placement/clearance.h"
+#include "core/placement/placement_search.h"
+#include "core/util/enum_names.h"
+#include "core/util/progress_bar.h"
+
+namespace placegrasp {
+
+/// Why a grasp was kept or rejected (the result file's `reason`).
+enum class GraspVerdict { kOk, kPickCollision, kNoFeasiblePlacement };
+inline constexpr EnumName<GraspVerdict> kGraspVerdictNames[] = {
+    {GraspVerdict::kOk, "ok"},
+    {GraspVerdict::kPickCollision, "pick_collision"},
+    {GraspVerdict::kNoFeasiblePlacement, "no_feasible_placement"}};
+inline const char* ToString(GraspVerdict verdict) { return NameOf(kGraspVerdictNames, verdict); }
+
+/// One grasp decided: the pick clearance (Eq. 1c) and, when it clears, the search's outcome.
+struct GraspDecision {
+  GraspVerdict verdict = GraspVerdict::kPickCollision;
+  double pick_clearance = 0;
+  long pick_queries = 0;
+  bool searched = false;  ///< false after a pick collision: `search` is then empty
+  SearchOutcome search;
+  bool feasible() const { return verdict == GraspVerdict::kOk; }
+  const std::optional<Witness>& witness() const { return search.witness; }
+  long sdf_queries() const { return pick_queries + search.sdf_queries; }
+};
+
+struct FilterResult {
+  std::vector<GraspDecision> decisions;  ///< one per grasp, in input order
+  int selected = -1;                     ///< index of the max-quality feasible grasp, or −1
+  double seconds = 0;
+};
+
+/// The paper's method (Eq. 1a–1e) with any placement search: for each grasp the pick
+/// clearance (1c); when it clears, `search` looks for x_f ∈ S_f (1e) with g_f = x_f·x0⁻¹·g0
+/// (1b) clear (1d). Then the max-quality feasible grasp is selected (1a). In parallel over
+/// grasps (one after another for a search that is not thread_safe()); `progress` (optional) is
+/// advanced once per grasp.
+/// @throws std::invalid_argument when the search is not available (saying what to install).
+FilterResult FilterGrasps(const std::vector<Grasp>& grasps, const Eigen::Isometry3d& X_WO0,
+                          const ClearanceChecker& checker, const PlacementSearch& search,
+                          ProgressBar* progress = nullptr);
+
+/// Eq. 1a: the index of the feasible grasp of largest quality, ties to the lower index; −1 when
+/// none is feasible.
+int SelectMaxQuality(const std::vector<Grasp>& grasps,
+                     const std::vector<GraspDecision>& decisions);
+
+}  // namespace placegrasp

@@ -1,0 +1,93 @@
+#include "core/filter/filter_run.h"
+
+#include <chrono>
+
+#include "core/placement/held_grasp.h"
+#include "core/sdf/environment.h"
+#include "core/util/wall_clock.h"
+
+namespace placegrasp {
+
+void FilterSettings::Validate() const {
+  if (d_safe) CheckDSafe(*d_safe);
+  if (step_linear) CheckStep(*step_linear, "step_linear");
+  if (step_angle) CheckStep(*step_angle, "step_angle");
+}
+
+std::vector<double> PlacingSteps(const PlacingSet& set, const FilterSettings& settings) {
+  std::vector<double> steps;
+  for (const PlacingFactor& f : set.factors()) {
+    const auto& override_step =
+        f.kind == PlacingFactor::Kind::kLinear ? settings.step_linear : settings.step_angle;
+    steps.push_back(override_step.value_or(f.step));
+  }
+  return steps;
+}
+
+Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
+                                 const std::vector<Placement>& placements,
+                                 const Eigen::Isometry3d& X_WO0, const GripperModel& gripper) {
+  Eigen::AlignedBox3d reach;
+  const Eigen::Vector3d centre_G = gripper.BoundingSphereCentre();
+  const Eigen::Vector3d radius = Eigen::Vector3d::Constant(gripper.BoundingSphereRadius());
+  for (const Grasp& grasp : grasps) {
+    const Eigen::Vector3d c0 = grasp.X_WG * centre_G;
+    reach.extend(c0 - radius).extend(c0 + radius);
+    const HeldGrasp held(X_WO0, grasp.X_WG);
+    for (const Placement& placement : placements) {
+      const Eigen::Vector3d c = held.GripperAt(placement.X_WOf) * centre_G;
+      reach.extend(c - radius).extend(c + radius);
+    }
+  }
+  return reach;
+}
+
+FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
+                        const FilterSettings& settings) {
+  settings.Validate();
+  scene.sdf.Validate();
+  const auto start = std::chrono::steady_clock::now();
+  FilterRun run;
+  run.grasps = std::move(grasps);
+  run.mode = settings.mode;
+  run.d_safe = settings.d_safe.value_or(scene.d_safe);
+  run.steps = PlacingSteps(scene.placing_set, settings);
+  run.placements = scene.placing_set.Sample(run.steps);
+
+  const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
+  run.covering_radius = gripper.CoveringRadius();
+  const Environment environment(scene.environment);
+
+  Eigen::AlignedBox3d near_environment = environment.Bounds();
+  near_environment.min().array() -= scene.sdf.padding;
+  near_environment.max().array() += scene.sdf.padding;
+  const Eigen::AlignedBox3d region =
+      GripperReach(run.grasps, run.placements, scene.object.X_WO0, gripper)
+          .intersection(near_environment);
+  std::shared_ptr<const SignedDistanceField> field = environment.field();
+  run.exact_field = field;
+  const auto grid_start = std::chrono::steady_clock::now();
+  if (!region.isEmpty()) {
+    ProgressBar bar("sdf grid (nodes)", 0, settings.progress);
+    run.grid = GridSdf::Build(field, region, scene.sdf.voxel,
+                              static_cast<size_t>(scene.sdf.max_memory_mb * 1e6), kDefaultExactBand,
+                              bar.Callback());
+    field = run.grid;
+  }
+  run.grid_seconds = SecondsSince(grid_start);
+
+  run.checker = std::make_shared<const ClearanceChecker>(field, environment.representative_points(),
+                                                         gripper, settings.mode, run.d_safe);
+  run.total_seconds = SecondsSince(start);
+  return run;
+}
+
+void DecideGrasps(const Scene& scene, const PlacementSearch& search, bool progress,
+                  FilterRun* run) {
+  ProgressBar bar("filter (grasps)", static_cast<long>(run->grasps.size()), progress);
+  run->method = search.name();
+  run->filter = FilterGrasps(run->grasps, scene.object.X_WO0, *run->checker, search, &bar);
+  run->total_seconds += run->filter.seconds;
+}
+
+}  // namespace placegrasp

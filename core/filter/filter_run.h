@@ -1,0 +1,65 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/filter/filter_grasps.h"
+#include "core/placement/clearance.h"
+#include "core/scene/scene.h"
+#include "core/sdf/grid_sdf.h"
+
+namespace placegrasp {
+
+/// Overrides of a scene's settings for one filter run, whatever the placement search.
+struct FilterSettings {
+  ClearanceMode mode = ClearanceMode::kConservative;
+  std::optional<double> d_safe;       ///< replaces the scene's
+  std::optional<double> step_linear;  ///< replaces the step of every linear factor
+  std::optional<double> step_angle;   ///< replaces the step of every rotation factor
+  /// Progress bars on stderr for the grid build and the filter (drawn only on a terminal).
+  bool progress = false;
+  /// @throws InvalidField naming d_safe, step_linear or step_angle.
+  void Validate() const;
+};
+
+/// Everything a run decided and what it used, for the result file and the summary.
+struct FilterRun {
+  std::string method;  ///< the placement search that decided
+  std::vector<Grasp> grasps;
+  std::vector<Placement> placements;  ///< S_f sampled at `steps`
+  FilterResult filter;
+  ClearanceMode mode = ClearanceMode::kConservative;
+  double d_safe = 0;
+  double covering_radius = 0;
+  std::vector<double> steps;            ///< per placing-set factor
+  std::shared_ptr<const GridSdf> grid;  ///< null when no query region met the environment
+  /// The environment's exact field (the grid's source).
+  std::shared_ptr<const SignedDistanceField> exact_field;
+  /// The clearance decision over the grid (or the exact field when there is no grid).
+  std::shared_ptr<const ClearanceChecker> checker;
+  double grid_seconds = 0, total_seconds = 0;
+};
+
+/// The steps used for each factor of the scene's placing set under the overrides.
+std::vector<double> PlacingSteps(const PlacingSet& set, const FilterSettings& settings);
+
+/// The box that every gripper sample of every grasp at g0 and at every g_f can reach: the
+/// union of the gripper's bounding spheres.
+Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
+                                 const std::vector<Placement>& placements,
+                                 const Eigen::Isometry3d& X_WO0, const GripperModel& gripper);
+
+/// Everything but the search: the sampled placements, the environment field and its grid over
+/// the gripper's reach (clipped to the environment's bounds plus the padding), and the
+/// checker. `run.filter` is left empty for FilterGrasps to fill.
+/// @throws std::invalid_argument for invalid settings or a grid over the memory cap.
+FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
+                        const FilterSettings& settings);
+
+/// FilterGrasps on the prepared run with `search`, timed into the run.
+void DecideGrasps(const Scene& scene, const PlacementSearch& search, bool progress,
+                  FilterRun* run);
+
+}  // namespace placegrasp

@@ -1,0 +1,163 @@
+#include "core/placement/clearance.h"
+
+#include "core/util/invalid_field.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace placegrasp {
+namespace {
+// Samples per leaf of the tree: smaller leaves cull more finely but cost more node lookups
+// (bench/ measures the trade).
+constexpr int kLeafSize = 8;
+}  // namespace
+
+void CheckDSafe(double d_safe) {
+  if (!(d_safe >= 0) || !std::isfinite(d_safe)) {
+    throw InvalidField("d_safe", "must be a non-negative length in metres, got " +
+                                     FormatNumber(d_safe));
+  }
+}
+
+ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> field,
+                                   std::vector<Eigen::Vector3d> environment_points,
+                                   const GripperModel& gripper, ClearanceMode mode, double d_safe)
+    : field_(std::move(field)),
+      environment_points_(std::move(environment_points)),
+      gripper_(gripper),
+      mode_(mode),
+      d_safe_(d_safe),
+      covering_radius_(mode == ClearanceMode::kConservative ? gripper.CoveringRadius() : 0.0) {
+  CheckDSafe(d_safe);
+  boxes_at_zero_ = gripper_.Boxes(0);
+  for (const GripperBox& box : boxes_at_zero_) {
+    box_trees_.emplace_back(gripper_.BoxSurfaceSamples(box), kLeafSize);
+  }
+}
+
+PreparedGripper ClearanceChecker::Prepare(double width) const {
+  const std::vector<GripperBox> boxes = gripper_.Boxes(width);
+  SampleTree tree;
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    // Jaws only slide: each box keeps its orientation, so its tree just moves.
+    if (!boxes[b].X_GB.linear().isApprox(boxes_at_zero_[b].X_GB.linear(), 0.0)) {
+      throw std::logic_error("gripper box '" + boxes[b].name + "' turns with the opening width");
+    }
+    tree = SampleTree::Join(tree, box_trees_[b].Translated(boxes[b].X_GB.translation() -
+                                                           boxes_at_zero_[b].X_GB.translation()));
+  }
+  return {width, std::move(tree), GripperBoxesSdf(boxes)};
+}
+
+double ClearanceChecker::NodeBound(const SampleTree::Node& node,
+                                   const Eigen::Isometry3d& X_WG) const {
+  return SampleValue(X_WG * node.centre) - node.radius - covering_radius_;
+}
+
+// A node's children with their bounds, the lower bound first: where a collision is likeliest.
+struct ClearanceChecker::Children {
+  int first, second;
+  double first_bound, second_bound;
+};
+
+ClearanceChecker::Children ClearanceChecker::OrderedChildren(const SampleTree& tree,
+                                                             const SampleTree::Node& node,
+                                                             const Eigen::Isometry3d& X_WG,
+                                                             long* count) const {
+  Children c{node.left, node.right, NodeBound(tree.nodes()[node.left], X_WG),
+             NodeBound(tree.nodes()[node.right], X_WG)};
+  *count += 2;
+  if (c.second_bound < c.first_bound) {
+    std::swap(c.first, c.second), std::swap(c.first_bound, c.second_bound);
+  }
+  return c;
+}
+
+double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double bound,
+                                       const Eigen::Isometry3d& X_WG, long* count) const {
+  const SampleTree::Node& node = tree.nodes()[index];
+  if (node.leaf()) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int i = node.begin; i < node.end; ++i) {
+      lowest = std::min(lowest, SampleValue(X_WG * tree.samples()[i]));
+    }
+    *count += node.end - node.begin;
+    return std::max(bound, lowest - covering_radius_);
+  }
+  const Children c = OrderedChildren(tree, node, X_WG, count);
+  // Branch and bound, exact: a child's value is at least its bound, so once the minimum so far
+  // is at most the second child's bound (or this node's), the second child cannot change
+  // max(bound, min(children)).
+  const double lowest = NodeClearance(tree, c.first, c.first_bound, X_WG, count);
+  if (lowest <= bound || lowest <= c.second_bound) return std::max(bound, lowest);
+  return std::max(bound,
+                  std::min(lowest, NodeClearance(tree, c.second, c.second_bound, X_WG, count)));
+}
+
+bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound,
+                                 const Eigen::Isometry3d& X_WG, long* count) const {
+  if (bound >= d_safe_) return true;
+  const SampleTree::Node& node = tree.nodes()[index];
+  if (node.leaf()) {
+    const double threshold = d_safe_ + covering_radius_;
+    for (int i = node.begin; i < node.end; ++i) {
+      ++*count;
+      if (SampleValue(X_WG * tree.samples()[i]) < threshold) return false;
+    }
+    return true;
+  }
+  const Children c = OrderedChildren(tree, node, X_WG, count);
+  return NodeClear(tree, c.first, c.first_bound, X_WG, count) &&
+         NodeClear(tree, c.second, c.second_bound, X_WG, count);
+}
+
+double ClearanceChecker::SampleValue(const Eigen::Vector3d& p_W) const {
+  return mode_ == ClearanceMode::kConservative ? field_->LowerBound(p_W) : field_->Distance(p_W);
+}
+
+double ClearanceChecker::DeepestEnvironmentPoint(const PreparedGripper& gripper,
+                                                 const Eigen::Isometry3d& X_WG) const {
+  double deepest = std::numeric_limits<double>::infinity();
+  const Eigen::Isometry3d X_GW = X_WG.inverse();
+  for (const Eigen::Vector3d& e_W : environment_points_) {
+    const double d = gripper.boxes.Distance(X_GW * e_W);
+    if (d < 0) deepest = std::min(deepest, d);
+  }
+  return deepest;
+}
+
+double ClearanceChecker::Clearance(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
+                                   long* queries) const {
+  const double sphere_bound =
+      SampleValue(X_WG * gripper_.BoundingSphereCentre()) - gripper_.BoundingSphereRadius();
+  long count = 1;
+  double tree_bound = std::numeric_limits<double>::infinity();
+  if (!gripper.tree.nodes().empty()) {
+    ++count;
+    tree_bound =
+        NodeClearance(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count);
+  }
+  if (queries) *queries += count;
+  // Both are lower bounds of the clearance, so is the larger; IsClear uses the same two.
+  return std::min(std::max(tree_bound, sphere_bound), DeepestEnvironmentPoint(gripper, X_WG));
+}
+
+bool ClearanceChecker::IsClear(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
+                               long* queries) const {
+  const Eigen::Vector3d centre = X_WG * gripper_.BoundingSphereCentre();
+  long count = 1;
+  const bool sphere_clear = SampleValue(centre) - gripper_.BoundingSphereRadius() >= d_safe_;
+  bool clear = true;
+  if (!sphere_clear && !gripper.tree.nodes().empty()) {
+    ++count;
+    clear = NodeClear(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count);
+  }
+  if (!sphere_clear && clear) {
+    clear = DeepestEnvironmentPoint(gripper, X_WG) == std::numeric_limits<double>::infinity();
+  }
+  if (queries) *queries += count;
+  return clear;
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,59 @@
+#include "core/placement/discrete_search.h"
+
+#include <limits>
+
+#include "core/placement/held_grasp.h"
+#include "core/util/invalid_field.h"
+
+namespace placegrasp {
+
+void CheckFullMapSize(size_t grasps, size_t placements) {
+  const double poses = static_cast<double>(grasps) * static_cast<double>(placements);
+  if (poses > kMaxFullMapPoses) {
+    throw InvalidField("all_placements",
+                       "would check " + std::to_string(grasps) + " grasps x " +
+                           std::to_string(placements) + " placements = " +
+                           std::to_string(static_cast<long long>(poses)) +
+                           " gripper poses, more than the cap of " +
+                           std::to_string(static_cast<long long>(kMaxFullMapPoses)) +
+                           "; use larger steps or fewer grasps, or stop at the first feasible placement");
+  }
+}
+
+SearchOutcome DiscreteSearch::Search(const PickedGrasp& picked) const {
+  const ClearanceChecker& checker = picked.checker;
+  const HeldGrasp held(picked.X_WO0, picked.grasp.X_WG);
+  SearchOutcome out;
+  double best = -std::numeric_limits<double>::infinity();
+  if (all_placements_) out.feasible_placements = 0;
+  for (const Placement& placement : placements_) {
+    ++out.placements_checked;
+    const Eigen::Isometry3d X_WGf = held.GripperAt(placement.X_WOf);
+    if (all_placements_) {
+      const double clearance = checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries);
+      if (clearance < checker.d_safe()) continue;
+      ++out.feasible_placements;
+      if (clearance <= best) continue;
+      best = clearance;
+      out.witness = Witness{placement.index, placement.theta, placement.X_WOf, X_WGf, clearance};
+    } else if (checker.IsClear(picked.gripper, X_WGf, &out.sdf_queries)) {
+      out.witness = Witness{placement.index, placement.theta, placement.X_WOf, X_WGf,
+                            checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)};
+      break;
+    }
+  }
+  out.iterations = static_cast<int>(out.placements_checked);
+  if (out.witness) {
+    out.status = SearchStatus::kFeasible;
+    out.theta = out.witness->theta;
+    out.clearance = out.witness->place_clearance;
+    out.message = "placement " + std::to_string(out.witness->placement_index) + " of " +
+                  std::to_string(placements_.size()) + " is clear";
+  } else {
+    out.status = SearchStatus::kInfeasible;
+    out.message = "none of the " + std::to_string(placements_.size()) + " placements is clear";
+  }
+  return out;
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <vector>
+
+#include "core/placement/placement_search.h"
+#include "core/placement/placing_set.h"
+
+namespace placegrasp {
+
+/// Most gripper poses an all-placements run may check (grasps × placements): at about a
+/// microsecond each on 2 cores, the cap is minutes, not days.
+inline constexpr double kMaxFullMapPoses = 1e8;
+
+/// @throws InvalidField("all_placements", ...) when grasps × placements exceeds
+/// kMaxFullMapPoses.
+void CheckFullMapSize(size_t grasps, size_t placements);
+
+/// The paper's search: the placements of a sampled S_f in order until one clears (Eq. 1d) —
+/// exists semantics — or, with `all_placements`, every one of them, counting the feasible and
+/// keeping the one with the largest clearance as the witness.
+class DiscreteSearch final : public PlacementSearch {
+ public:
+  explicit DiscreteSearch(std::vector<Placement> placements, bool all_placements = false)
+      : placements_(std::move(placements)), all_placements_(all_placements) {}
+  std::string name() const override { return "discrete"; }
+  SearchOutcome Search(const PickedGrasp& grasp) const override;
+  const std::vector<Placement>& placements() const { return placements_; }
+
+ private:
+  std::vector<Placement> placements_;
+  bool all_placements_;
+};
+
+}  // namespace placegrasp

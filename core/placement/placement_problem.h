@@ -1,0 +1,158 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/placement/clearance.h"
+#include "core/placement/placing_set.h"
+
+namespace placegrasp {
+
+/// What a solver optimises over the placing parameters θ (all in minimisation form).
+///  kFeasibility:        0; any θ with every c_j(θ) ≥ 0.
+///  kMaxMargin:          max t s.t. c_j(θ) ≥ t (epigraph form: variables [θ; t], t ≤ margin_cap).
+///  kClosestToPreferred: ½ Σ_i ((θ_i − θ*_i) / range_i)², ranges making metres and radians
+///                       comparable, s.t. c_j(θ) ≥ 0.
+enum class PlacementObjective { kFeasibility, kMaxMargin, kClosestToPreferred };
+inline constexpr EnumName<PlacementObjective> kPlacementObjectiveNames[] = {
+    {PlacementObjective::kFeasibility, "feasibility"},
+    {PlacementObjective::kMaxMargin, "max-margin"},
+    {PlacementObjective::kClosestToPreferred, "closest"}};
+inline const char* ToString(PlacementObjective objective) {
+  return NameOf(kPlacementObjectiveNames, objective);
+}
+/// @throws std::invalid_argument for a name other than feasibility, max-margin, closest.
+inline PlacementObjective PlacementObjectiveFromString(const std::string& name) {
+  return ValueOf(kPlacementObjectiveNames, name, "objective");
+}
+
+struct PlacementProblemOptions {
+  PlacementObjective objective = PlacementObjective::kMaxMargin;
+  /// Upper bound of t for kMaxMargin [m]: the solver may stop improving once every constraint
+  /// has this much to spare (infinity: the true maximum margin).
+  double margin_cap = 0.002;
+  /// Clearance [m] the constraints ask beyond the verifying checker's bound: the solver's C1
+  /// field and the checker's trilinear one differ by their interpolation errors, so an answer
+  /// on the constraint boundary could fail verification by a hair.
+  double buffer = 5e-4;
+  /// Constraints that stay more than this [m] above where they could matter (0, or t's cap for
+  /// kMaxMargin) everywhere in the ranges, by the motion bound in the class comment, are
+  /// dropped; infinity keeps every point. Verification still checks every sample.
+  double prune_beyond = 0.01;
+  /// θ* for kClosestToPreferred; empty means the centre of every range.
+  Eigen::VectorXd preferred;
+  /// Optional object–environment clearance at x_f (DESIGN §1, off by default): points on the
+  /// object's surface in frame O that must keep `object_margin` from the environment.
+  std::vector<Eigen::Vector3d> object_samples_O;
+  double object_margin = 0;
+  /// @throws InvalidField naming the field that is wrong.
+  void Validate() const;
+  /// Validate(), and `preferred` against a set of `dimension` parameters.
+  void Validate(int dimension) const;
+};
+
+/// One grasp's placement problem (Eq. 1b, 1d, 1e) over a parametrised placing set, as a smooth
+/// nonlinear program that knows no solver (DESIGN §7):
+///
+///   variables  x = θ (or [θ; t] for kMaxMargin), θ within the set's ranges;
+///   constraints c_j(θ) = f(X_WOf(θ) · p_Oj) − threshold_j ≥ 0 (minus t in epigraph form),
+///
+/// where p_Oj are the gripper's surface samples carried into the object frame by the grasp,
+/// X_O0G = X_WO0⁻¹ · X_WG0 (non-slippage, Eq. 1b), and optionally object surface samples.
+/// For gripper points threshold_j = d_safe + r_c + e(q_j) + buffer with r_c and e the
+/// verifying checker's covering radius and field error bound (both 0 in nominal mode), so
+/// c_j ≥ 0 at every sample is the sample form of the checker's bound C with a buffer; for
+/// object points it is object_margin + buffer. f is `field` (normally the C1 CubicGridSdf:
+/// continuous gradients) and may differ from the checker's field by its interpolation error, which
+/// is why every answer is verified by `VerifiedClearance` before it is called feasible.
+///
+/// Gradients are exact: a point q = X_WOf(θ)·p_O moves by dq/dθ_i = ω_i × q + v_i for the
+/// world twist [ω_i; v_i] = J.col(i) of the set (placing_set.h), so
+/// ∂c_j/∂θ_i = ∇f(q)ᵀ(ω_i × q + v_i) = (q × ∇f(q))ᵀ ω_i + ∇f(q)ᵀ v_i.
+///
+/// Pruning. Over the ranges, a point moves at most D from where it is at the centre θ_c:
+/// with y_l = M_l ⋯ M_1 N p_O, factor l moves it at speed |ω_l × y_l + v_l|, which is 1 for
+/// a slide and the distance to the axis for a rotation (kept by the rotation itself), so
+/// S_l ≤ dist_l(y_{l−1}(θ_c)) + D_{l−1} and D_l = D_{l−1} + (range_l / 2)·S_l. For a
+/// 1-Lipschitz f, c_j(θ) ≥ c_j(θ_c) − D, so a point with c_j(θ_c) − D > prune_beyond +
+/// (margin cap) can never bind and is left out. The C1 field is Lipschitz only up to its
+/// interpolation error, far below the default 1 cm; the verification sees every sample.
+///
+/// Not thread-safe (it counts evaluations); use one problem per thread.
+class PlacementProblem {
+ public:
+  /// @pre `checker` and `gripper` outlive the problem; `gripper` was prepared by `checker`.
+  /// @throws std::invalid_argument when the set is not parametrised or the options are wrong.
+  PlacementProblem(const PlacingSet& set, const Eigen::Isometry3d& X_WO0,
+                   const Eigen::Isometry3d& X_WG0, const ClearanceChecker& checker,
+                   const PreparedGripper& gripper, std::shared_ptr<const SignedDistanceField> field,
+                   PlacementProblemOptions options = {});
+
+  int num_parameters() const { return set_.dimension(); }
+  int num_variables() const { return num_parameters() + (epigraph() ? 1 : 0); }
+  int num_constraints() const { return static_cast<int>(points_O_.size()); }
+  /// Gripper and object sample points before pruning.
+  int num_points() const { return total_points_; }
+  bool epigraph() const { return options_.objective == PlacementObjective::kMaxMargin; }
+  const PlacementProblemOptions& options() const { return options_; }
+  const PlacingSet& placing_set() const { return set_; }
+
+  /// Variable bounds: the set's ranges, and t ∈ [−∞, margin_cap] (−1e20 stands for −∞).
+  Eigen::VectorXd VariableLowerBounds() const;
+  Eigen::VectorXd VariableUpperBounds() const;
+  /// The variables at θ: θ itself, with t = min(min_j c_j(θ), margin_cap) appended for the
+  /// epigraph, so the start is feasible for the epigraph's constraints.
+  Eigen::VectorXd InitialPoint(const Eigen::VectorXd& theta) const;
+  Eigen::VectorXd Theta(const Eigen::VectorXd& x) const { return x.head(num_parameters()); }
+  /// The centre of every range.
+  Eigen::VectorXd CentreTheta() const;
+
+  /// The objective (minimised) and its gradient with respect to x (optional).
+  double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient = nullptr) const;
+
+  /// c(x) ≥ 0 (m values) and the dense m × num_variables() Jacobian (optional); each row has
+  /// num_parameters() entries (+1 for t), the structure Ipopt's sparse format states.
+  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* values,
+                   Eigen::MatrixXd* jacobian = nullptr) const;
+
+  /// min_j c_j(θ) without t: ≥ 0 exactly when θ satisfies every constraint.
+  double SmallestConstraint(const Eigen::VectorXd& theta) const;
+
+  Eigen::Isometry3d ObjectPose(const Eigen::VectorXd& theta) const { return set_.Pose(theta); }
+  Eigen::Isometry3d GripperPose(const Eigen::VectorXd& theta) const {
+    return set_.Pose(theta) * X_O0G_;
+  }
+
+  /// The verifying checker's clearance at g_f(θ) (Clearance in clearance.h, conservative in
+  /// conservative mode); θ is feasible when this is ≥ d_safe and VerifiedObjectMargin ≥ 0.
+  double VerifiedClearance(const Eigen::VectorXd& theta) const;
+  /// min_j over object samples of the checker field's value − its error bound (conservative
+  /// mode) − object_margin; +∞ when there are none. Sample-wise: not certified between samples.
+  double VerifiedObjectMargin(const Eigen::VectorXd& theta) const;
+  /// θ within the ranges, the checker's IsClear at g_f(θ) (== VerifiedClearance ≥ d_safe, with
+  /// its early outs) and VerifiedObjectMargin ≥ 0.
+  bool VerifiedFeasible(const Eigen::VectorXd& theta) const;
+  double d_safe() const { return checker_.d_safe(); }
+
+  /// Field queries so far (constraints and verification).
+  long sdf_evaluations() const { return evaluations_; }
+
+ private:
+  double Threshold(bool object_point, const Eigen::Vector3d& q_W) const;
+  /// How far each point can move from its place at the centre of the ranges (D above).
+  std::vector<double> MotionBounds(const std::vector<Eigen::Vector3d>& points_O) const;
+
+  PlacingSet set_;
+  Eigen::Isometry3d X_O0G_;
+  const ClearanceChecker& checker_;
+  const PreparedGripper& gripper_;
+  std::shared_ptr<const SignedDistanceField> field_;
+  PlacementProblemOptions options_;
+  std::vector<Eigen::Vector3d> points_O_;  // gripper samples first, then object samples
+  int gripper_points_ = 0, total_points_ = 0;
+  mutable long evaluations_ = 0;
+};
+
+}  // namespace placegrasp

@@ -1,0 +1,545 @@
+// Scene files (DESIGN §6): reading with full validation. Sensor entries are read here and
+// built into fields by BuildSensedParts (sensed_parts.cc), a separate step.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/geometry/mesh_io.h"
+#include "core/geometry/mesh_report.h"
+#include "core/geometry/procedural_meshes.h"
+#include "core/io/yaml_reader.h"
+#include "core/placement/clearance.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_fields.h"
+#include "core/sensing/depth_image_io.h"
+#include "core/util/invalid_field.h"
+
+namespace placegrasp {
+namespace {
+
+// "FILE:LINE: KEY", where the sensor entries of KEY were given, for errors of the build step.
+std::string Where(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  return in.file() + ":" + std::to_string(node.Mark().line + 1) + ": " + key;
+}
+
+TriangleMesh ReadMesh(const YamlReader& in, const YAML::Node& mesh_node,
+                      const YAML::Node& scale_node, double* scale, MeshRole role,
+                      const std::string& key) {
+  const std::string path = in.ExistingFile(mesh_node, key + ".mesh");
+  *scale = scale_node ? in.Positive(scale_node, key + ".scale") : 1.0;
+  TriangleMesh mesh;
+  try {
+    mesh = LoadMesh(path).Scaled(*scale);
+    CheckMeshPlausible(AnalyseMesh(mesh), role, "mesh '" + path + "'");
+  } catch (const std::invalid_argument& e) {
+    in.Fail(mesh_node, key + ".mesh", e.what());
+  }
+  return mesh;
+}
+
+MugParameters ReadMug(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  in.ExpectMap(node, key, KeysOf(kMugFields, {"type"}));
+  const std::string type = in.String(in.Required(node, "type", key), key + ".type");
+  if (type != "mug")
+    in.Fail(node["type"], key + ".type",
+            "unknown procedural object '" + type + "'; the known one is mug");
+  MugParameters mug;
+  in.ReadLengths(node, key, kMugFields, &mug);
+  try {
+    mug.Validate();
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node, key, e.what());
+  }
+  return mug;
+}
+
+// ---- sensor entries (issue: environment and object from depth cameras and point clouds) ----
+
+CameraIntrinsics ReadIntrinsics(const YamlReader& in, const YAML::Node& node,
+                                const std::string& key) {
+  in.ExpectMap(node, key, {"width", "height", "fx", "fy", "cx", "cy"});
+  CameraIntrinsics K;
+  K.width =
+      static_cast<int>(in.Integer(in.Required(node, "width", key), key + ".width", 1, 100000));
+  K.height =
+      static_cast<int>(in.Integer(in.Required(node, "height", key), key + ".height", 1, 100000));
+  K.fx = in.Positive(in.Required(node, "fx", key), key + ".fx");
+  K.fy = in.Positive(in.Required(node, "fy", key), key + ".fy");
+  K.cx = in.Number(in.Required(node, "cx", key), key + ".cx");
+  K.cy = in.Number(in.Required(node, "cy", key), key + ".cy");
+  return K;
+}
+
+// A posed depth image: `depth`, `intrinsics`, `pose` (X_WC, OpenCV camera axes), optional
+// `depth_scale`, and for an object view its `mask`.
+DepthImage ReadDepthView(const YamlReader& in, const YAML::Node& node, const std::string& key,
+                         bool object_view) {
+  std::set<std::string> keys = {"depth", "intrinsics", "pose", "depth_scale", "name"};
+  if (object_view) keys.insert("mask");
+  in.ExpectMap(node, key, keys);
+  const std::string path = in.ExistingFile(in.Required(node, "depth", key), key + ".depth");
+  const double scale =
+      node["depth_scale"] ? in.Positive(node["depth_scale"], key + ".depth_scale") : 0.0;
+  ImageValues values;
+  try {
+    values = ReadDepthImageFile(path, scale);
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node["depth"], key + ".depth", e.what());
+  }
+  DepthImage image;
+  const YAML::Node intrinsics = in.Required(node, "intrinsics", key);
+  image.intrinsics = ReadIntrinsics(in, intrinsics, key + ".intrinsics");
+  if (image.intrinsics.width != values.width || image.intrinsics.height != values.height) {
+    in.Fail(intrinsics, key + ".intrinsics",
+            "says " + std::to_string(image.intrinsics.width) + " x " +
+                std::to_string(image.intrinsics.height) + " pixels but the image '" + path +
+                "' has " + std::to_string(values.width) + " x " + std::to_string(values.height));
+  }
+  image.X_WC = in.Pose(in.Required(node, "pose", key), key + ".pose");
+  image.depth.assign(values.values.begin(), values.values.end());
+  image.mask.assign(image.depth.size(), 0);
+  if (object_view) {
+    const YAML::Node mask_node = in.Required(node, "mask", key);
+    const std::string mask_path = in.ExistingFile(mask_node, key + ".mask");
+    int width = 0, height = 0;
+    try {
+      image.mask = ReadMaskFile(mask_path, &width, &height);
+    } catch (const std::invalid_argument& e) {
+      in.Fail(mask_node, key + ".mask", e.what());
+    }
+    if (width != values.width || height != values.height) {
+      in.Fail(mask_node, key + ".mask",
+              "is " + std::to_string(width) + " x " + std::to_string(height) +
+                  " pixels but its depth image is " + std::to_string(values.width) + " x " +
+                  std::to_string(values.height));
+    }
+  }
+  return image;
+}
+
+PointCloud ReadCloud(const YamlReader& in, const YAML::Node& node, const YAML::Node& scale_node,
+                     const std::string& key) {
+  const std::string path = in.ExistingFile(node, key + ".points");
+  const double scale = scale_node ? in.Positive(scale_node, key + ".scale") : 1.0;
+  try {
+    return LoadPointCloud(path, scale);
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node, key + ".points", e.what());
+  }
+}
+
+// An environment entry with `points:` or `depth:`, added to `data`.
+void ReadSensorEntry(const YamlReader& in, const YAML::Node& node, const std::string& key,
+                     SensorData* data) {
+  if (node["points"] && node["depth"]) in.Fail(node, key, "give either points or depth, not both");
+  if (node["points"]) {
+    in.ExpectMap(node, key, {"points", "scale", "name"});
+    const PointCloud cloud = ReadCloud(in, node["points"], node["scale"], key);
+    try {
+      data->cloud.Append(cloud);
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["points"], key + ".points", e.what());
+    }
+    return;
+  }
+  data->views.push_back(ReadDepthView(in, node, key, false));
+  data->view_names.push_back(key + " (" + node["depth"].Scalar() + ")");
+}
+
+bool IsSensorEntry(const YAML::Node& node) {
+  return node.IsMap() && (node["points"] || node["depth"]);
+}
+
+SensingOptions ReadSensing(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "sensing",
+               {"method", "voxel", "truncation", "unobserved", "region", "padding", "max_memory_mb",
+                "poisson"});
+  SensingOptions o;
+  if (node["method"]) {
+    try {
+      o.method = SensedFieldMethodFromString(in.String(node["method"], "sensing.method"));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["method"], "sensing.method", e.what());
+    }
+  }
+  if (node["voxel"]) o.tsdf.voxel = in.Positive(node["voxel"], "sensing.voxel");
+  if (node["truncation"]) o.tsdf.truncation = in.Positive(node["truncation"], "sensing.truncation");
+  if (node["max_memory_mb"]) {
+    o.tsdf.max_memory_mb = in.Positive(node["max_memory_mb"], "sensing.max_memory_mb");
+  }
+  if (node["padding"]) {
+    o.region_padding = in.Number(node["padding"], "sensing.padding");
+    if (o.region_padding < 0) in.Fail(node["padding"], "sensing.padding", "must be ≥ 0 metres");
+  }
+  if (node["unobserved"]) {
+    const std::string u = in.String(node["unobserved"], "sensing.unobserved");
+    if (u != "occupied" && u != "free") {
+      in.Fail(node["unobserved"], "sensing.unobserved",
+              "must be occupied (conservative) or free, got '" + u + "'");
+    }
+    o.unobserved_occupied = u == "occupied";
+  }
+  if (node["region"]) {
+    const YAML::Node r = node["region"];
+    in.ExpectMap(r, "sensing.region", {"min", "max"});
+    const Eigen::Vector3d lo =
+        in.Vector3(in.Required(r, "min", "sensing.region"), "sensing.region.min");
+    const Eigen::Vector3d hi =
+        in.Vector3(in.Required(r, "max", "sensing.region"), "sensing.region.max");
+    if (!(lo.array() < hi.array()).all()) {
+      in.Fail(r, "sensing.region", "needs min < max on every axis");
+    }
+    o.tsdf.region = Eigen::AlignedBox3d(lo, hi);
+  }
+  if (node["poisson"]) {
+    const YAML::Node p = node["poisson"];
+    in.ExpectMap(p, "sensing.poisson",
+                 {"solver", "cell", "normal_neighbours", "angle", "radius", "distance"});
+    if (p["solver"]) {
+      try {
+        o.poisson.solver =
+            PoissonSolverFromString(in.String(p["solver"], "sensing.poisson.solver"));
+      } catch (const std::invalid_argument& e) {
+        in.Fail(p["solver"], "sensing.poisson.solver", e.what());
+      }
+    }
+    const std::pair<const char*, double PoissonOptions::*> lengths[] = {
+        {"cell", &PoissonOptions::cell},
+        {"angle", &PoissonOptions::angle},
+        {"radius", &PoissonOptions::radius},
+        {"distance", &PoissonOptions::distance}};
+    for (const auto& [name, member] : lengths) {
+      if (p[name]) o.poisson.*member = in.Positive(p[name], std::string("sensing.poisson.") + name);
+    }
+    if (p["normal_neighbours"]) {
+      o.poisson.normal_neighbours = static_cast<int>(
+          in.Integer(p["normal_neighbours"], "sensing.poisson.normal_neighbours", 6, 1000));
+    }
+  }
+  try {
+    o.poisson.Validate();
+    if (!o.tsdf.region.isEmpty()) o.tsdf.Validate();
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node, "sensing", e.what());
+  }
+  return o;
+}
+
+SceneObject ReadObject(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "object",
+               {"mesh", "procedural", "points", "views", "scale", "pose", "kind", "mug_frame",
+                "insertion_axis"});
+  SceneObject object;
+  const bool sensed = node["points"] || node["views"];
+  if ((node["mesh"] ? 1 : 0) + (node["procedural"] ? 1 : 0) + (sensed ? 1 : 0) > 1) {
+    in.Fail(node, "object", "give one of mesh, procedural, or sensor data (points, views)");
+  }
+  object.X_WO0 = in.Pose(in.Required(node, "pose", "object"), "object.pose");
+  if (sensed) {
+    SensorData& data = object.sensors;
+    if (node["points"]) data.cloud = ReadCloud(in, node["points"], node["scale"], "object");
+    if (node["views"]) {
+      const YAML::Node views = node["views"];
+      if (!views.IsSequence() || views.size() == 0) {
+        in.Fail(views, "object.views", "expected a non-empty list of masked depth images");
+      }
+      for (size_t i = 0; i < views.size(); ++i) {
+        const std::string key = "object.views[" + std::to_string(i) + "]";
+        data.views.push_back(ReadDepthView(in, views[i], key, true));
+        data.view_names.push_back(key + " (" + views[i]["depth"].Scalar() + ")");
+      }
+    }
+    data.origin = Where(in, node, "object");
+    object.sensed = true;
+  } else if (node["procedural"]) {
+    if (node["scale"]) in.Fail(node["scale"], "object.scale", "applies to meshes only");
+    object.procedural_mug = ReadMug(in, node["procedural"], "object.procedural");
+    object.mesh_O = MugMesh(*object.procedural_mug);
+  } else if (node["mesh"]) {
+    object.mesh_O =
+        ReadMesh(in, node["mesh"], node["scale"], &object.scale, MeshRole::kObject, "object");
+    object.mesh_path = node["mesh"].Scalar();
+  } else {
+    in.Fail(
+        node, "object",
+        "needs `mesh: PATH`, `procedural: {type: mug, ...}`, `points: CLOUD` or `views: [...]`");
+  }
+  if (object.procedural_mug) object.kind = ObjectKind::kMug;
+  if (node["kind"]) {
+    try {
+      object.kind = ObjectKindFromString(in.String(node["kind"], "object.kind"));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["kind"], "object.kind", e.what());
+    }
+  }
+  if (node["mug_frame"]) {
+    if (object.kind != ObjectKind::kMug) {
+      in.Fail(node["mug_frame"], "object.mug_frame", "applies to `kind: mug` only");
+    }
+    const YAML::Node f = node["mug_frame"];
+    in.ExpectMap(f, "object.mug_frame", {"base", "axis", "height", "body_radius"});
+    MugFrame frame;
+    frame.base = in.Vector3(in.Required(f, "base", "object.mug_frame"), "object.mug_frame.base");
+    frame.axis = in.Direction(in.Required(f, "axis", "object.mug_frame"), "object.mug_frame.axis");
+    frame.height =
+        in.Positive(in.Required(f, "height", "object.mug_frame"), "object.mug_frame.height");
+    frame.body_radius = in.Positive(in.Required(f, "body_radius", "object.mug_frame"),
+                                    "object.mug_frame.body_radius");
+    object.mug_frame = frame;
+  }
+  if (node["insertion_axis"]) {
+    if (object.kind != ObjectKind::kConnector) {
+      in.Fail(node["insertion_axis"], "object.insertion_axis", "applies to `kind: connector` only");
+    }
+    object.insertion_axis_O = in.Direction(node["insertion_axis"], "object.insertion_axis");
+  }
+  return object;
+}
+
+EnvironmentPart ReadEnvironmentPart(const YamlReader& in, const YAML::Node& node,
+                                    const std::string& key) {
+  in.ExpectMap(node, key,
+               {"mesh", "box", "sphere", "cylinder", "capsule", "pose", "scale", "name"});
+  EnvironmentPart part;
+  part.name = node["name"] ? in.String(node["name"], key + ".name") : key;
+  int shapes = 0;
+  for (const char* s : {"mesh", "box", "sphere", "cylinder", "capsule"}) shapes += node[s] ? 1 : 0;
+  if (shapes != 1) {
+    in.Fail(node, key, "needs exactly one of mesh, box, sphere, cylinder, capsule");
+  }
+  if (node["scale"] && !node["mesh"])
+    in.Fail(node["scale"], key + ".scale", "applies to meshes only");
+  if (node["mesh"]) {
+    part.shape = EnvironmentPart::Shape::kMesh;
+    part.mesh = ReadMesh(in, node["mesh"], node["scale"], &part.scale, MeshRole::kEnvironment, key);
+    part.mesh_path = node["mesh"].Scalar();
+  } else if (node["box"]) {
+    part.shape = EnvironmentPart::Shape::kBox;
+    in.ExpectMap(node["box"], key + ".box", {"size"});
+    part.size = in.Vector3(in.Required(node["box"], "size", key + ".box"), key + ".box.size");
+    for (int i = 0; i < 3; ++i) {
+      if (!(part.size[i] > 0)) {
+        in.Fail(node["box"]["size"], key + ".box.size", "every side must be positive");
+      }
+    }
+  } else if (node["sphere"]) {
+    part.shape = EnvironmentPart::Shape::kSphere;
+    in.ExpectMap(node["sphere"], key + ".sphere", {"radius"});
+    part.radius =
+        in.Positive(in.Required(node["sphere"], "radius", key + ".sphere"), key + ".sphere.radius");
+  } else {
+    const bool cylinder = static_cast<bool>(node["cylinder"]);
+    const std::string shape_key = key + (cylinder ? ".cylinder" : ".capsule");
+    const YAML::Node shape = cylinder ? node["cylinder"] : node["capsule"];
+    part.shape = cylinder ? EnvironmentPart::Shape::kCylinder : EnvironmentPart::Shape::kCapsule;
+    in.ExpectMap(shape, shape_key, {"radius", "length"});
+    part.radius = in.Positive(in.Required(shape, "radius", shape_key), shape_key + ".radius");
+    part.length = in.Positive(in.Required(shape, "length", shape_key), shape_key + ".length");
+  }
+  part.X_WP = node["pose"] ? in.Pose(node["pose"], key + ".pose") : Eigen::Isometry3d::Identity();
+  return part;
+}
+
+PlacingFactor ReadFactor(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  in.ExpectMap(node, key, {"linear", "rotation"});
+  if (node.size() != 1) in.Fail(node, key, "needs exactly one of linear, rotation");
+  PlacingFactor factor;
+  const bool linear = static_cast<bool>(node["linear"]);
+  const std::string k = key + (linear ? ".linear" : ".rotation");
+  const YAML::Node body = linear ? node["linear"] : node["rotation"];
+  factor.kind = linear ? PlacingFactor::Kind::kLinear : PlacingFactor::Kind::kRotation;
+  if (linear) {
+    in.ExpectMap(body, k, {"axis", "range", "step"});
+  } else {
+    in.ExpectMap(body, k, {"axis", "point", "range", "step"});
+    factor.point = in.Vector3(in.Required(body, "point", k), k + ".point");
+  }
+  const YAML::Node axis = in.Required(body, "axis", k);
+  factor.axis = in.Vector3(axis, k + ".axis");
+  if (std::abs(factor.axis.norm() - 1.0) > 1e-9) {
+    std::ostringstream m;
+    m << "must be a unit vector, got norm " << factor.axis.norm() << "; normalise it";
+    in.Fail(axis, k + ".axis", m.str());
+  }
+  const YAML::Node range = in.Required(body, "range", k);
+  const auto bounds = in.Numbers(range, k + ".range", 2);
+  factor.lower = bounds[0], factor.upper = bounds[1];
+  if (!(factor.lower < factor.upper)) {
+    in.Fail(range, k + ".range",
+            std::string(factor.lower == factor.upper ? "is empty" : "is reversed") +
+                "; give [lower, upper] with lower < upper");
+  }
+  factor.step = in.Positive(in.Required(body, "step", k), k + ".step");
+  return factor;
+}
+
+PlacingSet ReadPlacingSet(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "placing_set", {"nominal", "factors", "poses"});
+  if (node["poses"]) {
+    if (node["nominal"] || node["factors"]) {
+      in.Fail(node, "placing_set", "give either poses or nominal + factors, not both");
+    }
+    const YAML::Node poses = node["poses"];
+    if (!poses.IsSequence() || poses.size() == 0) {
+      in.Fail(poses, "placing_set.poses", "expected a non-empty list of poses");
+    }
+    std::vector<Eigen::Isometry3d> list;
+    for (size_t i = 0; i < poses.size(); ++i) {
+      list.push_back(in.Pose(poses[i], "placing_set.poses[" + std::to_string(i) + "]"));
+    }
+    return PlacingSet::Discrete(std::move(list));
+  }
+  const Eigen::Isometry3d nominal =
+      in.Pose(in.Required(node, "nominal", "placing_set"), "placing_set.nominal");
+  const YAML::Node factors = in.Required(node, "factors", "placing_set");
+  if (!factors.IsSequence() || factors.size() == 0) {
+    in.Fail(factors, "placing_set.factors", "expected a non-empty list of factors");
+  }
+  std::vector<PlacingFactor> list;
+  for (size_t i = 0; i < factors.size(); ++i) {
+    list.push_back(ReadFactor(in, factors[i], "placing_set.factors[" + std::to_string(i) + "]"));
+  }
+  return PlacingSet::Parametrised(nominal, std::move(list));
+}
+
+GripperGeometry ReadGripper(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "gripper", KeysOf(kGripperFields, {"preset", "palm_size"}));
+  GripperGeometry g;
+  if (node["preset"]) {
+    try {
+      g = GripperGeometry::FromPreset(in.String(node["preset"], "gripper.preset"));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["preset"], "gripper.preset", e.what());
+    }
+  }
+  in.ReadLengths(node, "gripper", kGripperFields, &g);
+  if (node["palm_size"]) {
+    g.palm_size = in.Vector3(node["palm_size"], "gripper.palm_size");
+    for (int i = 0; i < 3; ++i) {
+      if (!(g.palm_size[i] > 0)) {
+        in.Fail(node["palm_size"], "gripper.palm_size", "every side must be positive");
+      }
+    }
+  }
+  try {
+    g.Validate();
+  } catch (const std::invalid_argument& e) {
+    in.Fail(node, "gripper", e.what());
+  }
+  return g;
+}
+
+GraspSource ReadGraspSource(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "grasps", {"file", "detector", "count", "seed", "friction", "views"});
+  GraspSource source;
+  if (node["file"]) {
+    if (node["detector"] || node["count"] || node["seed"] || node["friction"] || node["views"]) {
+      in.Fail(node, "grasps",
+              "give either file or detector (with count, seed, friction, views), not both");
+    }
+    source.file = in.ExistingFile(node["file"], "grasps.file");
+    return source;
+  }
+  if (!node["detector"]) {
+    in.Fail(node, "grasps", "needs `file: PATH` or `detector: antipodal | multiview`");
+  }
+  source.detector = in.String(node["detector"], "grasps.detector");
+  if (source.detector != "antipodal" && source.detector != "multiview") {
+    in.Fail(node["detector"], "grasps.detector",
+            "unknown detector '" + source.detector + "'; use antipodal or multiview");
+  }
+  if (node["friction"]) source.friction = in.Positive(node["friction"], "grasps.friction");
+  if (node["views"]) {
+    if (source.detector != "multiview") {
+      in.Fail(node["views"], "grasps.views", "applies to `detector: multiview` only");
+    }
+    source.views = in.Integer(node["views"], "grasps.views", 1, 64);
+  }
+  if (node["count"]) source.count = in.Integer(node["count"], "grasps.count", 1, 1000000);
+  if (node["seed"]) source.seed = in.Seed(node["seed"], "grasps.seed");
+  return source;
+}
+
+SdfOptions ReadSdf(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "sdf", KeysOf(kSdfFields, {}));
+  SdfOptions sdf;
+  in.ReadLengths(node, "sdf", kSdfFields, &sdf);
+  return sdf;
+}
+
+Scene ReadSceneFile(const YamlReader& in) {
+  const std::string& path = in.file();
+  const YAML::Node& root = in.root();
+  if (!root.IsMap()) {
+    throw std::invalid_argument(path +
+                                ":1: the scene must be a mapping with object, "
+                                "environment, placing_set and grasps");
+  }
+  in.ExpectMap(
+      root, "",
+      {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf", "sensing"});
+  Scene scene;
+  scene.path = path;
+  if (root["sensing"]) scene.sensing = ReadSensing(in, root["sensing"]);
+  scene.object = ReadObject(in, in.Required(root, "object", ""));
+  const YAML::Node environment = in.Required(root, "environment", "");
+  if (!environment.IsSequence() || environment.size() == 0) {
+    in.Fail(environment, "environment", "expected a non-empty list of parts");
+  }
+  SensorData& sensed = scene.environment_sensors;
+  for (size_t i = 0; i < environment.size(); ++i) {
+    const std::string key = "environment[" + std::to_string(i) + "]";
+    if (IsSensorEntry(environment[i])) {
+      ReadSensorEntry(in, environment[i], key, &sensed);
+    } else {
+      scene.environment.push_back(ReadEnvironmentPart(in, environment[i], key));
+    }
+  }
+  if (!sensed.empty()) {
+    sensed.origin = Where(in, environment, "environment");
+  } else if (root["sensing"] && !scene.object.sensed) {
+    in.Fail(root["sensing"], "sensing", "applies only to `points:` and `depth:` entries");
+  }
+  scene.placing_set = ReadPlacingSet(in, in.Required(root, "placing_set", ""));
+  if (root["gripper"]) scene.gripper = ReadGripper(in, root["gripper"]);
+  if (root["d_safe"]) {
+    scene.d_safe = in.Number(root["d_safe"], "d_safe");
+    try {
+      CheckDSafe(scene.d_safe);
+    } catch (const InvalidField& e) {
+      in.Fail(root["d_safe"], "d_safe", e.problem());
+    }
+  }
+  scene.grasps = ReadGraspSource(in, in.Required(root, "grasps", ""));
+  if (root["sdf"]) scene.sdf = ReadSdf(in, root["sdf"]);
+  return scene;
+}
+
+}  // namespace
+
+void SdfOptions::Validate() const {
+  for (const auto& [name, member] : kSdfFields) {
+    const double value = this->*member;
+    if (!(value > 0) || !std::isfinite(value)) {
+      throw InvalidField(std::string("sdf.") + name, "must be positive, got " + FormatNumber(value));
+    }
+  }
+}
+
+Scene ReadScene(const std::string& path) {
+  const YamlReader in(path, "scene");
+  return in.Guarded("Scene files", [](const YamlReader& reader) { return ReadSceneFile(reader); });
+}
+
+Scene LoadScene(const std::string& path, bool progress) {
+  Scene scene = ReadScene(path);
+  BuildSensedParts(&scene, progress);
+  return scene;
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,74 @@
+#include "core/sdf/grid_sdf.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace placegrasp {
+
+std::shared_ptr<GridSdf> GridSdf::Build(std::shared_ptr<const SignedDistanceField> source,
+                                        const Eigen::AlignedBox3d& region, double voxel,
+                                        size_t max_bytes, double exact_band,
+                                        const ProgressCallback& progress) {
+  if (!(voxel > 0) || !std::isfinite(voxel)) {
+    throw std::invalid_argument("sdf voxel must be a positive length in metres, got " +
+                                std::to_string(voxel));
+  }
+  if (region.isEmpty() || !region.min().allFinite() || !region.max().allFinite()) {
+    throw std::invalid_argument("the region for the SDF grid is empty or not finite");
+  }
+  const Eigen::Vector3d size = region.sizes();
+  Eigen::Vector3d node_counts;
+  for (int a = 0; a < 3; ++a) node_counts[a] = std::max(2.0, std::ceil(size[a] / voxel) + 1);
+  const double bytes = node_counts.prod() * sizeof(float);
+  if (bytes > static_cast<double>(max_bytes)) {
+    // Grid bytes scale with voxel^-3: the voxel that fits is voxel·cbrt(bytes / cap), rounded up.
+    const double fitting = std::ceil(voxel * std::cbrt(bytes / max_bytes) * 1e4 * 1.01) / 1e4;
+    std::ostringstream m;
+    m << "the SDF grid at voxel " << voxel << " m over a region of " << size.x() << " x "
+      << size.y() << " x " << size.z() << " m needs " << bytes / 1e6 << " MB, more than the "
+      << max_bytes / 1e6 << " MB cap; use `sdf: {voxel: " << fitting
+      << "}` or larger, or raise the cap (sdf.max_memory_mb)";
+    throw std::invalid_argument(m.str());
+  }
+  GridLattice lattice;
+  lattice.origin = region.min();
+  lattice.voxel = voxel;
+  lattice.dims = node_counts.cast<int>();
+  if (!(exact_band >= 0) || !std::isfinite(exact_band)) {
+    throw std::invalid_argument("the exact band of an SDF grid must be ≥ 0, got " +
+                                std::to_string(exact_band));
+  }
+  return std::shared_ptr<GridSdf>(new GridSdf(std::move(source), lattice, exact_band, progress));
+}
+
+GridSdf::GridSdf(std::shared_ptr<const SignedDistanceField> source, const GridLattice& lattice,
+                 double exact_band, const ProgressCallback& progress)
+    : source_(std::move(source)),
+      lattice_(lattice),
+      upper_(lattice.Box().max()),
+      inverse_voxel_(1.0 / lattice.voxel),
+      interpolation_bound_(0.5 * std::sqrt(3.0) * lattice.voxel),
+      error_bound_(interpolation_bound_ + source_->MaxErrorBound()),
+      exact_band_(exact_band) {
+  source_->SampleLattice(lattice_, exact_band_, &values_, progress);
+}
+
+bool GridSdf::Contains(const Eigen::Vector3d& p) const {
+  return (p.array() >= lattice_.origin.array()).all() && (p.array() <= upper_.array()).all();
+}
+
+double GridSdf::Interpolate(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+  return Trilinear(lattice_, values_.data(), inverse_voxel_, p, gradient);
+}
+
+double GridSdf::Distance(const Eigen::Vector3d& p) const {
+  return Contains(p) ? Interpolate(p, nullptr) : source_->Distance(p);
+}
+
+double GridSdf::DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+  if (!Contains(p)) return source_->DistanceAndGradient(p, gradient);
+  return Interpolate(p, gradient);
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,21 @@
+#include "core/util/invalid_field.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace placegrasp {
+
+std::string FormatNumber(double value) {
+  std::ostringstream s;
+  s.precision(15);
+  s << value;
+  return s.str();
+}
+
+void RequirePositive(double value, const std::string& field) {
+  if (!(value > 0) || !std::isfinite(value)) {
+    throw InvalidField(field, "must be positive, got " + FormatNumber(value));
+  }
+}
+
+}  // namespace placegrasp

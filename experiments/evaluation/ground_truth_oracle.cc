@@ -1,0 +1,137 @@
+#include "experiments/evaluation/ground_truth_oracle.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "core/grasps/antipodal_check.h"
+
+namespace placegrasp {
+namespace {
+
+// Whether `free_distance(s)` stays positive for s ∈ [0, length], by sphere tracing: where the
+// distance is d > 0 no pose within d of the current one (a pure translation) can touch.
+template <typename Distance>
+bool StraightMotionFree(double length, double step, const Distance& free_distance) {
+  for (double s = 0;;) {
+    const double d = free_distance(s);
+    if (!(d > 0)) return false;
+    if (s >= length) return true;
+    s = std::min(length, s + std::max(d, step));
+  }
+}
+
+Eigen::Isometry3d Shift(const Eigen::Vector3d& t) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = t;
+  return pose;
+}
+
+}  // namespace
+
+void OracleOptions::Validate() const {
+  const auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("oracle ") + name + " must be positive");
+    }
+  };
+  if (!(refinement >= 1) || !std::isfinite(refinement)) {
+    throw std::invalid_argument("oracle refinement must be 1 or more");
+  }
+  positive(motion_step, "motion_step");
+  positive(pregrasp_distance, "pregrasp_distance");
+  positive(friction, "friction");
+}
+
+GroundTruthOracle::GroundTruthOracle(const TaskScenario& scenario, const OracleOptions& options)
+    : scenario_(scenario),
+      options_(options),
+      environment_(scenario.scene.environment),
+      object_(scenario.scene.object.mesh_O, "the " + scenario.task + " object mesh"),
+      gripper_(scenario.scene.gripper, 0.004) {
+  options_.Validate();
+  const PlacingSet truth = ScenarioPlacingSet(scenario, PlacingSetKind::kProduct);
+  placements_ = truth.Sample(
+      {scenario.rotation.step / options_.refinement, scenario.linear.step / options_.refinement});
+  object_fits_.reset(new std::atomic<signed char>[placements_.size()]);
+  for (size_t i = 0; i < placements_.size(); ++i) object_fits_[i] = 0;
+}
+
+GroundTruthOracle::~GroundTruthOracle() = default;
+
+PickTruth GroundTruthOracle::Pick(const Grasp& grasp) const {
+  AntipodalCheckOptions antipodal;
+  antipodal.friction = options_.friction;
+  const Eigen::Isometry3d X_OG = scenario_.scene.object.X_WO0.inverse() * grasp.X_WG;
+  const AntipodalCheckResult contact =
+      CheckAntipodal(object_.solid(), gripper_, X_OG, grasp.width, antipodal);
+  if (!contact.ok) return {false, contact.reason};
+  if (environment_.GripperCollides(gripper_, grasp.width, grasp.X_WG)) {
+    return {false, "collision_at_g0"};
+  }
+  const Eigen::Vector3d back = -grasp.X_WG.linear().col(2);  // the approach runs along +z_G
+  const bool free =
+      StraightMotionFree(options_.pregrasp_distance, options_.motion_step, [&](double s) {
+        return environment_.Distance(gripper_, grasp.width, Shift(s * back) * grasp.X_WG);
+      });
+  return free ? PickTruth{true, "ok"} : PickTruth{false, "collision_on_approach"};
+}
+
+bool GroundTruthOracle::ObjectFitsAt(const Eigen::Isometry3d& X_WOf) const {
+  const Eigen::Vector3d back = -scenario_.approach_W;
+  return StraightMotionFree(scenario_.approach_distance, options_.motion_step, [&](double s) {
+    return environment_.BodyDistance(object_, Shift(s * back) * X_WOf);
+  });
+}
+
+bool GroundTruthOracle::ObjectFits(int index) const {
+  signed char known = object_fits_[index].load(std::memory_order_relaxed);
+  if (known == 0) {
+    known = ObjectFitsAt(placements_[index].X_WOf) ? 1 : 2;
+    object_fits_[index].store(known, std::memory_order_relaxed);
+  }
+  return known == 1;
+}
+
+bool GroundTruthOracle::GripperApproachFree(const Grasp& grasp,
+                                            const Eigen::Isometry3d& X_WGf) const {
+  const Eigen::Vector3d back = -scenario_.approach_W;
+  return StraightMotionFree(scenario_.approach_distance, options_.motion_step, [&](double s) {
+    return environment_.Distance(gripper_, grasp.width, Shift(s * back) * X_WGf);
+  });
+}
+
+PlaceTruth GroundTruthOracle::Place(const Grasp& grasp) const {
+  PlaceTruth truth;
+  const Eigen::Isometry3d X_O0G = scenario_.scene.object.X_WO0.inverse() * grasp.X_WG;
+  for (size_t i = 0; i < placements_.size(); ++i) {
+    ++truth.checked;
+    const Eigen::Isometry3d X_WGf = placements_[i].X_WOf * X_O0G;
+    if (environment_.GripperCollides(gripper_, grasp.width, X_WGf)) continue;
+    if (!ObjectFits(static_cast<int>(i)) || !GripperApproachFree(grasp, X_WGf)) continue;
+    truth.achievable = true;
+    truth.placement = static_cast<int>(i);
+    return truth;
+  }
+  return truth;
+}
+
+int GroundTruthOracle::NoiseSuccesses(const PlaceTruth& truth, double sigma_translation,
+                                      double sigma_rotation, int draws, std::uint64_t seed) const {
+  if (!truth.achievable) return 0;
+  std::mt19937_64 engine(seed);
+  std::normal_distribution<double> normal;
+  int successes = 0;
+  for (int n = 0; n < draws; ++n) {
+    const Eigen::Vector3d t(normal(engine), normal(engine), normal(engine));
+    const Eigen::Vector3d r(normal(engine), normal(engine), normal(engine));
+    Eigen::Isometry3d error = Shift(sigma_translation * t);
+    if (r.norm() > 0) {
+      error.linear() = Eigen::AngleAxisd(sigma_rotation * r.norm(), r.normalized()).matrix();
+    }
+    successes += ObjectFitsAt(placements_[truth.placement].X_WOf * error);
+  }
+  return successes;
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,138 @@
+#include "experiments/runners/paper_config.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/io/yaml_reader.h"
+#include "solvers/placement_methods.h"
+
+namespace placegrasp {
+namespace {
+
+std::vector<std::string> DefaultMethods() {
+  std::vector<std::string> methods;
+  for (const auto& baseline : kBaselineNames) methods.push_back(baseline.name);
+  for (const std::string& m : PlacementMethodNames()) methods.push_back(m);
+  return methods;
+}
+
+// A list of names, each one of `known`.
+std::vector<std::string> ReadNames(const YamlReader& in, const YAML::Node& node,
+                                   const std::string& key, const std::vector<std::string>& known,
+                                   const std::string& what) {
+  const std::vector<std::string> names = in.StringList(node, key);
+  for (const std::string& name : names) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (size_t i = 0; i < known.size(); ++i) {
+        list += (i == 0 ? "" : i + 1 == known.size() ? " or " : ", ") + known[i];
+      }
+      in.Fail(node, key, "unknown " + what + " '" + name + "'; use " + list);
+    }
+  }
+  return names;
+}
+
+PaperExperimentConfig ReadConfig(const YamlReader& in) {
+  const YAML::Node& root = in.root();
+  in.ExpectMap(root, "",
+               {"experiment", "tasks", "meshes", "data", "real_hanging_scene", "scenarios", "seed",
+                "grasps", "top_k", "methods", "max_seconds", "ablation_tasks", "ablation_sets",
+                "oracle", "noise", "sweep"});
+  if (in.String(in.Required(root, "experiment", ""), "experiment") != "paper_tables") {
+    in.Fail(root["experiment"], "experiment", "must be paper_tables");
+  }
+  PaperExperimentConfig c;
+  c.path = in.file();
+  c.methods = DefaultMethods();
+  const std::vector<std::string> tasks = PaperTaskNames(), meshes = {"procedural", "real"};
+  if (root["tasks"]) c.tasks = ReadNames(in, root["tasks"], "tasks", tasks, "task");
+  const std::filesystem::path folder = std::filesystem::path(in.file()).parent_path();
+  c.real.data_dir = (folder / "../../../shared/data").lexically_normal().string();
+  c.real.hanging_scene = (folder / "ycb_mug_ndf_rack.yaml").lexically_normal().string();
+  if (root["data"]) c.real.data_dir = (folder / in.String(root["data"], "data")).string();
+  if (root["real_hanging_scene"]) {
+    c.real.hanging_scene =
+        (folder / in.String(root["real_hanging_scene"], "real_hanging_scene")).string();
+  }
+  if (root["meshes"]) c.meshes = ReadNames(in, root["meshes"], "meshes", meshes, "meshes");
+  if (root["ablation_tasks"]) {
+    c.ablation_tasks = ReadNames(in, root["ablation_tasks"], "ablation_tasks", tasks, "task");
+  }
+  if (root["scenarios"]) c.scenarios = in.Integer(root["scenarios"], "scenarios", 1, 1000);
+  if (root["seed"]) c.seed = in.Seed(root["seed"], "seed");
+  if (root["grasps"]) c.grasps = in.Integer(root["grasps"], "grasps", 1, 100000);
+  if (root["top_k"]) c.top_k = in.Integer(root["top_k"], "top_k", 1, 100000);
+  if (root["max_seconds"]) c.max_seconds = in.Positive(root["max_seconds"], "max_seconds");
+  if (root["methods"]) {
+    c.methods = ReadNames(in, root["methods"], "methods", DefaultMethods(), "method");
+  }
+  if (root["ablation_sets"]) {
+    std::vector<std::string> names;
+    for (const auto& entry : kPlacingSetKindNames) names.push_back(entry.name);
+    c.ablation_sets.clear();
+    for (const std::string& name :
+         ReadNames(in, root["ablation_sets"], "ablation_sets", names, "placing set")) {
+      c.ablation_sets.push_back(PlacingSetKindFromString(name));
+    }
+  }
+  if (const YAML::Node o = root["oracle"]) {
+    in.ExpectMap(o, "oracle", {"refinement", "motion_step", "pregrasp_distance", "friction"});
+    const LengthFields<OracleOptions> fields = {
+        {"refinement", &OracleOptions::refinement},
+        {"motion_step", &OracleOptions::motion_step},
+        {"pregrasp_distance", &OracleOptions::pregrasp_distance},
+        {"friction", &OracleOptions::friction}};
+    in.ReadLengths(o, "oracle", fields, &c.oracle);
+    try {
+      c.oracle.Validate();
+    } catch (const std::invalid_argument& e) {
+      in.Fail(o, "oracle", e.what());
+    }
+  }
+  if (const YAML::Node n = root["noise"]) {
+    in.ExpectMap(n, "noise", {"sigma_translation", "sigma_rotation", "draws"});
+    if (n["sigma_translation"]) {
+      c.noise_translation = in.Positive(n["sigma_translation"], "noise.sigma_translation");
+    }
+    if (n["sigma_rotation"]) {
+      c.noise_rotation = in.Positive(n["sigma_rotation"], "noise.sigma_rotation");
+    }
+    if (n["draws"]) c.noise_draws = in.Integer(n["draws"], "noise.draws", 0, 100000);
+  }
+  if (const YAML::Node s = root["sweep"]) {
+    in.ExpectMap(s, "sweep", {"d_safe", "step_scales", "methods", "meshes"});
+    if (s["meshes"]) c.sweep_meshes = ReadNames(in, s["meshes"], "sweep.meshes", meshes, "meshes");
+    if (s["d_safe"]) {
+      const YAML::Node list = s["d_safe"];
+      if (!list.IsSequence() || list.size() == 0) in.Fail(list, "sweep.d_safe", "expected a non-empty list");
+      c.sweep_d_safe.clear();
+      for (size_t i = 0; i < list.size(); ++i) {
+        c.sweep_d_safe.push_back(
+            in.NonNegative(list[i], "sweep.d_safe[" + std::to_string(i) + "]"));
+      }
+    }
+    if (s["step_scales"]) c.sweep_step_scales = in.PositiveList(s["step_scales"], "sweep.step_scales");
+    if (s["methods"]) {
+      c.sweep_methods = ReadNames(in, s["methods"], "sweep.methods", DefaultMethods(), "method");
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+std::optional<Baseline> BaselineNamed(const std::string& method) {
+  for (const auto& entry : kBaselineNames) {
+    if (method == entry.name) return entry.value;
+  }
+  return std::nullopt;
+}
+
+PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path) {
+  const YamlReader in(path, "experiment");
+  return in.Guarded("Experiments", [](const YamlReader& reader) { return ReadConfig(reader); });
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/util/enum_names.h"
+#include "experiments/evaluation/ground_truth_oracle.h"
+#include "experiments/fixtures/task_scenarios.h"
+
+namespace placegrasp {
+
+/// The paper's baselines, which decide without a placement search: Vanilla (every candidate)
+/// and the rule-based stand-in for SODG (SodgFeasible).
+enum class Baseline { kVanilla, kSodg };
+inline constexpr EnumName<Baseline> kBaselineNames[] = {{Baseline::kVanilla, "vanilla"},
+                                                        {Baseline::kSodg, "sodg"}};
+/// The baseline called `method`, or none when it names a placement method.
+std::optional<Baseline> BaselineNamed(const std::string& method);
+
+/// The paper's experiment (experiments/configs/paper.yaml); every key is optional:
+///
+///   experiment: paper_tables
+///   tasks: [mug-hanging, mug-placing, connector-insertion]
+///   meshes: [procedural, real]  # real: the shared meshes (skipped with a line when absent)
+///   data: ../../../shared/data  # relative to the config; and the real hanging scene:
+///   real_hanging_scene: ycb_mug_ndf_rack.yaml
+///   scenarios: 5            # per task
+///   seed: 1                 # scenarios and grasps derive from it
+///   grasps: 100             # antipodal candidates per scenario
+///   top_k: 12               # grasps each method executes per scenario
+///   methods: [vanilla, sodg, discrete, ipopt, ..., hybrid]
+///   max_seconds: 0.25       # continuous solvers, per grasp
+///   ablation_tasks: [mug-hanging, mug-placing]
+///   ablation_sets: [L, R, LxR, demo]   # the discrete method on each
+///   oracle: {refinement: 10, motion_step: 0.002, pregrasp_distance: 0.1, friction: 0.5}
+///   noise: {sigma_translation: 0.002, sigma_rotation: 0.02, draws: 20}
+///   sweep: {d_safe: [0, 0.002, 0.005, 0.01, 0.015, 0.02], step_scales: [0.5, 1, 2],
+///           methods: [discrete, hybrid], meshes: [procedural]}
+struct PaperExperimentConfig {
+  std::string path;
+  std::vector<std::string> tasks = PaperTaskNames();
+  std::vector<std::string> meshes = {"procedural"};
+  RealMeshSources real;  ///< defaults: ../../../shared/data and ycb_mug_ndf_rack.yaml beside it
+  int scenarios = 5;
+  std::uint64_t seed = 1;
+  int grasps = 100;
+  int top_k = 12;
+  std::vector<std::string> methods;  ///< default: vanilla, sodg, then every solver name
+  double max_seconds = 0.25;
+  std::vector<std::string> ablation_tasks = {"mug-hanging", "mug-placing"};
+  std::vector<PlacingSetKind> ablation_sets = {PlacingSetKind::kLinear, PlacingSetKind::kRotation,
+                                               PlacingSetKind::kProduct,
+                                               PlacingSetKind::kDemonstrations};
+  OracleOptions oracle;
+  double noise_translation = 0.002, noise_rotation = 0.02;
+  int noise_draws = 20;
+  std::vector<double> sweep_d_safe = {0, 0.002, 0.005, 0.01, 0.015, 0.02};
+  std::vector<double> sweep_step_scales = {0.5, 1, 2};
+  std::vector<std::string> sweep_methods = {"discrete", "hybrid"};
+  std::vector<std::string> sweep_meshes = {"procedural"};
+};
+
+
+/// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong" for anything wrong.
+PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path);
+
+}  // namespace placegrasp

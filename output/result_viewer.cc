@@ -1,0 +1,253 @@
+#include "output/result_viewer.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "core/grasps/gripper.h"
+#include "core/io/json_pose.h"
+#include "output/viewer_assets.h"
+
+namespace placegrasp {
+namespace {
+
+using nlohmann::json;
+
+std::string Base64(const std::string& bytes) {
+  static const char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    unsigned word = 0;
+    for (size_t k = 0; k < 3; ++k) {
+      word = word << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    }
+    for (size_t k = 0; k < 4; ++k) {
+      out += k <= n ? kAlphabet[(word >> (18 - 6 * k)) & 63] : '=';
+    }
+  }
+  return out;
+}
+
+std::string EscapeHtml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Replaces each placeholder of the template (not of the inserted text) by its value.
+std::string Fill(const std::string& page, const std::map<std::string, std::string>& values) {
+  std::string out;
+  for (size_t i = 0; i < page.size();) {
+    bool replaced = false;
+    for (const auto& [key, value] : values) {
+      if (page.compare(i, key.size(), key) == 0) {
+        out += value;
+        i += key.size();
+        replaced = true;
+        break;
+      }
+    }
+    if (!replaced) out += page[i++];
+  }
+  return out;
+}
+
+double Rounded(double value, double unit) { return std::round(value / unit) * unit; }
+
+json ColumnMajor(const Eigen::Isometry3d& pose) {
+  json out = json::array();
+  for (int k = 0; k < 16; ++k) out.push_back(Rounded(pose.matrix().data()[k], 1e-9));
+  return out;
+}
+
+json MeshJson(const TriangleMesh& mesh) {
+  json positions = json::array(), triangles = json::array();
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    for (int k = 0; k < 3; ++k) positions.push_back(Rounded(v[k], 1e-5));
+  }
+  for (const Eigen::Vector3i& t : mesh.faces) {
+    for (int k = 0; k < 3; ++k) triangles.push_back(t[k]);
+  }
+  return {{"positions", positions}, {"triangles", triangles}};
+}
+
+// A member of the result file, or one sentence saying which is missing.
+const json& Field(const json& object, const std::string& key, const std::string& where) {
+  if (!object.is_object() || !object.contains(key)) {
+    throw std::invalid_argument(where + " has no '" + key +
+                                "'; give a result file written by placegrasp filter or demo");
+  }
+  return object[key];
+}
+
+double Number(const json& object, const std::string& key, const std::string& where) {
+  const json& value = Field(object, key, where);
+  if (!value.is_number() || !std::isfinite(value.get<double>())) {
+    throw std::invalid_argument(where + ": '" + key + "' must be a finite number");
+  }
+  return value.get<double>();
+}
+
+std::string Summary(const json& result, const json& grasps, int selected) {
+  const std::string where = "the result";
+  char line[256];
+  std::snprintf(line, sizeof line, "%s search, %s clearance, d_safe %.4f m\n",
+                Field(result, "method", where).get<std::string>().c_str(),
+                Field(result, "mode", where).get<std::string>().c_str(),
+                Number(result, "d_safe", where));
+  std::string text = line;
+  long feasible = 0;
+  for (const json& g : grasps) feasible += g.at("feasible").get<bool>();
+  std::snprintf(line, sizeof line, "%ld of %zu grasps task-feasible\n", feasible, grasps.size());
+  text += line;
+  if (selected >= 0) {
+    std::snprintf(line, sizeof line, "selected: grasp %d, quality %.3f",
+                  grasps[selected].at("id").get<int>(),
+                  grasps[selected].at("quality").get<double>());
+  } else {
+    std::snprintf(line, sizeof line, "selected: none");
+  }
+  return text + line;
+}
+
+}  // namespace
+
+std::string ResultViewerPage(const Scene& scene, const json& result, const std::string& title) {
+  const json& grasps_in = Field(result, "grasps", "the result");
+  if (!grasps_in.is_array()) throw std::invalid_argument("the result's 'grasps' must be a list");
+  const json& selected_in = Field(result, "selected", "the result");
+  const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
+
+  json grasps = json::array();
+  int selected = -1;
+  for (size_t i = 0; i < grasps_in.size(); ++i) {
+    const json& g = grasps_in[i];
+    const std::string where = "the result's grasp " + std::to_string(i);
+    const double width = Number(g, "width", where);
+    if (!(width >= 0 && width <= scene.gripper.max_opening + 1e-9)) {
+      throw std::invalid_argument(where + ": width " + std::to_string(width) +
+                                  " m is outside the scene's gripper opening");
+    }
+    const json& feasible = Field(g, "feasible", where);
+    if (!feasible.is_boolean())
+      throw std::invalid_argument(where + ": 'feasible' must be a boolean");
+    json boxes = json::array();
+    for (const GripperBox& box : gripper.Boxes(width)) {
+      boxes.push_back(
+          {{"size", {box.size.x(), box.size.y(), box.size.z()}}, {"pose", ColumnMajor(box.X_GB)}});
+    }
+    json entry = {{"id", Number(g, "id", where)},
+                  {"quality", Number(g, "quality", where)},
+                  {"feasible", feasible},
+                  {"g0", ColumnMajor(PoseFromJson(Field(g, "pose", where), where + " pose"))},
+                  {"boxes", boxes}};
+    if (g.contains("witness") && !g["witness"].is_null()) {
+      const json& w = g["witness"];
+      entry["witness"] = {
+          {"x_f", ColumnMajor(PoseFromJson(Field(w, "x_f", where + " witness"), where + " x_f"))},
+          {"g_f", ColumnMajor(PoseFromJson(Field(w, "g_f", where + " witness"), where + " g_f"))}};
+    }
+    if (!selected_in.is_null() && selected_in.value("id", json()) == g["id"]) {
+      selected = static_cast<int>(i);
+    }
+    grasps.push_back(entry);
+  }
+  if (!selected_in.is_null() && selected < 0) {
+    throw std::invalid_argument("the result's selected grasp is not among its grasps");
+  }
+
+  const json& steps_in =
+      Field(Field(result, "placing_set", "the result"), "steps", "the result's placing_set");
+  std::vector<double> steps;
+  for (const json& s : steps_in) steps.push_back(s.get<double>());
+  const std::vector<Placement> placements = scene.placing_set.Sample(steps);
+  json frames = json::array();
+  const size_t stride = (placements.size() + kMaxPlacementFrames - 1) / kMaxPlacementFrames;
+  for (size_t i = 0; i < placements.size(); i += std::max<size_t>(stride, 1)) {
+    frames.push_back(ColumnMajor(placements[i].X_WOf));
+  }
+
+  TriangleMesh environment;
+  for (const EnvironmentPart& part : scene.environment) environment.Append(part.WorldMesh());
+  const Eigen::AlignedBox3d object_box = scene.object.mesh_O.Bounds();
+  const json data = {{"summary", Summary(result, grasps_in, selected)},
+                     {"environment", MeshJson(environment)},
+                     {"object", MeshJson(scene.object.mesh_O)},
+                     {"x0", ColumnMajor(scene.object.X_WO0)},
+                     {"grasps", grasps},
+                     {"selected", selected},
+                     {"placements", frames},
+                     {"placements_total", placements.size()},
+                     {"frame_size", 0.25 * object_box.sizes().maxCoeff()}};
+
+  std::string data_text = data.dump();
+  // "</" inside a JSON string would end the script element; "<\/" is the same string.
+  for (size_t at = data_text.find("</"); at != std::string::npos; at = data_text.find("</", at)) {
+    data_text.replace(at, 2, "<\\/");
+  }
+  const std::string prefix = "data:text/javascript;base64,";
+  const json import_map = {{"imports",
+                            {{"three", prefix + Base64(viewer_assets::kThree)},
+                             {"three/addons/controls/OrbitControls.js",
+                              prefix + Base64(viewer_assets::kOrbitControls)}}}};
+  std::string license = viewer_assets::kThreeLicense;
+  for (size_t at = license.find("--"); at != std::string::npos; at = license.find("--", at)) {
+    license.replace(at, 2, "- -");
+  }
+  return Fill(viewer_assets::kPageTemplate, {{"@TITLE@", EscapeHtml(title)},
+                                             {"@IMPORTMAP@", import_map.dump()},
+                                             {"@LICENSE@", license},
+                                             {"@DATA@", data_text},
+                                             {"@VIEWER@", viewer_assets::kViewerScript}});
+}
+
+std::string ResultFileViewerPage(const std::string& result_path) {
+  std::ifstream in(result_path);
+  if (!in) throw std::invalid_argument("cannot open result file '" + result_path + "'");
+  const json result = ParseJson(in, "result file '" + result_path + "'");
+  try {
+    const json& scene_field = Field(result, "scene", "the result");
+    if (!scene_field.is_string() || scene_field.get<std::string>().empty()) {
+      throw std::invalid_argument(
+          "the result names no scene file; view results of scenes loaded from a file");
+    }
+    std::filesystem::path scene_path = scene_field.get<std::string>();
+    const std::filesystem::path beside =
+        std::filesystem::path(result_path).parent_path() / scene_path.filename();
+    if (!std::filesystem::exists(scene_path) && std::filesystem::exists(beside)) {
+      scene_path = beside;
+    }
+    const Scene scene = LoadScene(scene_path.string());
+    return ResultViewerPage(scene, result, "placegrasp: " + result_path);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("result file '" + result_path + "': " + e.what());
+  } catch (const json::exception& e) {  // a field of another type than the result format's
+    throw std::invalid_argument("result file '" + result_path +
+                                "' has a value of the wrong type (" + e.what() +
+                                "); give a result file written by placegrasp filter or demo");
+  }
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,23 @@
+# Writes OUT, a C++ file defining placegrasp::viewer_assets::k<Name> as the text of each file in
+# ASSETS ("Name=path|..."), so that `placegrasp view` writes pages with no file beside it.
+# Run as a build step: cmake -DOUT=... -DASSETS=... -P embed_assets.cmake
+set(delimiter "pgv_asset")
+set(text "// Generated from output/viewer by embed_assets.cmake; do not edit.\n")
+string(APPEND text "#include \"output/viewer_assets.h\"\n\nnamespace placegrasp::viewer_assets {\n")
+string(REPLACE "|" ";" ASSETS "${ASSETS}")
+foreach(asset IN LISTS ASSETS)
+  string(REGEX MATCH "^([A-Za-z]+)=(.*)$" matched "${asset}")
+  set(name "${CMAKE_MATCH_1}")
+  set(path "${CMAKE_MATCH_2}")
+  if(NOT EXISTS "${path}")
+    message(FATAL_ERROR "viewer asset ${path} is missing: run `make deps` (npm ci in output/viewer)")
+  endif()
+  file(READ "${path}" content)
+  string(FIND "${content}" ")${delimiter}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${path} contains the raw-string delimiter ${delimiter}")
+  endif()
+  string(APPEND text "extern const char k${name}[];\nconst char k${name}[] = R\"${delimiter}(${content})${delimiter}\";\n")
+endforeach()
+string(APPEND text "}  // namespace placegrasp::viewer_assets\n")
+file(WRITE "${OUT}" "${text}")

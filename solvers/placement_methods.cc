@@ -1,0 +1,180 @@
+#include "solvers/placement_methods.h"
+
+#include <functional>
+#include <stdexcept>
+
+#include "core/placement/discrete_search.h"
+#include "core/sdf/cubic_grid_sdf.h"
+#include "core/util/invalid_field.h"
+#include "solvers/continuous_search.h"
+#include "solvers/hybrid_solver.h"
+#include "solvers/unavailable_solver.h"
+#if PLACEGRASP_WITH_IPOPT
+#include "solvers/ipopt_solver.h"
+#endif
+#if PLACEGRASP_WITH_NLOPT
+#include "solvers/nlopt_solver.h"
+#endif
+#if PLACEGRASP_WITH_CERES
+#include "solvers/ceres_solver.h"
+#endif
+
+namespace placegrasp {
+namespace {
+
+using SolverFactory =
+    std::function<std::unique_ptr<PlacementSolver>(const std::string&, const SolverOptions&)>;
+
+struct Method {
+  const char* name;
+  MethodKind kind;
+  SolverFactory make;  ///< continuous methods only
+};
+
+template <typename Backend, typename... Arguments>
+SolverFactory Backend_(Arguments... arguments) {
+  return [=](const std::string& name, const SolverOptions& options) {
+    (void)name;
+    return std::make_unique<Backend>(arguments..., options);
+  };
+}
+
+SolverFactory Unavailable(const char* package) {
+  return [=](const std::string& name, const SolverOptions&) {
+    return std::make_unique<UnavailableSolver>(name, package);
+  };
+}
+
+#if PLACEGRASP_WITH_NLOPT
+SolverFactory Nlopt(NloptAlgorithm algorithm) {
+  return [=](const std::string& name, const SolverOptions& options) {
+    return std::make_unique<NloptSolver>(algorithm, name, options);
+  };
+}
+#define PLACEGRASP_NLOPT(algorithm) Nlopt(NloptAlgorithm::algorithm)
+#else
+#define PLACEGRASP_NLOPT(algorithm) Unavailable("libnlopt-cxx-dev")
+#endif
+
+// Every method, in the order comparisons list them.
+const std::vector<Method>& Methods() {
+  static const std::vector<Method> methods = {
+      {"discrete", MethodKind::kSampling, nullptr},
+#if PLACEGRASP_WITH_IPOPT
+      {"ipopt", MethodKind::kContinuous, Backend_<IpoptSolver>()},
+#else
+      {"ipopt", MethodKind::kContinuous, Unavailable("coinor-libipopt-dev")},
+#endif
+      {"nlopt-slsqp", MethodKind::kContinuous, PLACEGRASP_NLOPT(kSlsqp)},
+      {"nlopt-mma", MethodKind::kContinuous, PLACEGRASP_NLOPT(kMma)},
+      {"nlopt-ccsaq", MethodKind::kContinuous, PLACEGRASP_NLOPT(kCcsaq)},
+      {"nlopt-cobyla", MethodKind::kContinuous, PLACEGRASP_NLOPT(kCobyla)},
+      {"nlopt-auglag", MethodKind::kContinuous, PLACEGRASP_NLOPT(kAuglag)},
+      {"nlopt-direct", MethodKind::kContinuous, PLACEGRASP_NLOPT(kDirect)},
+#if PLACEGRASP_WITH_CERES
+      {"ceres", MethodKind::kContinuous, Backend_<CeresSolver>()},
+#else
+      {"ceres", MethodKind::kContinuous, Unavailable("libceres-dev")},
+#endif
+      {"hybrid", MethodKind::kContinuous, Backend_<HybridSolver>()},
+  };
+  return methods;
+}
+
+const Method& Find(const std::string& name) {
+  for (const Method& m : Methods()) {
+    if (name == m.name) return m;
+  }
+  throw InvalidField("method", "'" + name + "' is unknown; the methods are: " +
+                                   PlacementMethodList(", "));
+}
+
+}  // namespace
+
+SolverField SolverFieldFromString(const std::string& name) {
+  return ValueOf(kSolverFieldNames, name, "solver field");
+}
+
+std::shared_ptr<const SignedDistanceField> SolverFieldFor(const FilterRun& run, SolverField field) {
+  if (!run.grid || field == SolverField::kExact) return run.exact_field;
+  if (field == SolverField::kTrilinear) return run.grid;
+  return std::make_shared<CubicGridSdf>(run.grid);
+}
+
+std::vector<std::string> PlacementMethodNames() {
+  std::vector<std::string> names;
+  for (const Method& m : Methods()) names.push_back(m.name);
+  return names;
+}
+
+std::string PlacementMethodList(const std::string& separator) {
+  std::string list;
+  for (const Method& m : Methods()) list += (list.empty() ? "" : separator) + m.name;
+  return list;
+}
+
+MethodKind KindOf(const std::string& method) { return Find(method).kind; }
+
+std::string UnavailableReason(const std::string& method) {
+  const Method& m = Find(method);
+  if (!m.make) return {};
+  const auto solver = m.make(m.name, SolverOptions{});
+  return solver->available() ? std::string() : solver->unavailable_reason();
+}
+
+std::unique_ptr<PlacementSolver> MakePlacementSolver(const std::string& method,
+                                                     const SolverOptions& options) {
+  const Method& m = Find(method);
+  if (!m.make) {
+    throw std::invalid_argument("method '" + method + "' is not a continuous solver");
+  }
+  options.Validate();
+  return m.make(m.name, options);
+}
+
+std::unique_ptr<PlacementSolver> MakeLocalRefiner(const SolverOptions& options,
+                                                  const std::string& caller) {
+  if (options.local.empty() || options.local == caller) return nullptr;
+  if (Find(options.local).kind != MethodKind::kContinuous) {
+    throw InvalidField("local", "must name a continuous method, got '" + options.local + "'");
+  }
+  return MakePlacementSolver(options.local, options);
+}
+
+void MethodSettings::Validate(const std::string& method) const {
+  const Method& m = Find(method);
+  solver.Validate();
+  problem.Validate();
+  if (!solver.local.empty()) {
+    const Method& local = Find(solver.local);
+    if (local.kind != MethodKind::kContinuous || &local == &Find("hybrid")) {
+      throw InvalidField("local", "must name a continuous method other than hybrid, got '" +
+                                      solver.local + "'");
+    }
+  }
+  if (all_placements && m.kind != MethodKind::kSampling) {
+    throw InvalidField("all_placements", "applies to --method discrete only");
+  }
+}
+
+std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method,
+                                                     const Scene& scene, const FilterRun& run,
+                                                     const MethodSettings& settings) {
+  settings.Validate(method);
+  const Method& m = Find(method);
+  SolverOptions solver = settings.solver;
+  if (m.kind == MethodKind::kSampling) {
+    std::vector<Placement> placements = solver.discrete_steps.empty()
+                                            ? run.placements
+                                            : scene.placing_set.Sample(solver.discrete_steps);
+    return std::make_unique<DiscreteSearch>(std::move(placements), settings.all_placements);
+  }
+  if (solver.discrete_steps.empty()) {
+    for (double s : run.steps) solver.discrete_steps.push_back(2 * s);  // the hybrid's seeds
+  }
+  return std::make_unique<ContinuousSearch>(m.make(m.name, solver), scene.placing_set,
+                                            SolverFieldFor(run, settings.field),
+                                            settings.problem);
+}
+
+}  // namespace placegrasp

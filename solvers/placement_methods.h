@@ -1,0 +1,83 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/filter/filter_run.h"
+#include "core/placement/placement_search.h"
+#include "solvers/placement_solver.h"
+
+namespace placegrasp {
+
+// The registry: the only place that maps method names to placement searches (DESIGN §4).
+
+/// The field a continuous solver's constraints read: the C1 cubic interpolant of the run's grid
+/// (default), the trilinear grid itself (gradients jump at cell faces), or the exact
+/// environment field (slow for meshes). Without a grid, all three are the exact field.
+enum class SolverField { kCubic, kTrilinear, kExact };
+inline constexpr EnumName<SolverField> kSolverFieldNames[] = {
+    {SolverField::kCubic, "cubic"},
+    {SolverField::kTrilinear, "trilinear"},
+    {SolverField::kExact, "exact"}};
+inline const char* ToString(SolverField field) { return NameOf(kSolverFieldNames, field); }
+/// @throws std::invalid_argument for a name other than cubic, trilinear, exact.
+SolverField SolverFieldFromString(const std::string& name);
+std::shared_ptr<const SignedDistanceField> SolverFieldFor(const FilterRun& run, SolverField field);
+
+/// The paper's search, the default method.
+inline constexpr const char* kDiscreteMethod = "discrete";
+
+/// How a method searches S_f: by sampling it (the paper's discrete search), or over θ in a
+/// parametrised set (the continuous backends and the hybrid).
+enum class MethodKind { kSampling, kContinuous };
+
+/// Every method name, in the order comparisons list them: discrete, ipopt, nlopt-slsqp,
+/// nlopt-mma, nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, ceres, hybrid. Methods
+/// whose library was not built are listed too and are not available.
+std::vector<std::string> PlacementMethodNames();
+/// "discrete | ipopt | ..." for help texts.
+std::string PlacementMethodList(const std::string& separator);
+
+/// @throws std::invalid_argument "unknown method 'M'; the methods are: ..." for another name.
+MethodKind KindOf(const std::string& method);
+/// Empty when `method` was built, else what to install.
+/// @throws std::invalid_argument for an unknown name.
+std::string UnavailableReason(const std::string& method);
+
+/// Everything a method is configured by besides the grasp and the run.
+struct MethodSettings {
+  SolverOptions solver;
+  PlacementProblemOptions problem;
+  SolverField field = SolverField::kCubic;
+  /// Discrete search: check every placement (and count the feasible ones) instead of stopping
+  /// at the first; the witness is then the placement with the largest clearance.
+  bool all_placements = false;
+  /// @throws InvalidField naming the field that is wrong, `local` included (it must name a
+  /// continuous method), and all_placements with a continuous `method`.
+  void Validate(const std::string& method) const;
+};
+
+/// The search `method` stands for on the prepared run: the discrete search over the run's
+/// placements (or over the set sampled at solver.discrete_steps), or a continuous backend over
+/// the run's placing set whose constraints read SolverFieldFor(run, settings.field); the
+/// hybrid seeds at twice the run's steps unless solver.discrete_steps says otherwise.
+/// @throws std::invalid_argument for an unknown method, invalid settings, or a continuous
+/// method on a list of poses.
+std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method,
+                                                     const Scene& scene, const FilterRun& run,
+                                                     const MethodSettings& settings);
+
+/// A continuous backend over one grasp's PlacementProblem (for the hybrid's and DIRECT's
+/// local refiner, and tests).
+/// @throws std::invalid_argument for a name that is not a continuous method.
+std::unique_ptr<PlacementSolver> MakePlacementSolver(const std::string& method,
+                                                     const SolverOptions& options = {});
+
+/// The local refiner `options.local` names for `caller` (the hybrid or nlopt-direct), or null
+/// when it names none or the caller itself.
+/// @throws std::invalid_argument when it names a method that is not continuous.
+std::unique_ptr<PlacementSolver> MakeLocalRefiner(const SolverOptions& options,
+                                                  const std::string& caller);
+
+}  // namespace placegrasp

@@ -1,0 +1,165 @@
+#include "core/placement/clearance.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/sdf/composite_sdf.h"
+#include "core/sdf/environment.h"
+#include "core/placement/exact_clearance.h"
+#include "core/sdf/grid_sdf.h"
+#include "core/geometry/mesh_io.h"
+#include "core/geometry/pose.h"
+#include "experiments/fixtures/default_tasks.h"
+#include "test_utilities/scene_builders.h"
+#include "test_utilities/test_data.h"
+
+namespace placegrasp {
+namespace {
+
+struct CertificationStats {
+  int poses = 0, clear = 0, violations = 0;
+  double tightest_margin = 1e9;  // min over "clear" poses of exact − d_safe
+};
+
+// DESIGN §3 / issue 2: in conservative mode, "clear by d_safe" ⇒ the exact (FCL) distance
+// between gripper and environment ≥ d_safe. Poses: TCP uniform in the box around `focus`,
+// uniformly random orientation and width.
+CertificationStats Certify(const std::vector<EnvironmentPart>& parts,
+                           const Eigen::AlignedBox3d& focus, int poses, unsigned seed) {
+  const double d_safe = 0.005;
+  const GripperModel gripper(GripperGeometry::FromPreset("franka_panda"), 0.004);
+  const Environment environment(parts);
+  Eigen::AlignedBox3d region = focus;
+  region.min().array() -= 0.12;
+  region.max().array() += 0.12;
+  const auto grid = GridSdf::Build(environment.field(), region, 0.002);
+  const ClearanceChecker checker(grid, environment.representative_points(), gripper,
+                                 ClearanceMode::kConservative, d_safe);
+  const ExactClearance exact(parts);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> width(0.0, gripper.geometry().max_opening);
+  CertificationStats stats;
+  for (int i = 0; i < poses; ++i) {
+    const Eigen::Isometry3d X_WG = test::RandomPose(rng, focus);
+    const double w = width(rng);
+    const PreparedGripper prepared = checker.Prepare(w);
+    ++stats.poses;
+    if (!checker.IsClear(prepared, X_WG)) continue;
+    ++stats.clear;
+    const double truth = exact.Distance(gripper, w, X_WG);
+    stats.tightest_margin = std::min(stats.tightest_margin, truth - d_safe);
+    if (truth < d_safe) {
+      ++stats.violations;
+      ADD_FAILURE() << "conservative clear but exact distance " << truth << " at width " << w
+                    << ", X_WG = " << FormatPose(X_WG);
+    }
+    // The reported clearance is a lower bound of the truth.
+    EXPECT_LE(checker.Clearance(prepared, X_WG), truth + 1e-9);
+  }
+  return stats;
+}
+
+Eigen::AlignedBox3d AroundRack(const std::vector<EnvironmentPart>& parts) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : parts) {
+    if (p.name != "table") box.extend(p.WorldMesh().Bounds());
+  }
+  box.min().array() -= 0.06;
+  box.max().array() += 0.06;
+  return box;
+}
+
+TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceOnThePrimitiveRack) {
+  const auto parts = MugHangingTask().environment;
+  const CertificationStats s = Certify(parts, AroundRack(parts), 10000, 21);
+  EXPECT_EQ(s.violations, 0);
+  EXPECT_GT(s.clear, 1000) << "too few clear poses: the test would be vacuous";
+  RecordProperty("tightest_margin_m", std::to_string(s.tightest_margin));
+  std::printf("primitive rack: %d poses, %d clear, tightest margin %.5f m\n", s.poses, s.clear,
+              s.tightest_margin);
+}
+
+TEST(ClearanceChecker, ConservativeClearImpliesExactMeshToMeshClearance) {
+  const auto parts = test::AsMeshParts(MugHangingTask().environment);
+  const CertificationStats s = Certify(parts, AroundRack(MugHangingTask().environment), 10000, 22);
+  EXPECT_EQ(s.violations, 0);
+  EXPECT_GT(s.clear, 1000);
+  std::printf("tessellated rack: %d poses, %d clear, tightest margin %.5f m\n", s.poses, s.clear,
+              s.tightest_margin);
+}
+
+TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceOnTheNdfRack) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  EnvironmentPart rack;
+  rack.name = "rack";
+  rack.shape = EnvironmentPart::Shape::kMesh;
+  rack.mesh = LoadMesh(data + "/meshes/ndf_robot/simple_rack.obj");
+  rack.mesh_path = "simple_rack.obj";
+  Eigen::AlignedBox3d focus = rack.mesh.Bounds();
+  focus.min().array() -= 0.06;
+  focus.max().array() += 0.06;
+  const CertificationStats s = Certify({rack}, focus, 10000, 23);
+  EXPECT_EQ(s.violations, 0);
+  EXPECT_GT(s.clear, 1000);
+  std::printf("NDF rack mesh: %d poses, %d clear, tightest margin %.5f m\n", s.poses, s.clear,
+              s.tightest_margin);
+}
+
+// DESIGN §3, third trap: a bolt wholly inside the palm is invisible to the gripper's surface
+// samples (they are all far from it) but must still make the pose not clear.
+TEST(ClearanceChecker, FindsAnEnvironmentPartHiddenInsideThePalm) {
+  const GripperModel gripper(GripperGeometry::FromPreset("franka_panda"), 0.004);
+  const auto boxes = gripper.Boxes(0.04);
+  EnvironmentPart bolt;
+  bolt.name = "bolt";
+  bolt.shape = EnvironmentPart::Shape::kSphere;
+  bolt.radius = 0.004;
+  bolt.X_WP = test::Translation(0, 0, boxes[2].X_GB.translation().z());  // the palm's centre
+  const Environment environment({bolt});
+  for (ClearanceMode mode : {ClearanceMode::kConservative, ClearanceMode::kNominal}) {
+    const ClearanceChecker checker(environment.field(), environment.representative_points(),
+                                   gripper, mode, 0.005);
+    const PreparedGripper prepared = checker.Prepare(0.04);
+    double nearest_sample = 1e9;
+    for (const auto& p : prepared.tree.samples()) {
+      nearest_sample = std::min(nearest_sample, environment.field()->Distance(p));
+    }
+    ASSERT_GT(nearest_sample, 0.02);  // the samples alone would call this clear
+    EXPECT_FALSE(checker.IsClear(prepared, Eigen::Isometry3d::Identity())) << ToString(mode);
+    EXPECT_LT(checker.Clearance(prepared, Eigen::Isometry3d::Identity()), 0) << ToString(mode);
+  }
+  EXPECT_EQ(ExactClearance({bolt}).Distance(gripper, 0.04, Eigen::Isometry3d::Identity()), 0.0);
+}
+
+TEST(ClearanceChecker, ConservativeIsNeverLessCautiousThanNominal) {
+  const auto parts = MugHangingTask().environment;
+  const Environment environment(parts);
+  const GripperModel gripper(GripperGeometry{}, 0.004);
+  const auto grid = GridSdf::Build(environment.field(), AroundRack(parts), 0.003);
+  const ClearanceChecker conservative(grid, environment.representative_points(), gripper,
+                                      ClearanceMode::kConservative, 0.005);
+  const ClearanceChecker nominal(grid, environment.representative_points(), gripper,
+                                 ClearanceMode::kNominal, 0.005);
+  std::mt19937 rng(24);
+  const PreparedGripper prepared = conservative.Prepare(0.03);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Isometry3d X_WG = test::RandomPose(rng, AroundRack(parts));
+    const double c = conservative.Clearance(prepared, X_WG), n = nominal.Clearance(prepared, X_WG);
+    EXPECT_LE(c, n + 1e-12);
+    EXPECT_EQ(conservative.IsClear(prepared, X_WG), c >= 0.005);
+    EXPECT_EQ(nominal.IsClear(prepared, X_WG), n >= 0.005);
+  }
+}
+
+TEST(ClearanceChecker, RejectsNegativeDSafeAndUnknownModes) {
+  const Environment environment(
+      {test::BoxPart("b", {0.1, 0.1, 0.1}, Eigen::Isometry3d::Identity())});
+  const GripperModel gripper(GripperGeometry{}, 0.004);
+  EXPECT_THROW(ClearanceChecker(environment.field(), {}, gripper, ClearanceMode::kNominal, -0.001),
+               std::invalid_argument);
+  EXPECT_THROW(ClearanceModeFromString("exact"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace placegrasp

@@ -1,0 +1,80 @@
+#include "experiments/runners/paper_experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace placegrasp {
+namespace {
+
+std::string WriteConfig(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    LoadPaperExperimentConfig(WriteConfig("paper_config_test.yaml", text));
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    return message.substr(message.find(':') + 1);  // without the temporary path
+  }
+  return "no error";
+}
+
+TEST(PaperExperimentConfig, DefaultsAndEveryKey) {
+  const PaperExperimentConfig c = LoadPaperExperimentConfig(
+      WriteConfig("paper_config_ok.yaml",
+                  "experiment: paper_tables\ntasks: [connector-insertion]\nscenarios: 2\nseed: 3\n"
+                  "grasps: 20\ntop_k: 4\nmethods: [vanilla, sodg, discrete]\nmax_seconds: 0.1\n"
+                  "ablation_tasks: [mug-placing]\nablation_sets: [LxR, demo]\n"
+                  "oracle: {refinement: 12, motion_step: 0.003}\nnoise: {draws: 5}\n"
+                  "sweep: {d_safe: [0, 0.01], step_scales: [1], methods: [discrete]}\n"));
+  EXPECT_EQ(c.tasks, std::vector<std::string>{"connector-insertion"});
+  EXPECT_EQ(c.scenarios, 2);
+  EXPECT_EQ(c.top_k, 4);
+  EXPECT_EQ(c.ablation_sets.size(), 2u);
+  EXPECT_EQ(c.oracle.refinement, 12);
+  EXPECT_EQ(c.noise_draws, 5);
+  EXPECT_EQ(c.sweep_d_safe, (std::vector<double>{0, 0.01}));
+  const PaperExperimentConfig d =
+      LoadPaperExperimentConfig(WriteConfig("paper_config_min.yaml", "experiment: paper_tables\n"));
+  EXPECT_EQ(d.tasks.size(), 3u);
+  EXPECT_EQ(d.methods.front(), "vanilla");
+}
+
+TEST(PaperExperimentConfig, MalformedConfigsNameLineAndKey) {
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\nscenario: 2\n").substr(0, 26),
+            "2: scenario: unknown key; ");
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\nseed: 1\nseed: 2\n"),
+            "3: seed: is given twice; keep one");
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\ntasks: [mug-juggling]\n"),
+            "2: tasks: unknown task 'mug-juggling'; use mug-hanging, mug-placing or "
+            "connector-insertion");
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\nscenarios: 0\n"),
+            "2: scenarios: expected a whole number in [1, 1000], got 0");
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\nablation_sets: [LR]\n"),
+            "2: ablation_sets: unknown placing set 'LR'; use L, R, LxR or demo");
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\noracle: {refinement: 0.5}\n"),
+            "2: oracle: oracle refinement must be 1 or more");
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\nsweep: {d_safe: [-1]}\n"),
+            "2: sweep.d_safe[0]: must be ≥ 0, got -1");
+  EXPECT_EQ(ErrorOf("experiment: solver_comparison\n"), "1: experiment: must be paper_tables");
+  EXPECT_NE(ErrorOf("experiment: paper_tables\nmethods: [simplex]\n")
+                .find("unknown method 'simplex'; use vanilla, sodg, discrete"),
+            std::string::npos);
+}
+
+TEST(SodgRule, ThePapersSemanticRules) {
+  EXPECT_FALSE(SodgFeasible("mug-hanging", "handle"));
+  EXPECT_TRUE(SodgFeasible("mug-hanging", "rim"));
+  EXPECT_FALSE(SodgFeasible("mug-placing", "body"));
+  EXPECT_TRUE(SodgFeasible("mug-placing", "handle"));
+  EXPECT_TRUE(SodgFeasible("connector-insertion", "top"));
+  EXPECT_FALSE(SodgFeasible("connector-insertion", "side"));
+}
+
+}  // namespace
+}  // namespace placegrasp

@@ -1,0 +1,99 @@
+#include "solvers/filter_request.h"
+
+#include <gtest/gtest.h>
+
+#include "core/scene/grasp_proposals.h"
+#include "core/util/invalid_field.h"
+#include "experiments/fixtures/default_tasks.h"
+#include "solvers/placement_methods.h"
+
+namespace placegrasp {
+namespace {
+
+// The field an invalid request names, or "" when it is valid.
+std::string FieldOf(const FilterRequest& request) {
+  try {
+    request.Validate();
+  } catch (const InvalidField& e) {
+    return e.field();
+  }
+  return "";
+}
+
+TEST(FilterRequest, NamesTheFieldThatIsWrong) {
+  FilterRequest request;
+  EXPECT_EQ(FieldOf(request), "");
+  request.settings.d_safe = -0.01;
+  EXPECT_EQ(FieldOf(request), "d_safe");
+  request = {};
+  request.method = "simplex";
+  EXPECT_EQ(FieldOf(request), "method");
+  request = {};
+  request.method = "hybrid";
+  request.method_settings.all_placements = true;
+  EXPECT_EQ(FieldOf(request), "all_placements");
+  request = {};
+  request.method_settings.solver.local = "discrete";
+  EXPECT_EQ(FieldOf(request), "local");
+  request = {};
+  request.method_settings.solver.max_seconds = 0;
+  EXPECT_EQ(FieldOf(request), "max_seconds");
+  request = {};
+  request.method_settings.problem.buffer = -1;
+  EXPECT_EQ(FieldOf(request), "buffer");
+}
+
+// The hybrid checks its seeds as the discrete search checks placements, so it finds every grasp
+// that the discrete search at the seeds' steps finds.
+TEST(RunFilter, HybridIsNeverWorseThanTheDiscreteSearchAtItsSeedSteps) {
+  const Scene scene = DefaultTask("mug-hanging");
+  const std::vector<Grasp> grasps = CandidateGrasps(scene);
+  FilterRequest hybrid;
+  hybrid.method = "hybrid";
+  const FilterRun b = RunFilter(scene, grasps, hybrid);
+  FilterRequest coarse;
+  for (double s : b.steps) coarse.method_settings.solver.discrete_steps.push_back(2 * s);
+  const FilterRun a = RunFilter(scene, grasps, coarse);
+  EXPECT_EQ(a.method, "discrete");
+  EXPECT_EQ(b.method, "hybrid");
+  for (size_t i = 0; i < grasps.size(); ++i) {
+    if (a.filter.decisions[i].feasible()) {
+      EXPECT_TRUE(b.filter.decisions[i].feasible()) << "grasp " << i;
+    }
+  }
+}
+
+// A list of poses (a learned model's predictions) is searched by sampling only.
+TEST(RunFilter, APoseListIsSearchedByTheDiscreteMethodOnly) {
+  Scene scene = DefaultTask("mug-hanging");
+  std::vector<Grasp> grasps = CandidateGrasps(scene);
+  grasps.resize(5);
+  scene.placing_set = PlacingSet::Discrete({scene.placing_set.Pose(Eigen::Vector2d::Zero())});
+  const FilterRun run = RunFilter(scene, grasps, FilterRequest{});
+  EXPECT_EQ(run.placements.size(), 1u);
+  for (const GraspDecision& d : run.filter.decisions) {
+    if (d.witness()) EXPECT_EQ(d.witness()->placement_index, 0);
+  }
+  FilterRequest ceres;
+  ceres.method = "ceres";
+  EXPECT_THROW(RunFilter(scene, grasps, ceres), std::invalid_argument);
+}
+
+TEST(PlacementMethods, EveryNameHasAKindAndUnknownOnesAreNamed) {
+  for (const std::string& name : PlacementMethodNames()) {
+    EXPECT_EQ(KindOf(name) == MethodKind::kSampling, name == kDiscreteMethod) << name;
+  }
+  EXPECT_EQ(PlacementMethodList(", ").rfind("discrete, ipopt", 0), 0u);
+  try {
+    KindOf("simplex");
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidField& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("method 'simplex' is unknown; the methods are: discrete",
+                                          0),
+              0u);
+  }
+  EXPECT_THROW(MakePlacementSolver(kDiscreteMethod), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace placegrasp
