@@ -16,13 +16,13 @@
 #include <thread>
 #include <vector>
 
-#include "core/io/atomic_file.h"
-#include "core/sdf/cubic_grid_sdf.h"
-#include "core/placement/exact_clearance.h"
-#include "core/placement/discrete_search.h"
-#include "core/placement/held_grasp.h"
-#include "core/scene/grasp_proposals.h"
 #include "core/filter/filter_run.h"
+#include "core/grasps/held_grasp.h"
+#include "core/io/atomic_file.h"
+#include "core/placement/discrete_search.h"
+#include "core/placement/exact_clearance.h"
+#include "core/scene/grasp_proposals.h"
+#include "core/sdf/cubic_grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "solvers/filter_request.h"
 #include "solvers/placement_methods.h"
@@ -247,7 +247,8 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
     const size_t pair = n * pairs / fcl_count;
     const Grasp& g = grasps[pair / placements.size()];
     const Placement& p = placements[pair % placements.size()];
-    exact[n] = fcl.Distance(gripper, g.width, GripperAtPlacement(p.X_WOf, scene.object.X_WO0, g.X_WG));
+    exact[n] =
+        fcl.Distance(gripper, g.width, GripperAtPlacement(p.X_WOf, scene.object.X_WO0, g.X_WG));
   });
   const double fcl_seconds = SecondsSince(start);
   long agree = 0, false_feasible = 0, fcl_clear = 0, nominal_false_feasible = 0;

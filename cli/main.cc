@@ -20,10 +20,10 @@
 #include "core/scene/scene.h"
 #include "core/util/invalid_field.h"
 #include "experiments/fixtures/default_tasks.h"
-#include "experiments/runners/experiment_runner.h"
-#include "experiments/runners/paper_experiment.h"
 #include "experiments/fixtures/scene_sensing.h"
 #include "experiments/fixtures/task_scenarios.h"
+#include "experiments/runners/experiment_runner.h"
+#include "experiments/runners/paper_experiment.h"
 #include "experiments/runners/solver_comparison.h"
 #include "output/result_mesh.h"
 #include "output/result_viewer.h"
@@ -466,7 +466,8 @@ int Main(int argc, char** argv) {
       return RunInspect(mesh_path, scale);
     }
   } catch (const InvalidField& e) {
-    std::fprintf(stderr, "placegrasp: error: %s %s\n", Flag(e.field()).c_str(), e.problem().c_str());
+    std::fprintf(stderr, "placegrasp: error: %s %s\n", Flag(e.field()).c_str(),
+                 e.problem().c_str());
     return kInputError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "placegrasp: error: %s\n", e.what());

@@ -1,6 +1,8 @@
 // The `placegrasp` Python module: scenes, distance fields, placing sets, grasps, the filter with
 // every placement method, comparisons and experiments, with numpy arrays in and out. Errors keep
 // the command line's sentences: invalid input raises ValueError, anything else RuntimeError.
+// One file, past the usual length: pybind11 registers a module's classes in one function, and the
+// bindings read best as one table of what Python sees.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -11,21 +13,21 @@
 #include <string>
 #include <vector>
 
-#include "core/io/atomic_file.h"
-#include "core/sdf/environment.h"
-#include "core/scene/grasp_proposals.h"
-#include "core/io/json_pose.h"
-#include "core/filter/result_json.h"
-#include "output/result_viewer.h"
-#include "core/scene/scene.h"
 #include "core/filter/filter_run.h"
+#include "core/filter/result_json.h"
 #include "core/geometry/mesh_io.h"
+#include "core/grasps/held_grasp.h"
+#include "core/io/atomic_file.h"
+#include "core/io/json_pose.h"
+#include "core/scene/grasp_proposals.h"
+#include "core/scene/scene.h"
+#include "core/sdf/environment.h"
 #include "core/util/invalid_field.h"
-#include "core/placement/held_grasp.h"
-#include "output/result_mesh.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/runners/experiment_runner.h"
 #include "experiments/runners/solver_comparison.h"
+#include "output/result_mesh.h"
+#include "output/result_viewer.h"
 #include "solvers/filter_request.h"
 #include "solvers/placement_methods.h"
 
@@ -192,10 +194,9 @@ FilterSettings MakeSettings(const std::string& mode, std::optional<double> d_saf
 }
 
 MethodSettings MakeMethodSettings(bool all_placements, const std::string& objective,
-                                  double margin_cap, double buffer,
-                                  const std::string& solver_field, int max_iterations,
-                                  double max_seconds, double tolerance, int starts,
-                                  const std::string& local) {
+                                  double margin_cap, double buffer, const std::string& solver_field,
+                                  int max_iterations, double max_seconds, double tolerance,
+                                  int starts, const std::string& local) {
   MethodSettings m;
   m.all_placements = all_placements;
   m.problem.objective = FieldValue(kPlacementObjectiveNames, objective, "objective");
@@ -568,8 +569,7 @@ PYBIND11_MODULE(placegrasp, m) {
             });
             out.Commit();
           },
-          py::arg("path"),
-          "Writes the coloured PLY of the run (`placegrasp filter --export-ply`).")
+          py::arg("path"), "Writes the coloured PLY of the run (`placegrasp filter --export-ply`).")
       .def(
           "write_view",
           [](const SceneRun& r, const std::string& path) {

@@ -7,7 +7,10 @@ namespace placegrasp {
 ContinuousSearch::ContinuousSearch(std::unique_ptr<PlacementSolver> solver, const PlacingSet& set,
                                    std::shared_ptr<const SignedDistanceField> field,
                                    PlacementProblemOptions problem)
-    : solver_(std::move(solver)), set_(set), field_(std::move(field)), problem_(std::move(problem)) {
+    : solver_(std::move(solver)),
+      set_(set),
+      field_(std::move(field)),
+      problem_(std::move(problem)) {
   if (!set_.parametrised()) {
     throw std::invalid_argument("method '" + solver_->name() +
                                 "' needs a parametrised placing set (factors with ranges); this "

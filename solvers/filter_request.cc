@@ -16,8 +16,8 @@ void FilterRequest::Validate() const {
 FilterRun RunFilter(const Scene& scene, std::vector<Grasp> grasps, const FilterRequest& request) {
   request.Validate();
   if (request.method_settings.all_placements) {
-    CheckFullMapSize(grasps.size(),
-                     scene.placing_set.SampleCount(PlacingSteps(scene.placing_set, request.settings)));
+    CheckFullMapSize(grasps.size(), scene.placing_set.SampleCount(
+                                        PlacingSteps(scene.placing_set, request.settings)));
   }
   FilterRun run = PrepareFilter(scene, std::move(grasps), request.settings);
   const auto search = MakePlacementSearch(request.method, scene, run, request.method_settings);

@@ -59,24 +59,24 @@ SolverFactory Nlopt(NloptAlgorithm algorithm) {
 // Every method, in the order comparisons list them.
 const std::vector<Method>& Methods() {
   static const std::vector<Method> methods = {
-      {"discrete", MethodKind::kSampling, nullptr},
+    {"discrete", MethodKind::kSampling, nullptr},
 #if PLACEGRASP_WITH_IPOPT
-      {"ipopt", MethodKind::kContinuous, Backend_<IpoptSolver>()},
+    {"ipopt", MethodKind::kContinuous, Backend_<IpoptSolver>()},
 #else
-      {"ipopt", MethodKind::kContinuous, Unavailable("coinor-libipopt-dev")},
+    {"ipopt", MethodKind::kContinuous, Unavailable("coinor-libipopt-dev")},
 #endif
-      {"nlopt-slsqp", MethodKind::kContinuous, PLACEGRASP_NLOPT(kSlsqp)},
-      {"nlopt-mma", MethodKind::kContinuous, PLACEGRASP_NLOPT(kMma)},
-      {"nlopt-ccsaq", MethodKind::kContinuous, PLACEGRASP_NLOPT(kCcsaq)},
-      {"nlopt-cobyla", MethodKind::kContinuous, PLACEGRASP_NLOPT(kCobyla)},
-      {"nlopt-auglag", MethodKind::kContinuous, PLACEGRASP_NLOPT(kAuglag)},
-      {"nlopt-direct", MethodKind::kContinuous, PLACEGRASP_NLOPT(kDirect)},
+    {"nlopt-slsqp", MethodKind::kContinuous, PLACEGRASP_NLOPT(kSlsqp)},
+    {"nlopt-mma", MethodKind::kContinuous, PLACEGRASP_NLOPT(kMma)},
+    {"nlopt-ccsaq", MethodKind::kContinuous, PLACEGRASP_NLOPT(kCcsaq)},
+    {"nlopt-cobyla", MethodKind::kContinuous, PLACEGRASP_NLOPT(kCobyla)},
+    {"nlopt-auglag", MethodKind::kContinuous, PLACEGRASP_NLOPT(kAuglag)},
+    {"nlopt-direct", MethodKind::kContinuous, PLACEGRASP_NLOPT(kDirect)},
 #if PLACEGRASP_WITH_CERES
-      {"ceres", MethodKind::kContinuous, Backend_<CeresSolver>()},
+    {"ceres", MethodKind::kContinuous, Backend_<CeresSolver>()},
 #else
-      {"ceres", MethodKind::kContinuous, Unavailable("libceres-dev")},
+    {"ceres", MethodKind::kContinuous, Unavailable("libceres-dev")},
 #endif
-      {"hybrid", MethodKind::kContinuous, Backend_<HybridSolver>()},
+    {"hybrid", MethodKind::kContinuous, Backend_<HybridSolver>()},
   };
   return methods;
 }
@@ -85,8 +85,8 @@ const Method& Find(const std::string& name) {
   for (const Method& m : Methods()) {
     if (name == m.name) return m;
   }
-  throw InvalidField("method", "'" + name + "' is unknown; the methods are: " +
-                                   PlacementMethodList(", "));
+  throw InvalidField("method",
+                     "'" + name + "' is unknown; the methods are: " + PlacementMethodList(", "));
 }
 
 }  // namespace
@@ -148,8 +148,8 @@ void MethodSettings::Validate(const std::string& method) const {
   if (!solver.local.empty()) {
     const Method& local = Find(solver.local);
     if (local.kind != MethodKind::kContinuous || &local == &Find("hybrid")) {
-      throw InvalidField("local", "must name a continuous method other than hybrid, got '" +
-                                      solver.local + "'");
+      throw InvalidField(
+          "local", "must name a continuous method other than hybrid, got '" + solver.local + "'");
     }
   }
   if (all_placements && m.kind != MethodKind::kSampling) {
@@ -157,8 +157,8 @@ void MethodSettings::Validate(const std::string& method) const {
   }
 }
 
-std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method,
-                                                     const Scene& scene, const FilterRun& run,
+std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method, const Scene& scene,
+                                                     const FilterRun& run,
                                                      const MethodSettings& settings) {
   settings.Validate(method);
   const Method& m = Find(method);
@@ -173,8 +173,7 @@ std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method,
     for (double s : run.steps) solver.discrete_steps.push_back(2 * s);  // the hybrid's seeds
   }
   return std::make_unique<ContinuousSearch>(m.make(m.name, solver), scene.placing_set,
-                                            SolverFieldFor(run, settings.field),
-                                            settings.problem);
+                                            SolverFieldFor(run, settings.field), settings.problem);
 }
 
 }  // namespace placegrasp

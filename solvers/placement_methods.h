@@ -64,8 +64,8 @@ struct MethodSettings {
 /// hybrid seeds at twice the run's steps unless solver.discrete_steps says otherwise.
 /// @throws std::invalid_argument for an unknown method, invalid settings, or a continuous
 /// method on a list of poses.
-std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method,
-                                                     const Scene& scene, const FilterRun& run,
+std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method, const Scene& scene,
+                                                     const FilterRun& run,
                                                      const MethodSettings& settings);
 
 /// A continuous backend over one grasp's PlacementProblem (for the hybrid's and DIRECT's

@@ -12,7 +12,8 @@ namespace placegrasp {
 
 void SolverOptions::Validate() const {
   if (max_iterations < 1) {
-    throw InvalidField("max_iterations", "must be at least 1, got " + std::to_string(max_iterations));
+    throw InvalidField("max_iterations",
+                       "must be at least 1, got " + std::to_string(max_iterations));
   }
   RequirePositive(max_seconds, "max_seconds");
   RequirePositive(tolerance, "tolerance");

@@ -38,11 +38,12 @@ struct [[nodiscard]] SolverResult {
 };
 
 /// One interface for the continuous backends and the hybrid, over one grasp's PlacementProblem
-/// (θ in a parametrised S_f); ContinuousSearch makes any of them a PlacementSearch. Solve() wraps the backend's Search() and re-verifies:
-/// a backend's kFeasible stands only when PlacementProblem::VerifiedFeasible(θ) holds, else it
-/// becomes kRejectedByVerification. So no backend can report an unverified placement. A point
-/// the backend did not claim but the check accepts (the constraints' buffer asks for more than
-/// the check) is reported feasible: the check decides either way.
+/// (θ in a parametrised S_f); ContinuousSearch makes any of them a PlacementSearch. Solve() wraps
+/// the backend's Search() and re-verifies: a backend's kFeasible stands only when
+/// PlacementProblem::VerifiedFeasible(θ) holds, else it becomes kRejectedByVerification. So no
+/// backend can report an unverified placement. A point the backend did not claim but the check
+/// accepts (the constraints' buffer asks for more than the check) is reported feasible: the check
+/// decides either way.
 class PlacementSolver {
  public:
   virtual ~PlacementSolver() = default;

@@ -48,7 +48,6 @@ FilterResult FilterGrasps(const std::vector<Grasp>& grasps, const Eigen::Isometr
 
 /// Eq. 1a: the index of the feasible grasp of largest quality, ties to the lower index; −1 when
 /// none is feasible.
-int SelectMaxQuality(const std::vector<Grasp>& grasps,
-                     const std::vector<GraspDecision>& decisions);
+int SelectMaxQuality(const std::vector<Grasp>& grasps, const std::vector<GraspDecision>& decisions);
 
 }  // namespace placegrasp

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "core/placement/held_grasp.h"
+#include "core/grasps/held_grasp.h"
 #include "core/sdf/environment.h"
 #include "core/util/wall_clock.h"
 

@@ -59,7 +59,6 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
                         const FilterSettings& settings);
 
 /// FilterGrasps on the prepared run with `search`, timed into the run.
-void DecideGrasps(const Scene& scene, const PlacementSearch& search, bool progress,
-                  FilterRun* run);
+void DecideGrasps(const Scene& scene, const PlacementSearch& search, bool progress, FilterRun* run);
 
 }  // namespace placegrasp

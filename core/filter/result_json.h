@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/scene/scene.h"
 #include "core/filter/filter_run.h"
+#include "core/scene/scene.h"
 
 namespace placegrasp {
 

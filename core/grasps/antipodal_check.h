@@ -3,9 +3,9 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "core/geometry/triangle_mesh.h"
 #include "core/grasps/gripper.h"
 #include "core/sdf/mesh_sdf.h"
-#include "core/geometry/triangle_mesh.h"
 
 namespace placegrasp {
 

@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/geometry/triangle_mesh.h"
 #include "core/grasps/grasp.h"
 #include "core/grasps/gripper.h"
-#include "core/geometry/triangle_mesh.h"
 
 namespace placegrasp {
 

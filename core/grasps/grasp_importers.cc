@@ -7,9 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/geometry/pose.h"
 #include "core/io/json_pose.h"
 #include "core/io/npy_array.h"
-#include "core/geometry/pose.h"
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/sdf/primitive_sdf.h"
 #include "core/geometry/triangle_mesh.h"
+#include "core/sdf/primitive_sdf.h"
 
 namespace placegrasp {
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/grasps/held_grasp.h"
 #include "core/sdf/mesh_sdf.h"
 
 namespace placegrasp {
@@ -422,14 +423,13 @@ std::vector<Grasp> DetectGraspsInViewsOfMesh(
     const std::vector<DepthImage>& views, const std::vector<std::string>& view_names,
     const MeshSdf& object_O, const Eigen::Isometry3d& X_WO0, const GripperGeometry& gripper,
     const MultiviewOptions& options, MultiviewReport* report) {
-  const Eigen::Isometry3d X_O0W = X_WO0.inverse();
   // Every lifted grasp is also held to the mesh's antipodal test: the depth images cannot show
   // how a wall continues below its top.
   const GripperModel model(gripper, 0.004);
   AntipodalCheckOptions check;
   check.friction = options.friction;
   const GraspVerifier verify = [&](const Grasp& g) {
-    return CheckAntipodal(object_O, model, X_O0W * g.X_WG, g.width, check).ok;
+    return CheckAntipodal(object_O, model, HeldGrasp(X_WO0, g.X_WG).X_OG(), g.width, check).ok;
   };
   return DetectGraspsInViews(views, view_names, gripper, SupportUnder(object_O.mesh(), X_WO0),
                              options, verify, report);

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/triangle_mesh.h"
 #include "core/grasps/antipodal_check.h"
-#include "core/sensing/depth_camera.h"
 #include "core/grasps/grasp.h"
 #include "core/grasps/gripper.h"
-#include "core/geometry/triangle_mesh.h"
+#include "core/sensing/depth_camera.h"
 
 namespace placegrasp {
 

@@ -8,8 +8,7 @@
 
 namespace placegrasp {
 
-YamlReader::YamlReader(const std::string& path, const std::string& kind,
-                       const std::string& format)
+YamlReader::YamlReader(const std::string& path, const std::string& kind, const std::string& format)
     : file_(path), directory_(std::filesystem::path(path).parent_path()) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -18,8 +17,8 @@ YamlReader::YamlReader(const std::string& path, const std::string& kind,
   try {
     root_ = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) +
-                                ": not valid " + format + ": " + e.msg);
+    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": not valid " +
+                                format + ": " + e.msg);
   }
 }
 
@@ -107,8 +106,7 @@ std::vector<double> YamlReader::Numbers(const YAML::Node& node, const std::strin
   return values;
 }
 
-std::vector<double> YamlReader::PositiveList(const YAML::Node& node,
-                                             const std::string& key) const {
+std::vector<double> YamlReader::PositiveList(const YAML::Node& node, const std::string& key) const {
   if (!node.IsSequence() || node.size() == 0) Fail(node, key, "expected a non-empty list");
   std::vector<double> values;
   for (size_t i = 0; i < node.size(); ++i) {
@@ -189,8 +187,7 @@ Eigen::Isometry3d YamlReader::Pose(const YAML::Node& node, const std::string& ke
     // The pose's own message starts with the key it was given; say it once.
     const std::string message = e.what();
     const bool prefixed = message.rfind(key, 0) == 0;
-    Fail(node, key,
-         prefixed ? message.substr(key.size() + (message[key.size()] == ' ')) : message);
+    Fail(node, key, prefixed ? message.substr(key.size() + (message[key.size()] == ' ')) : message);
   }
 }
 

@@ -27,8 +27,7 @@ class YamlReader {
   /// `format` the syntax its writers use (JSON is YAML, so JSON files are read too).
   /// @throws std::invalid_argument "KIND file 'PATH' does not exist or is not a file", or
   /// "PATH:LINE: not valid FORMAT: ..." for a parse error.
-  YamlReader(const std::string& path, const std::string& kind,
-             const std::string& format = "YAML");
+  YamlReader(const std::string& path, const std::string& kind, const std::string& format = "YAML");
 
   const YAML::Node& root() const { return root_; }
   const std::string& file() const { return file_; }
@@ -40,8 +39,7 @@ class YamlReader {
   void ExpectMap(const YAML::Node& node, const std::string& key,
                  const std::set<std::string>& allowed) const;
   /// map[name], which must be there and have a value.
-  YAML::Node Required(const YAML::Node& map, const std::string& name,
-                      const std::string& key) const;
+  YAML::Node Required(const YAML::Node& map, const std::string& name, const std::string& key) const;
 
   double Number(const YAML::Node& node, const std::string& key) const;
   double Positive(const YAML::Node& node, const std::string& key) const;

@@ -1,10 +1,10 @@
 #include "core/placement/clearance.h"
 
-#include "core/util/invalid_field.h"
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "core/util/invalid_field.h"
 
 namespace placegrasp {
 namespace {
@@ -15,8 +15,8 @@ constexpr int kLeafSize = 8;
 
 void CheckDSafe(double d_safe) {
   if (!(d_safe >= 0) || !std::isfinite(d_safe)) {
-    throw InvalidField("d_safe", "must be a non-negative length in metres, got " +
-                                     FormatNumber(d_safe));
+    throw InvalidField("d_safe",
+                       "must be a non-negative length in metres, got " + FormatNumber(d_safe));
   }
 }
 

@@ -6,8 +6,8 @@
 
 #include "core/grasps/gripper.h"
 #include "core/grasps/sample_tree.h"
-#include "core/util/enum_names.h"
 #include "core/sdf/signed_distance_field.h"
+#include "core/util/enum_names.h"
 
 namespace placegrasp {
 

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "core/placement/held_grasp.h"
+#include "core/grasps/held_grasp.h"
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {
@@ -10,13 +10,13 @@ namespace placegrasp {
 void CheckFullMapSize(size_t grasps, size_t placements) {
   const double poses = static_cast<double>(grasps) * static_cast<double>(placements);
   if (poses > kMaxFullMapPoses) {
-    throw InvalidField("all_placements",
-                       "would check " + std::to_string(grasps) + " grasps x " +
-                           std::to_string(placements) + " placements = " +
-                           std::to_string(static_cast<long long>(poses)) +
-                           " gripper poses, more than the cap of " +
-                           std::to_string(static_cast<long long>(kMaxFullMapPoses)) +
-                           "; use larger steps or fewer grasps, or stop at the first feasible placement");
+    throw InvalidField(
+        "all_placements",
+        "would check " + std::to_string(grasps) + " grasps x " + std::to_string(placements) +
+            " placements = " + std::to_string(static_cast<long long>(poses)) +
+            " gripper poses, more than the cap of " +
+            std::to_string(static_cast<long long>(kMaxFullMapPoses)) +
+            "; use larger steps or fewer grasps, or stop at the first feasible placement");
   }
 }
 

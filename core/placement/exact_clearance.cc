@@ -5,8 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/sdf/environment.h"
 #include "core/geometry/mesh_report.h"
+#include "core/sdf/environment.h"
 
 namespace placegrasp {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "core/grasps/gripper.h"
-#include "core/sdf/mesh_sdf.h"
 #include "core/sdf/environment_part.h"
+#include "core/sdf/mesh_sdf.h"
 
 namespace placegrasp {
 

@@ -1,11 +1,11 @@
 #include "core/placement/placement_problem.h"
 
-#include "core/util/invalid_field.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "core/util/invalid_field.h"
 
 namespace placegrasp {
 
@@ -54,7 +54,7 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
                                    std::shared_ptr<const SignedDistanceField> field,
                                    PlacementProblemOptions options)
     : set_(set),
-      X_O0G_(X_WO0.inverse() * X_WG0),
+      held_(X_WO0, X_WG0),
       checker_(checker),
       gripper_(gripper),
       field_(std::move(field)),
@@ -69,7 +69,7 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
   if (options_.preferred.size() == 0) options_.preferred = CentreTheta();
   std::vector<Eigen::Vector3d> points;
   for (const Eigen::Vector3d& p_G : checker_.gripper().SurfaceSamples(gripper_.width)) {
-    points.push_back(X_O0G_ * p_G);
+    points.push_back(held_.X_OG() * p_G);
   }
   const size_t gripper_count = points.size();
   points.insert(points.end(), options_.object_samples_O.begin(), options_.object_samples_O.end());

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/grasps/held_grasp.h"
 #include "core/placement/clearance.h"
 #include "core/placement/placing_set.h"
 
@@ -122,7 +123,7 @@ class PlacementProblem {
 
   Eigen::Isometry3d ObjectPose(const Eigen::VectorXd& theta) const { return set_.Pose(theta); }
   Eigen::Isometry3d GripperPose(const Eigen::VectorXd& theta) const {
-    return set_.Pose(theta) * X_O0G_;
+    return held_.GripperAt(set_.Pose(theta));
   }
 
   /// The verifying checker's clearance at g_f(θ) (Clearance in clearance.h, conservative in
@@ -145,7 +146,7 @@ class PlacementProblem {
   std::vector<double> MotionBounds(const std::vector<Eigen::Vector3d>& points_O) const;
 
   PlacingSet set_;
-  Eigen::Isometry3d X_O0G_;
+  HeldGrasp held_;  // Eq. 1b
   const ClearanceChecker& checker_;
   const PreparedGripper& gripper_;
   std::shared_ptr<const SignedDistanceField> field_;

@@ -45,7 +45,7 @@ struct [[nodiscard]] SearchOutcome {
   std::optional<Witness> witness;
   Eigen::VectorXd theta;
   double clearance = std::numeric_limits<double>::quiet_NaN();  ///< verified, at θ
-  long placements_checked = 0;  ///< samples decided, or a backend's iterations
+  long placements_checked = 0;    ///< samples decided, or a backend's iterations
   long feasible_placements = -1;  ///< counted only when a search checks every sample
   int iterations = 0;
   long sdf_queries = 0;

@@ -2,11 +2,12 @@
 
 #include <stdexcept>
 
+#include "core/geometry/mesh_report.h"
 #include "core/grasps/antipodal_sampler.h"
 #include "core/grasps/grasp_importers.h"
-#include "core/geometry/mesh_report.h"
-#include "core/sdf/mesh_sdf.h"
+#include "core/grasps/held_grasp.h"
 #include "core/grasps/multiview_detector.h"
+#include "core/sdf/mesh_sdf.h"
 
 namespace placegrasp {
 
@@ -32,11 +33,10 @@ MugFrame MugFrameOf(const SceneObject& object) {
 
 void LabelGraspParts(const SceneObject& object, std::vector<Grasp>* grasps) {
   if (object.kind == ObjectKind::kNone) return;
-  const Eigen::Isometry3d X_O0W = object.X_WO0.inverse();
   const MugFrame mug = object.kind == ObjectKind::kMug ? MugFrameOf(object) : MugFrame{};
   for (Grasp& g : *grasps) {
     if (!g.part.empty()) continue;
-    const Eigen::Isometry3d X_OG = X_O0W * g.X_WG;
+    const Eigen::Isometry3d X_OG = HeldGrasp(object.X_WO0, g.X_WG).X_OG();
     g.part = object.kind == ObjectKind::kMug
                  ? MugPart(mug, X_OG.translation())
                  : ConnectorPart(X_OG.linear().col(2), object.insertion_axis_O);
@@ -75,8 +75,8 @@ std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometr
       grasps = DetectMultiviewGrasps(object.mesh_O, object.X_WO0, gripper, options, report);
     } else {  // a sensed object: its own depth images, checked against its reconstruction
       const MeshSdf object_O(object.mesh_O, "the reconstructed object");
-      grasps = DetectGraspsInViewsOfMesh(object.sensors.views, object.sensors.view_names, object_O, object.X_WO0,
-                                         gripper, options, report);
+      grasps = DetectGraspsInViewsOfMesh(object.sensors.views, object.sensors.view_names, object_O,
+                                         object.X_WO0, gripper, options, report);
     }
   } else {
     throw std::invalid_argument("unknown grasp detector '" + source.detector +

@@ -8,6 +8,7 @@
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/mesh_report.h"
 #include "core/grasps/antipodal_check.h"
+#include "core/grasps/held_grasp.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/sdf/mesh_sdf.h"
 #include "core/util/invalid_field.h"
@@ -25,8 +26,8 @@ ObjectKind KindOption(const std::string& kind, const TriangleMesh& mesh) {
   try {
     return ObjectKindFromString(kind);
   } catch (const std::invalid_argument&) {
-    throw InvalidField("kind", "'" + kind + "' is unknown; use auto, " +
-                                   NameList(kObjectKindNames));
+    throw InvalidField("kind",
+                       "'" + kind + "' is unknown; use auto, " + NameList(kObjectKindNames));
   }
 }
 
@@ -76,10 +77,10 @@ GraspsRun ProposeGrasps(const GraspsRequest& request) {
   AntipodalCheckOptions check;
   check.friction = source.friction;
   out.verdicts.resize(out.grasps.size());
-  const Eigen::Isometry3d X_O0W = scene.object.X_WO0.inverse();
   tbb::parallel_for(size_t{0}, out.grasps.size(), [&](size_t i) {
     const Grasp& g = out.grasps[i];
-    out.verdicts[i] = CheckAntipodal(object, gripper, X_O0W * g.X_WG, g.width, check).reason;
+    const HeldGrasp held(scene.object.X_WO0, g.X_WG);
+    out.verdicts[i] = CheckAntipodal(object, gripper, held.X_OG(), g.width, check).reason;
   });
   for (const Grasp& g : out.grasps) {
     ++out.by_source[g.source];

@@ -16,14 +16,14 @@ namespace placegrasp {
 /// object, or on a bare mesh (frame O = world), with the scene's grasp source overridden where
 /// a field is set. Field names are the front ends' own (an InvalidField names one).
 struct GraspsRequest {
-  std::string input;  ///< a scene file (.yaml, .yml) or an object mesh
+  std::string input;                    ///< a scene file (.yaml, .yml) or an object mesh
   std::optional<std::string> detector;  ///< antipodal | multiview
   std::optional<int> count, views;
   std::optional<long> seed;
   std::optional<double> friction;
-  std::string kind = "auto";      ///< part labels: auto | mug | connector | none
+  std::string kind = "auto";        ///< part labels: auto | mug | connector | none
   std::string gripper = "generic";  ///< mesh input: gripper preset
-  double scale = 1.0;             ///< mesh input: scale applied to the vertices
+  double scale = 1.0;               ///< mesh input: scale applied to the vertices
   bool progress = false;
   /// @throws InvalidField naming the field out of range.
   void Validate() const;

@@ -7,17 +7,17 @@
 #include <string>
 #include <vector>
 
-#include "core/sensing/depth_camera.h"
+#include "core/geometry/procedural_meshes.h"
+#include "core/geometry/triangle_mesh.h"
 #include "core/grasps/gripper.h"
-#include "core/sdf/environment_part.h"
-#include "core/util/enum_names.h"
 #include "core/grasps/part_labels.h"
 #include "core/placement/placing_set.h"
-#include "core/geometry/procedural_meshes.h"
+#include "core/sdf/environment_part.h"
+#include "core/sdf/signed_distance_field.h"
+#include "core/sensing/depth_camera.h"
 #include "core/sensing/sensed_geometry.h"
 #include "core/sensing/sensing_options.h"
-#include "core/sdf/signed_distance_field.h"
-#include "core/geometry/triangle_mesh.h"
+#include "core/util/enum_names.h"
 
 namespace placegrasp {
 

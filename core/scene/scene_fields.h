@@ -21,8 +21,8 @@ inline const LengthFields<GripperGeometry> kGripperFields = {
     {"finger_thickness", &GripperGeometry::finger_thickness},
     {"max_opening", &GripperGeometry::max_opening}};
 inline const LengthFields<SdfOptions> kSdfFields = {{"voxel", &SdfOptions::voxel},
-                                             {"padding", &SdfOptions::padding},
-                                             {"sample_spacing", &SdfOptions::sample_spacing},
-                                             {"max_memory_mb", &SdfOptions::max_memory_mb}};
+                                                    {"padding", &SdfOptions::padding},
+                                                    {"sample_spacing", &SdfOptions::sample_spacing},
+                                                    {"max_memory_mb", &SdfOptions::max_memory_mb}};
 
 }  // namespace placegrasp

@@ -19,8 +19,8 @@ void BuildSensedParts(Scene* scene, bool progress) {
       throw std::invalid_argument(object.sensors.origin + ": " + e.what());
     }
     scene->object_sensing = report;
-    object.mesh_path =
-        "Poisson reconstruction of " + std::to_string(report.poisson.used_points) + " sensed points";
+    object.mesh_path = "Poisson reconstruction of " + std::to_string(report.poisson.used_points) +
+                       " sensed points";
   }
   const SensorData& environment = scene->environment_sensors;
   if (!environment.empty() && !scene->environment_sensing) {

@@ -3,10 +3,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/geometry/procedural_meshes.h"
 #include "core/sdf/composite_sdf.h"
 #include "core/sdf/mesh_sdf.h"
 #include "core/sdf/primitive_sdf.h"
-#include "core/geometry/procedural_meshes.h"
 
 namespace placegrasp {
 namespace {

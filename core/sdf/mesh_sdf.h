@@ -3,8 +3,8 @@
 #include <memory>
 #include <optional>
 
-#include "core/sdf/signed_distance_field.h"
 #include "core/geometry/triangle_mesh.h"
+#include "core/sdf/signed_distance_field.h"
 
 namespace placegrasp {
 

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/geometry/triangle_mesh.h"
 #include "core/sdf/grid_lattice.h"
 #include "core/sdf/signed_distance_field.h"
-#include "core/geometry/triangle_mesh.h"
 
 namespace placegrasp {
 

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "core/sdf/environment_part.h"
 #include "core/sensing/depth_camera.h"
 #include "core/sensing/point_cloud.h"
-#include "core/sdf/environment_part.h"
 #include "core/sensing/sensing_options.h"
 
 namespace placegrasp {

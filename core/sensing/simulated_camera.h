@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/sensing/depth_camera.h"
 #include "core/sdf/mesh_sdf.h"
+#include "core/sensing/depth_camera.h"
 
 namespace placegrasp {
 

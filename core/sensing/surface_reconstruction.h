@@ -2,9 +2,9 @@
 
 #include <string>
 
+#include "core/geometry/triangle_mesh.h"
 #include "core/sensing/point_cloud.h"
 #include "core/util/enum_names.h"
-#include "core/geometry/triangle_mesh.h"
 
 namespace placegrasp {
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/grasps/antipodal_check.h"
+#include "core/grasps/held_grasp.h"
 
 namespace placegrasp {
 namespace {
@@ -62,9 +63,9 @@ GroundTruthOracle::~GroundTruthOracle() = default;
 PickTruth GroundTruthOracle::Pick(const Grasp& grasp) const {
   AntipodalCheckOptions antipodal;
   antipodal.friction = options_.friction;
-  const Eigen::Isometry3d X_OG = scenario_.scene.object.X_WO0.inverse() * grasp.X_WG;
+  const HeldGrasp held(scenario_.scene.object.X_WO0, grasp.X_WG);
   const AntipodalCheckResult contact =
-      CheckAntipodal(object_.solid(), gripper_, X_OG, grasp.width, antipodal);
+      CheckAntipodal(object_.solid(), gripper_, held.X_OG(), grasp.width, antipodal);
   if (!contact.ok) return {false, contact.reason};
   if (environment_.GripperCollides(gripper_, grasp.width, grasp.X_WG)) {
     return {false, "collision_at_g0"};
@@ -103,10 +104,10 @@ bool GroundTruthOracle::GripperApproachFree(const Grasp& grasp,
 
 PlaceTruth GroundTruthOracle::Place(const Grasp& grasp) const {
   PlaceTruth truth;
-  const Eigen::Isometry3d X_O0G = scenario_.scene.object.X_WO0.inverse() * grasp.X_WG;
+  const HeldGrasp held(scenario_.scene.object.X_WO0, grasp.X_WG);
   for (size_t i = 0; i < placements_.size(); ++i) {
     ++truth.checked;
-    const Eigen::Isometry3d X_WGf = placements_[i].X_WOf * X_O0G;
+    const Eigen::Isometry3d X_WGf = held.GripperAt(placements_[i].X_WOf);
     if (environment_.GripperCollides(gripper_, grasp.width, X_WGf)) continue;
     if (!ObjectFits(static_cast<int>(i)) || !GripperApproachFree(grasp, X_WGf)) continue;
     truth.achievable = true;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/placement/exact_clearance.h"
 #include "core/grasps/grasp.h"
+#include "core/placement/exact_clearance.h"
 #include "experiments/fixtures/task_scenarios.h"
 
 namespace placegrasp {

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "core/io/yaml_reader.h"
+#include "core/placement/clearance.h"
+#include "core/util/invalid_field.h"
 #include "solvers/placement_methods.h"
 
 namespace placegrasp {
@@ -106,14 +108,21 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
     if (s["meshes"]) c.sweep_meshes = ReadNames(in, s["meshes"], "sweep.meshes", meshes, "meshes");
     if (s["d_safe"]) {
       const YAML::Node list = s["d_safe"];
-      if (!list.IsSequence() || list.size() == 0) in.Fail(list, "sweep.d_safe", "expected a non-empty list");
+      if (!list.IsSequence() || list.size() == 0)
+        in.Fail(list, "sweep.d_safe", "expected a non-empty list");
       c.sweep_d_safe.clear();
       for (size_t i = 0; i < list.size(); ++i) {
-        c.sweep_d_safe.push_back(
-            in.NonNegative(list[i], "sweep.d_safe[" + std::to_string(i) + "]"));
+        const std::string key = "sweep.d_safe[" + std::to_string(i) + "]";
+        c.sweep_d_safe.push_back(in.Number(list[i], key));
+        try {
+          CheckDSafe(c.sweep_d_safe.back());
+        } catch (const InvalidField& e) {
+          in.Fail(list[i], key, e.problem());
+        }
       }
     }
-    if (s["step_scales"]) c.sweep_step_scales = in.PositiveList(s["step_scales"], "sweep.step_scales");
+    if (s["step_scales"])
+      c.sweep_step_scales = in.PositiveList(s["step_scales"], "sweep.step_scales");
     if (s["methods"]) {
       c.sweep_methods = ReadNames(in, s["methods"], "sweep.methods", DefaultMethods(), "method");
     }

@@ -62,7 +62,6 @@ struct PaperExperimentConfig {
   std::vector<std::string> sweep_meshes = {"procedural"};
 };
 
-
 /// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong" for anything wrong.
 PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path);
 

@@ -8,16 +8,16 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
+#include "core/filter/filter_run.h"
 #include "core/io/atomic_file.h"
 #include "core/scene/grasp_proposals.h"
+#include "core/util/enum_names.h"
 #include "core/util/progress_bar.h"
 #include "core/util/wall_clock.h"
-#include "core/filter/filter_run.h"
-#include "core/util/enum_names.h"
-#include <optional>
 #include "experiments/evaluation/paper_metrics.h"
 #include "solvers/filter_request.h"
 #include "solvers/placement_methods.h"
@@ -112,8 +112,7 @@ MethodRun RunMethod(const std::string& method, const std::string& task, const Sc
   MethodSettings settings;
   settings.solver.max_seconds = max_seconds;
   const auto search = MakePlacementSearch(method, scene, prepared, settings);
-  const FilterResult result =
-      FilterGrasps(grasps, scene.object.X_WO0, *prepared.checker, *search);
+  const FilterResult result = FilterGrasps(grasps, scene.object.X_WO0, *prepared.checker, *search);
   for (size_t i = 0; i < grasps.size(); ++i) run.feasible[i] = result.decisions[i].feasible();
   run.seconds = SecondsSince(start);
   return run;

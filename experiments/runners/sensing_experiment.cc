@@ -8,17 +8,17 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/io/atomic_file.h"
-#include "core/scene/grasp_proposals.h"
-#include "core/util/progress_bar.h"
 #include "core/filter/filter_run.h"
-#include "solvers/filter_request.h"
+#include "core/io/atomic_file.h"
 #include "core/io/yaml_reader.h"
+#include "core/scene/grasp_proposals.h"
 #include "core/util/enum_names.h"
+#include "core/util/progress_bar.h"
 #include "core/util/wall_clock.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/fixtures/scene_sensing.h"
 #include "experiments/fixtures/task_scenarios.h"
+#include "solvers/filter_request.h"
 
 namespace placegrasp {
 namespace {
@@ -112,7 +112,8 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
         }
       }
     }
-    if (root["grasps"]) c.grasps = static_cast<int>(in.Integer(root["grasps"], "grasps", 1, 100000));
+    if (root["grasps"])
+      c.grasps = static_cast<int>(in.Integer(root["grasps"], "grasps", 1, 100000));
     if (root["seed"]) c.seed = static_cast<int>(in.Integer(root["seed"], "seed", 0, 1 << 30));
     return c;
   });

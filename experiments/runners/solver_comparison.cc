@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/grasps/held_grasp.h"
 #include "core/placement/discrete_search.h"
-#include "core/placement/held_grasp.h"
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {

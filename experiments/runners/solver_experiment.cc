@@ -10,12 +10,12 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/io/atomic_file.h"
-#include "core/scene/grasp_proposals.h"
-#include "core/util/progress_bar.h"
-#include "core/scene/scene.h"
 #include "core/filter/filter_run.h"
+#include "core/io/atomic_file.h"
 #include "core/io/yaml_reader.h"
+#include "core/scene/grasp_proposals.h"
+#include "core/scene/scene.h"
+#include "core/util/progress_bar.h"
 #include "core/util/wall_clock.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/runners/solver_comparison.h"
@@ -36,7 +36,8 @@ SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
     SolverExperimentConfig config;
     config.path = in.file();
     const YAML::Node scenes = in.Required(root, "scenes", "");
-    if (!scenes.IsSequence() || scenes.size() == 0) in.Fail(scenes, "scenes", "expected a non-empty list");
+    if (!scenes.IsSequence() || scenes.size() == 0)
+      in.Fail(scenes, "scenes", "expected a non-empty list");
     const std::vector<std::string> tasks = DefaultTaskNames();
     for (size_t i = 0; i < scenes.size(); ++i) {
       const std::string key = "scenes[" + std::to_string(i) + "]";
@@ -50,9 +51,9 @@ SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
           in.Fail(s["task"], key + ".task", "unknown built-in task '" + entry.task + "'");
         }
       } else {
-        entry.file = (std::filesystem::path(in.file()).parent_path() /
-                      in.String(s["file"], key + ".file"))
-                         .string();
+        entry.file =
+            (std::filesystem::path(in.file()).parent_path() / in.String(s["file"], key + ".file"))
+                .string();
       }
       config.scenes.push_back(entry);
     }
@@ -91,8 +92,8 @@ void RunSolverExperiment(const SolverExperimentConfig& config, const std::string
   nlohmann::json scenes = nlohmann::json::array();
   long settings_per_scene = 0;
   for (const std::string& method : config.methods) {
-    settings_per_scene += static_cast<long>(
-        KindOf(method) == MethodKind::kSampling ? config.discrete_step_scales.size()
+    settings_per_scene += static_cast<long>(KindOf(method) == MethodKind::kSampling
+                                                ? config.discrete_step_scales.size()
                                                 : config.tolerances.size());
   }
   ProgressBar bar("solver comparison (runs)",

@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
+#include "core/geometry/mesh_io.h"
 #include "core/grasps/antipodal_check.h"
 #include "core/grasps/grasp.h"
-#include "core/geometry/mesh_io.h"
 #include "core/sdf/mesh_sdf.h"
 #include "test_utilities/test_data.h"
 
@@ -166,7 +166,8 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
       {"filter " + scene + " --d-safe -0.01",
        "--d-safe must be a non-negative length in metres, got -0.01"},
       {"filter " + scene + " --step-linear 0", "--step-linear must be positive, got 0"},
-      {"filter " + scene + " --mode exact", "--mode 'exact' is unknown; use conservative or nominal"},
+      {"filter " + scene + " --mode exact",
+       "--mode 'exact' is unknown; use conservative or nominal"},
       {"filter " + dir.File("bad.yaml"), dir.File("bad.yaml") + ":"},
       {"grasps " + dir.File("missing.obj"), "mesh file '" + dir.File("missing.obj")},
       {"grasps " + scene + " --detector gg-cnn",
@@ -380,8 +381,8 @@ TEST(PlacegraspCli, ExperimentWritesThePaperTablesAndSweepWritesItsCsv) {
   std::ofstream(dir.File("bad.yaml")) << "experiment: paper_tables\ntop_k: 0\n";
   const CliRun bad = Cli("experiment " + dir.File("bad.yaml") + " --out " + dir.File("bad"), dir);
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_EQ(bad.err,
-            "placegrasp: error: " + dir.File("bad.yaml") + ":2: top_k: expected a whole number in [1, 100000], got 0\n");
+  EXPECT_EQ(bad.err, "placegrasp: error: " + dir.File("bad.yaml") +
+                         ":2: top_k: expected a whole number in [1, 100000], got 0\n");
   EXPECT_FALSE(Exists(dir.File("bad")));
 }
 

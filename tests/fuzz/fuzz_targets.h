@@ -15,9 +15,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/grasps/grasp_importers.h"
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/mesh_report.h"
+#include "core/grasps/grasp_importers.h"
 #include "core/io/npy_array.h"
 #include "core/scene/scene.h"
 

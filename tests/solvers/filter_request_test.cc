@@ -88,9 +88,9 @@ TEST(PlacementMethods, EveryNameHasAKindAndUnknownOnesAreNamed) {
     KindOf("simplex");
     ADD_FAILURE() << "no error";
   } catch (const InvalidField& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("method 'simplex' is unknown; the methods are: discrete",
-                                          0),
-              0u);
+    EXPECT_EQ(
+        std::string(e.what()).rfind("method 'simplex' is unknown; the methods are: discrete", 0),
+        0u);
   }
   EXPECT_THROW(MakePlacementSolver(kDiscreteMethod), std::invalid_argument);
 }

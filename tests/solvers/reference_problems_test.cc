@@ -39,9 +39,9 @@ TEST_P(EveryMethod, FindsAPlacementInsideTheHandComputedInterval) {
   for (bool rotation : {false, true}) {
     const auto reference = test::MakeSlotProblem("slot", 0.06, rotation);
     ASSERT_TRUE(reference->feasible);
-    const auto search = SearchFor(
-        GetParam(), *reference,
-        rotation ? std::vector<double>{0.05, 0.0025} : std::vector<double>{0.0025});
+    const auto search =
+        SearchFor(GetParam(), *reference,
+                  rotation ? std::vector<double>{0.05, 0.0025} : std::vector<double>{0.0025});
     if (!search->available()) GTEST_SKIP() << search->unavailable_reason();
     const SearchOutcome result = Solve(*search, *reference);
     ASSERT_TRUE(result.feasible()) << GetParam() << " (rotation " << rotation
@@ -61,9 +61,9 @@ TEST_P(EveryMethod, NeverReportsAnInfeasibleProblemFeasible) {
     // The gap is narrower than the palm plus 2·d_safe: no placement is clear.
     const auto reference = test::MakeSlotProblem("narrow slot", 0.035, rotation);
     ASSERT_FALSE(reference->feasible);
-    const auto search = SearchFor(
-        GetParam(), *reference,
-        rotation ? std::vector<double>{0.05, 0.0025} : std::vector<double>{0.0025});
+    const auto search =
+        SearchFor(GetParam(), *reference,
+                  rotation ? std::vector<double>{0.05, 0.0025} : std::vector<double>{0.0025});
     if (!search->available()) GTEST_SKIP() << search->unavailable_reason();
     const SearchOutcome result = Solve(*search, *reference);
     EXPECT_FALSE(result.feasible()) << GetParam() << ": " << result.message;

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "core/placement/clearance.h"
+#include "core/placement/placement_problem.h"
 #include "core/sdf/cubic_grid_sdf.h"
 #include "core/sdf/environment.h"
 #include "core/sdf/grid_sdf.h"
-#include "core/placement/placement_problem.h"
 #include "test_utilities/scene_builders.h"
 
 namespace placegrasp::test {

@@ -4,10 +4,9 @@
 
 #include <fstream>
 
-#include "core/util/invalid_field.h"
-
-#include "core/scene/grasp_proposals.h"
 #include "core/filter/result_json.h"
+#include "core/scene/grasp_proposals.h"
+#include "core/util/invalid_field.h"
 #include "test_utilities/discrete_run.h"
 #include "test_utilities/scene_builders.h"
 #include "test_utilities/test_data.h"

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/sdf/mesh_sdf.h"
 #include "core/geometry/procedural_meshes.h"
+#include "core/sdf/mesh_sdf.h"
 #include "test_utilities/scene_builders.h"
 
 namespace placegrasp {

@@ -2,8 +2,8 @@
 
 #include <fstream>
 
-#include "core/grasps/grasp.h"
 #include "core/geometry/pose.h"
+#include "core/grasps/grasp.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -46,7 +46,8 @@ TEST_F(GraspFile, MalformedFilesNameTheGraspAndKey) {
       {R"({"grasps": [{"pose": {"xyz": [0,0,0]}, "width": 0.2, "quality": 0.5}]})",
        "grasps[0].width: is 0.2 m, outside the gripper's opening [0, 0.08]"},
       {R"({"grasps": [{"pose": {"xyz": [0,0,0]}, "width": 0.02, "quality": 1.5}]})",
-       "grasps.json:1: grasps[0].quality: is 1.5, outside [0, 1]; rescale the scores before importing"},
+       "grasps.json:1: grasps[0].quality: is 1.5, outside [0, 1]; rescale the scores before "
+       "importing"},
       {R"({"grasps": [{"pose": {"matrix": [[1,0,0,0],[0,2,0,0],[0,0,1,0],[0,0,0,1]]},
            "width": 0.02, "quality": 0.5}]})",
        "grasps.json:1: grasps[0].pose: has a rotation that is not orthonormal"},

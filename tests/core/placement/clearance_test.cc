@@ -4,12 +4,12 @@
 
 #include <random>
 
-#include "core/sdf/composite_sdf.h"
-#include "core/sdf/environment.h"
-#include "core/placement/exact_clearance.h"
-#include "core/sdf/grid_sdf.h"
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/pose.h"
+#include "core/placement/exact_clearance.h"
+#include "core/sdf/composite_sdf.h"
+#include "core/sdf/environment.h"
+#include "core/sdf/grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "test_utilities/scene_builders.h"
 #include "test_utilities/test_data.h"

@@ -5,10 +5,10 @@
 #include <random>
 #include <sstream>
 
-#include "core/sensing/depth_image_io.h"
-#include "core/io/npy_array.h"
 #include "core/geometry/procedural_meshes.h"
+#include "core/io/npy_array.h"
 #include "core/scene/scene.h"
+#include "core/sensing/depth_image_io.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -148,8 +148,8 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
        "d_safe"},
       {"NaN", "d_safe: 0.005", "d_safe: .nan", "d_safe: must be a finite number, got .nan",
        "d_safe"},
-      {"negative d_safe", "d_safe: 0.005", "d_safe: -0.001", "d_safe: must be a non-negative length in metres, got -0.001",
-       "d_safe"},
+      {"negative d_safe", "d_safe: 0.005", "d_safe: -0.001",
+       "d_safe: must be a non-negative length in metres, got -0.001", "d_safe"},
       {"NaN in a pose", "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}",
        "pose: {xyz: [0.0, .nan, 0.0], rpy: [0.0, 0.0, 0.5]}",
        "object.pose.xyz[1]: must be a finite number, got .nan", "pose: {xyz: [0.0, .nan"},

@@ -6,10 +6,10 @@
 #include <random>
 #include <regex>
 
+#include "core/geometry/procedural_meshes.h"
 #include "core/sdf/composite_sdf.h"
 #include "core/sdf/mesh_sdf.h"
 #include "core/sdf/primitive_sdf.h"
-#include "core/geometry/procedural_meshes.h"
 #include "test_utilities/gradient_checker.h"
 
 namespace placegrasp {

@@ -5,8 +5,8 @@
 #include <random>
 
 #include "core/geometry/mesh_io.h"
-#include "core/sdf/primitive_sdf.h"
 #include "core/geometry/procedural_meshes.h"
+#include "core/sdf/primitive_sdf.h"
 #include "test_utilities/gradient_checker.h"
 #include "test_utilities/test_data.h"
 

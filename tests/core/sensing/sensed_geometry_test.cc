@@ -4,9 +4,9 @@
 
 #include <random>
 
+#include "core/geometry/procedural_meshes.h"
 #include "core/sdf/mesh_sdf.h"
 #include "core/sdf/primitive_sdf.h"
-#include "core/geometry/procedural_meshes.h"
 #include "core/sensing/simulated_camera.h"
 
 namespace placegrasp {

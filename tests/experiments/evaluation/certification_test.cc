@@ -7,10 +7,10 @@
 
 #include <random>
 
+#include "core/filter/filter_run.h"
+#include "core/geometry/pose.h"
 #include "core/placement/exact_clearance.h"
 #include "core/scene/grasp_proposals.h"
-#include "core/geometry/pose.h"
-#include "core/filter/filter_run.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/fixtures/task_scenarios.h"
 #include "test_utilities/scene_builders.h"

@@ -60,7 +60,7 @@ TEST(PaperExperimentConfig, MalformedConfigsNameLineAndKey) {
   EXPECT_EQ(ErrorOf("experiment: paper_tables\noracle: {refinement: 0.5}\n"),
             "2: oracle: oracle refinement must be 1 or more");
   EXPECT_EQ(ErrorOf("experiment: paper_tables\nsweep: {d_safe: [-1]}\n"),
-            "2: sweep.d_safe[0]: must be ≥ 0, got -1");
+            "2: sweep.d_safe[0]: must be a non-negative length in metres, got -1");
   EXPECT_EQ(ErrorOf("experiment: solver_comparison\n"), "1: experiment: must be paper_tables");
   EXPECT_NE(ErrorOf("experiment: paper_tables\nmethods: [simplex]\n")
                 .find("unknown method 'simplex'; use vanilla, sodg, discrete"),

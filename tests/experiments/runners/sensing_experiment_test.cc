@@ -29,7 +29,8 @@ TEST(SensingExperimentConfig, RefusesBadConfigsNamingTheKey) {
   const std::string base = kConfig;
   const std::pair<std::string, std::string> cases[] = {
       {base + "colour: red\n", "colour"},
-      {"experiment: sensing\ntasks: [mug-hanging]\n", "noise_levels: missing; this key is required"},
+      {"experiment: sensing\ntasks: [mug-hanging]\n",
+       "noise_levels: missing; this key is required"},
       {"experiment: sensing\ntasks: [a]\nnoise_levels: [-1]\nvoxels: [0.01]\ncameras: [2]\n"
        "methods: [tsdf]\n",
        "noise_levels[0]: must be ≥ 0, got -1"},
