@@ -8,12 +8,10 @@
 #include "core/util/invalid_field.h"
 #include "solvers/continuous_search.h"
 #include "solvers/hybrid_solver.h"
+#include "solvers/nlopt_solver.h"  // NloptAlgorithm; the class is defined only when built
 #include "solvers/unavailable_solver.h"
 #if PLACEGRASP_WITH_IPOPT
 #include "solvers/ipopt_solver.h"
-#endif
-#if PLACEGRASP_WITH_NLOPT
-#include "solvers/nlopt_solver.h"
 #endif
 #if PLACEGRASP_WITH_CERES
 #include "solvers/ceres_solver.h"
@@ -28,55 +26,57 @@ using SolverFactory =
 struct Method {
   const char* name;
   MethodKind kind;
-  SolverFactory make;  ///< continuous methods only
+  SolverFactory make;             ///< continuous methods only
+  const char* missing = nullptr;  ///< the Debian package to install when it was not built
 };
 
 template <typename Backend, typename... Arguments>
-SolverFactory Backend_(Arguments... arguments) {
-  return [=](const std::string& name, const SolverOptions& options) {
-    (void)name;
+SolverFactory Make(Arguments... arguments) {
+  return [=](const std::string&, const SolverOptions& options) {
     return std::make_unique<Backend>(arguments..., options);
   };
 }
 
-SolverFactory Unavailable(const char* package) {
-  return [=](const std::string& name, const SolverOptions&) {
-    return std::make_unique<UnavailableSolver>(name, package);
-  };
+// A backend whose library was not found at build time: it answers with what to install.
+[[maybe_unused]] Method Unavailable(const char* name, const char* package) {
+  return {name, MethodKind::kContinuous,
+          [=](const std::string&, const SolverOptions&) {
+            return std::make_unique<UnavailableSolver>(name, package);
+          },
+          package};
 }
 
+Method Nlopt(const char* name, [[maybe_unused]] NloptAlgorithm algorithm) {
 #if PLACEGRASP_WITH_NLOPT
-SolverFactory Nlopt(NloptAlgorithm algorithm) {
-  return [=](const std::string& name, const SolverOptions& options) {
-    return std::make_unique<NloptSolver>(algorithm, name, options);
-  };
-}
-#define PLACEGRASP_NLOPT(algorithm) Nlopt(NloptAlgorithm::algorithm)
+  return {name, MethodKind::kContinuous, [=](const std::string&, const SolverOptions& options) {
+            return std::make_unique<NloptSolver>(algorithm, name, options);
+          }};
 #else
-#define PLACEGRASP_NLOPT(algorithm) Unavailable("libnlopt-cxx-dev")
+  return Unavailable(name, "libnlopt-cxx-dev");
 #endif
+}
 
 // Every method, in the order comparisons list them.
 const std::vector<Method>& Methods() {
   static const std::vector<Method> methods = {
     {"discrete", MethodKind::kSampling, nullptr},
 #if PLACEGRASP_WITH_IPOPT
-    {"ipopt", MethodKind::kContinuous, Backend_<IpoptSolver>()},
+    {"ipopt", MethodKind::kContinuous, Make<IpoptSolver>()},
 #else
-    {"ipopt", MethodKind::kContinuous, Unavailable("coinor-libipopt-dev")},
+    Unavailable("ipopt", "coinor-libipopt-dev"),
 #endif
-    {"nlopt-slsqp", MethodKind::kContinuous, PLACEGRASP_NLOPT(kSlsqp)},
-    {"nlopt-mma", MethodKind::kContinuous, PLACEGRASP_NLOPT(kMma)},
-    {"nlopt-ccsaq", MethodKind::kContinuous, PLACEGRASP_NLOPT(kCcsaq)},
-    {"nlopt-cobyla", MethodKind::kContinuous, PLACEGRASP_NLOPT(kCobyla)},
-    {"nlopt-auglag", MethodKind::kContinuous, PLACEGRASP_NLOPT(kAuglag)},
-    {"nlopt-direct", MethodKind::kContinuous, PLACEGRASP_NLOPT(kDirect)},
+    Nlopt("nlopt-slsqp", NloptAlgorithm::kSlsqp),
+    Nlopt("nlopt-mma", NloptAlgorithm::kMma),
+    Nlopt("nlopt-ccsaq", NloptAlgorithm::kCcsaq),
+    Nlopt("nlopt-cobyla", NloptAlgorithm::kCobyla),
+    Nlopt("nlopt-auglag", NloptAlgorithm::kAuglag),
+    Nlopt("nlopt-direct", NloptAlgorithm::kDirect),
 #if PLACEGRASP_WITH_CERES
-    {"ceres", MethodKind::kContinuous, Backend_<CeresSolver>()},
+    {"ceres", MethodKind::kContinuous, Make<CeresSolver>()},
 #else
-    {"ceres", MethodKind::kContinuous, Unavailable("libceres-dev")},
+    Unavailable("ceres", "libceres-dev"),
 #endif
-    {"hybrid", MethodKind::kContinuous, Backend_<HybridSolver>()},
+    {"hybrid", MethodKind::kContinuous, Make<HybridSolver>()},
   };
   return methods;
 }
@@ -117,9 +117,8 @@ MethodKind KindOf(const std::string& method) { return Find(method).kind; }
 
 std::string UnavailableReason(const std::string& method) {
   const Method& m = Find(method);
-  if (!m.make) return {};
-  const auto solver = m.make(m.name, SolverOptions{});
-  return solver->available() ? std::string() : solver->unavailable_reason();
+  if (!m.missing) return {};
+  return UnavailableSolver(m.name, m.missing).unavailable_reason();
 }
 
 std::unique_ptr<PlacementSolver> MakePlacementSolver(const std::string& method,

@@ -26,7 +26,7 @@ struct OracleOptions {
 };
 
 /// Why a pick succeeds or not: `ok`, `penetrates`, `no_contacts`, `outside_friction_cone`
-/// (core/antipodal_check.h), `collision_at_g0` or `collision_on_approach`.
+/// (core/grasps/antipodal_check.h), `collision_at_g0` or `collision_on_approach`.
 struct PickTruth {
   bool ok = false;
   std::string reason;

@@ -15,7 +15,7 @@ namespace placegrasp {
 namespace {
 
 // The hand-made task of filter_grasps_test.cc, this time through scene and grasp files.
-TEST(RunTaskFilter, HandMadeSceneFromFilesGivesTheKnownVerdicts) {
+TEST(FilterRun, HandMadeSceneFromFilesGivesTheKnownVerdicts) {
   test::TemporaryDirectory dir;
   std::ofstream(dir.File("grasps.json")) << R"({"frame": "world", "grasps": [
     {"pose": {"xyz": [0, 0, 0]}, "width": 0.04, "quality": 0.9},
@@ -79,7 +79,7 @@ grasps: {file: grasps.json}
 
 // The real-mesh config (YCB mug on the NDF rack) loads and runs; paths inside it are relative
 // to the repository layout, so with PLACEGRASP_DATA elsewhere it is rewritten to point there.
-TEST(RunTaskFilter, RealMeshConfigRuns) {
+TEST(FilterRun, RealMeshConfigRuns) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
   const test::TemporaryDirectory dir;
   Scene scene = test::LoadRealMeshConfig(data, dir);
