@@ -89,11 +89,17 @@ const Method& Find(const std::string& name) {
                      "'" + name + "' is unknown; the methods are: " + PlacementMethodList(", "));
 }
 
-}  // namespace
-
-SolverField SolverFieldFromString(const std::string& name) {
-  return ValueOf(kSolverFieldNames, name, "solver field");
+// The rule for a local refiner (`local`): a continuous method other than the hybrid, which
+// refines with one itself.
+void CheckLocalRefiner(const std::string& local) {
+  const Method& m = Find(local);
+  if (m.kind != MethodKind::kContinuous || &m == &Find("hybrid")) {
+    throw InvalidField("local",
+                       "must name a continuous method other than hybrid, got '" + local + "'");
+  }
 }
+
+}  // namespace
 
 std::shared_ptr<const SignedDistanceField> SolverFieldFor(const FilterRun& run, SolverField field) {
   if (!run.grid || field == SolverField::kExact) return run.exact_field;
@@ -134,9 +140,7 @@ std::unique_ptr<PlacementSolver> MakePlacementSolver(const std::string& method,
 std::unique_ptr<PlacementSolver> MakeLocalRefiner(const SolverOptions& options,
                                                   const std::string& caller) {
   if (options.local.empty() || options.local == caller) return nullptr;
-  if (Find(options.local).kind != MethodKind::kContinuous) {
-    throw InvalidField("local", "must name a continuous method, got '" + options.local + "'");
-  }
+  CheckLocalRefiner(options.local);
   return MakePlacementSolver(options.local, options);
 }
 
@@ -144,13 +148,7 @@ void MethodSettings::Validate(const std::string& method) const {
   const Method& m = Find(method);
   solver.Validate();
   problem.Validate();
-  if (!solver.local.empty()) {
-    const Method& local = Find(solver.local);
-    if (local.kind != MethodKind::kContinuous || &local == &Find("hybrid")) {
-      throw InvalidField(
-          "local", "must name a continuous method other than hybrid, got '" + solver.local + "'");
-    }
-  }
+  if (!solver.local.empty()) CheckLocalRefiner(solver.local);
   if (all_placements && m.kind != MethodKind::kSampling) {
     throw InvalidField("all_placements", "applies to --method discrete only");
   }

@@ -21,8 +21,6 @@ inline constexpr EnumName<SolverField> kSolverFieldNames[] = {
     {SolverField::kTrilinear, "trilinear"},
     {SolverField::kExact, "exact"}};
 inline const char* ToString(SolverField field) { return NameOf(kSolverFieldNames, field); }
-/// @throws std::invalid_argument for a name other than cubic, trilinear, exact.
-SolverField SolverFieldFromString(const std::string& name);
 std::shared_ptr<const SignedDistanceField> SolverFieldFor(const FilterRun& run, SolverField field);
 
 /// The paper's search, the default method.
@@ -76,7 +74,8 @@ std::unique_ptr<PlacementSolver> MakePlacementSolver(const std::string& method,
 
 /// The local refiner `options.local` names for `caller` (the hybrid or nlopt-direct), or null
 /// when it names none or the caller itself.
-/// @throws std::invalid_argument when it names a method that is not continuous.
+/// @throws InvalidField("local", ...) when it names the hybrid or a method that is not
+/// continuous.
 std::unique_ptr<PlacementSolver> MakeLocalRefiner(const SolverOptions& options,
                                                   const std::string& caller);
 

@@ -10,7 +10,7 @@ void BuildSensedParts(Scene* scene, bool progress) {
   SensingOptions sensing = scene->sensing;
   sensing.progress = sensing.poisson.progress = progress;
   SceneObject& object = scene->object;
-  if (object.sensed && object.mesh_O.faces.empty()) {
+  if (object.sensed && !scene->object_sensing) {
     SensingReport report;
     try {
       object.mesh_O = ReconstructSensedObject(object.sensors, sensing, &report)

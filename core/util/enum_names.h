@@ -1,7 +1,9 @@
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace placegrasp {
 
@@ -24,23 +26,37 @@ const char* NameOf(const EnumName<Enum> (&table)[N], Enum value) {
   return "?";
 }
 
+/// "a, b or c": the names in their order, for messages that list the choices.
+inline std::string JoinAlternatives(const std::vector<std::string>& names) {
+  std::string list;
+  for (size_t i = 0; i < names.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  }
+  return list;
+}
+
 /// "a, b or c": every name of the table, in its order.
 template <typename Enum, size_t N>
 std::string NameList(const EnumName<Enum> (&table)[N]) {
-  std::string list;
-  for (size_t i = 0; i < N; ++i) {
-    list += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(table[i].name);
+  std::vector<std::string> names;
+  for (const EnumName<Enum>& entry : table) names.push_back(entry.name);
+  return JoinAlternatives(names);
+}
+
+/// The value called `name`, or none when the table has no such name.
+template <typename Enum, size_t N>
+std::optional<Enum> FindValue(const EnumName<Enum> (&table)[N], const std::string& name) {
+  for (const EnumName<Enum>& entry : table) {
+    if (name == entry.name) return entry.value;
   }
-  return list;
+  return std::nullopt;
 }
 
 /// The value called `name`.
 /// @throws std::invalid_argument "unknown WHAT 'NAME'; use a, b or c".
 template <typename Enum, size_t N>
 Enum ValueOf(const EnumName<Enum> (&table)[N], const std::string& name, const std::string& what) {
-  for (const EnumName<Enum>& entry : table) {
-    if (name == entry.name) return entry.value;
-  }
+  if (const auto value = FindValue(table, name)) return *value;
   throw std::invalid_argument("unknown " + what + " '" + name + "'; use " + NameList(table));
 }
 

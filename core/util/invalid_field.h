@@ -27,9 +27,7 @@ class InvalidField : public std::invalid_argument {
 template <typename Enum, size_t N>
 Enum FieldValue(const EnumName<Enum> (&table)[N], const std::string& name,
                 const std::string& field) {
-  for (const EnumName<Enum>& entry : table) {
-    if (name == entry.name) return entry.value;
-  }
+  if (const auto value = FindValue(table, name)) return *value;
   throw InvalidField(field, "'" + name + "' is unknown; use " + NameList(table));
 }
 

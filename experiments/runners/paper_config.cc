@@ -26,11 +26,7 @@ std::vector<std::string> ReadNames(const YamlReader& in, const YAML::Node& node,
   const std::vector<std::string> names = in.StringList(node, key);
   for (const std::string& name : names) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
-      std::string list;
-      for (size_t i = 0; i < known.size(); ++i) {
-        list += (i == 0 ? "" : i + 1 == known.size() ? " or " : ", ") + known[i];
-      }
-      in.Fail(node, key, "unknown " + what + " '" + name + "'; use " + list);
+      in.Fail(node, key, "unknown " + what + " '" + name + "'; use " + JoinAlternatives(known));
     }
   }
   return names;
@@ -131,13 +127,6 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
 }
 
 }  // namespace
-
-std::optional<Baseline> BaselineNamed(const std::string& method) {
-  for (const auto& entry : kBaselineNames) {
-    if (method == entry.name) return entry.value;
-  }
-  return std::nullopt;
-}
 
 PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path) {
   const YamlReader in(path, "experiment");

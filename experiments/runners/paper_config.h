@@ -12,12 +12,11 @@
 namespace placegrasp {
 
 /// The paper's baselines, which decide without a placement search: Vanilla (every candidate)
-/// and the rule-based stand-in for SODG (SodgFeasible).
+/// and the rule-based stand-in for SODG (SodgFeasible). FindValue(kBaselineNames, method) tells
+/// a baseline from a placement method.
 enum class Baseline { kVanilla, kSodg };
 inline constexpr EnumName<Baseline> kBaselineNames[] = {{Baseline::kVanilla, "vanilla"},
                                                         {Baseline::kSodg, "sodg"}};
-/// The baseline called `method`, or none when it names a placement method.
-std::optional<Baseline> BaselineNamed(const std::string& method);
 
 /// The paper's experiment (experiments/configs/paper.yaml); every key is optional:
 ///

@@ -96,7 +96,7 @@ MethodRun RunMethod(const std::string& method, const std::string& task, const Sc
   MethodRun run;
   const auto start = Clock::now();
   run.feasible.assign(grasps.size(), 0);
-  if (const auto baseline = BaselineNamed(method)) {
+  if (const auto baseline = FindValue(kBaselineNames, method)) {
     for (size_t i = 0; i < grasps.size(); ++i) {
       run.feasible[i] = *baseline == Baseline::kVanilla || SodgFeasible(task, grasps[i].part);
     }

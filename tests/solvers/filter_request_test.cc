@@ -72,7 +72,9 @@ TEST(RunFilter, APoseListIsSearchedByTheDiscreteMethodOnly) {
   const FilterRun run = RunFilter(scene, grasps, FilterRequest{});
   EXPECT_EQ(run.placements.size(), 1u);
   for (const GraspDecision& d : run.filter.decisions) {
-    if (d.witness()) EXPECT_EQ(d.witness()->placement_index, 0);
+    if (d.witness()) {
+      EXPECT_EQ(d.witness()->placement_index, 0);
+    }
   }
   FilterRequest ceres;
   ceres.method = "ceres";
