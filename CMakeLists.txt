@@ -64,6 +64,7 @@ message(STATUS "placegrasp solvers: ipopt=${PLACEGRASP_WITH_IPOPT} nlopt=${PLACE
 include(cmake/placegrasp_library.cmake)
 add_subdirectory(core)
 add_subdirectory(solvers)
+add_subdirectory(sim)
 add_subdirectory(output)
 add_subdirectory(experiments)
 add_subdirectory(cli)

@@ -20,6 +20,10 @@ target_link_libraries(core_tests PRIVATE fcl)
 file(GLOB_RECURSE experiments_tests CONFIGURE_DEPENDS experiments/*_test.cc)
 placegrasp_test_suite(experiments_tests ${experiments_tests})
 
+file(GLOB_RECURSE sim_tests CONFIGURE_DEPENDS sim/*_test.cc)
+placegrasp_test_suite(sim_tests ${sim_tests})
+target_link_libraries(sim_tests PRIVATE placegrasp_sim)
+
 file(GLOB_RECURSE cli_tests CONFIGURE_DEPENDS cli/*_test.cc)
 placegrasp_test_suite(cli_tests ${cli_tests})
 add_dependencies(cli_tests placegrasp)

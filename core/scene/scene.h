@@ -12,6 +12,7 @@
 #include "core/grasps/gripper.h"
 #include "core/grasps/part_labels.h"
 #include "core/placement/placing_set.h"
+#include "core/scene/task_spec.h"
 #include "core/sdf/environment_part.h"
 #include "core/sdf/signed_distance_field.h"
 #include "core/sensing/depth_camera.h"
@@ -79,6 +80,8 @@ struct Scene {
   GraspSource grasps;
   SdfOptions sdf;
   SensingOptions sensing;
+  std::optional<TaskSpec> task;  ///< `task:`, what a physics trial judges; none when unstated
+  MotionSettings motion;         ///< `motion:`
   /// The environment's `points:` and `depth:` entries; BuildSensedParts makes them one part.
   SensorData environment_sensors;
   /// What building the sensed environment and object did, when the scene has sensor entries.

@@ -16,6 +16,7 @@
 #include "core/placement/clearance.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_fields.h"
+#include "core/scene/task_entries.h"
 #include "core/scene/sensor_entries.h"
 #include "core/util/invalid_field.h"
 
@@ -316,7 +317,8 @@ Scene ReadSceneFile(const YamlReader& in) {
   }
   in.ExpectMap(
       root, "",
-      {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf", "sensing"});
+      {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf", "sensing",
+       "task", "motion"});
   Scene scene;
   scene.path = path;
   if (root["sensing"]) scene.sensing = ReadSensing(in, root["sensing"]);
@@ -351,6 +353,8 @@ Scene ReadSceneFile(const YamlReader& in) {
   }
   scene.grasps = ReadGraspSource(in, in.Required(root, "grasps", ""));
   if (root["sdf"]) scene.sdf = ReadSdf(in, root["sdf"]);
+  if (root["task"]) scene.task = ReadTask(in, root["task"]);
+  if (root["motion"]) scene.motion = ReadMotion(in, root["motion"]);
   return scene;
 }
 

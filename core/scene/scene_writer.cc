@@ -6,6 +6,7 @@
 
 #include "core/scene/scene.h"
 #include "core/scene/scene_fields.h"
+#include "core/scene/task_entries.h"
 
 namespace placegrasp {
 
@@ -161,6 +162,12 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
   out << YAML::Key << "sdf" << YAML::Value << YAML::BeginMap;
   EmitLengths(out, kSdfFields, scene.sdf);
   out << YAML::EndMap;
+  if (scene.task) {
+    out << YAML::Key << "task" << YAML::Value;
+    EmitTask(out, *scene.task);
+  }
+  out << YAML::Key << "motion" << YAML::Value;
+  EmitMotion(out, scene.motion);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

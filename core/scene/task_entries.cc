@@ -1,0 +1,115 @@
+#include "core/scene/task_entries.h"
+
+namespace placegrasp {
+namespace {
+
+void EmitVector(YAML::Emitter& out, const Eigen::Vector3d& v) {
+  out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+}
+
+}  // namespace
+
+TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "task", {"type", "support", "region", "entry", "axis", "depth", "tolerance"});
+  TaskSpec task;
+  const YAML::Node type = in.Required(node, "type", "task");
+  const std::string name = in.String(type, "task.type");
+  const std::optional<TaskSpec::Type> found = FindValue(kTaskTypeNames, name);
+  if (!found) {
+    in.Fail(type, "task.type", "unknown task '" + name + "'; use " + NameList(kTaskTypeNames));
+  }
+  task.type = *found;
+  const auto only_for = [&](const char* key, TaskSpec::Type owner) {
+    if (node[key] && task.type != owner) {
+      in.Fail(node[key], std::string("task.") + key,
+              std::string("applies to `type: ") + ToString(owner) + "` only");
+    }
+  };
+  only_for("support", TaskSpec::Type::kHanging);
+  only_for("region", TaskSpec::Type::kPlacing);
+  for (const char* key : {"entry", "axis", "depth", "tolerance"}) {
+    only_for(key, TaskSpec::Type::kInsertion);
+  }
+  switch (task.type) {
+    case TaskSpec::Type::kHanging: {
+      const YAML::Node support = in.Required(node, "support", "task");
+      task.support = support.IsScalar()
+                         ? std::vector<std::string>{in.String(support, "task.support")}
+                         : in.StringList(support, "task.support");
+      break;
+    }
+    case TaskSpec::Type::kPlacing: {
+      const YAML::Node region = in.Required(node, "region", "task");
+      in.ExpectMap(region, "task.region", {"size", "pose"});
+      task.region_size = in.Vector3(in.Required(region, "size", "task.region"), "task.region.size");
+      if (!(task.region_size.minCoeff() > 0)) {
+        in.Fail(region["size"], "task.region.size", "every side must be positive");
+      }
+      task.region_pose = in.Pose(in.Required(region, "pose", "task.region"), "task.region.pose");
+      break;
+    }
+    case TaskSpec::Type::kInsertion:
+      task.entry = in.Vector3(in.Required(node, "entry", "task"), "task.entry");
+      task.axis = in.Direction(in.Required(node, "axis", "task"), "task.axis");
+      task.depth = in.Positive(in.Required(node, "depth", "task"), "task.depth");
+      task.tolerance = in.Positive(in.Required(node, "tolerance", "task"), "task.tolerance");
+      break;
+  }
+  return task;
+}
+
+MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "motion", {"approach", "lift", "place_leg", "retreat", "place_direction"});
+  MotionSettings motion;
+  const LengthFields<MotionSettings> lengths = {{"approach", &MotionSettings::approach},
+                                                {"lift", &MotionSettings::lift},
+                                                {"place_leg", &MotionSettings::place_leg},
+                                                {"retreat", &MotionSettings::retreat}};
+  in.ReadLengths(node, "motion", lengths, &motion);
+  if (node["place_direction"]) {
+    motion.place_direction = in.Direction(node["place_direction"], "motion.place_direction");
+  }
+  return motion;
+}
+
+void EmitTask(YAML::Emitter& out, const TaskSpec& task) {
+  out << YAML::BeginMap << YAML::Key << "type" << YAML::Value << ToString(task.type);
+  switch (task.type) {
+    case TaskSpec::Type::kHanging:
+      out << YAML::Key << "support" << YAML::Value << YAML::Flow << task.support;
+      break;
+    case TaskSpec::Type::kPlacing:
+      out << YAML::Key << "region" << YAML::Value << YAML::BeginMap << YAML::Key << "size"
+          << YAML::Value;
+      EmitVector(out, task.region_size);
+      out << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "matrix" << YAML::Value << YAML::BeginSeq;
+      for (int r = 0; r < 4; ++r) {
+        out << YAML::BeginSeq;
+        for (int c = 0; c < 4; ++c) out << task.region_pose.matrix()(r, c);
+        out << YAML::EndSeq;
+      }
+      out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+      break;
+    case TaskSpec::Type::kInsertion:
+      out << YAML::Key << "entry" << YAML::Value;
+      EmitVector(out, task.entry);
+      out << YAML::Key << "axis" << YAML::Value;
+      EmitVector(out, task.axis);
+      out << YAML::Key << "depth" << YAML::Value << task.depth << YAML::Key << "tolerance"
+          << YAML::Value << task.tolerance;
+      break;
+  }
+  out << YAML::EndMap;
+}
+
+void EmitMotion(YAML::Emitter& out, const MotionSettings& motion) {
+  out << YAML::BeginMap << YAML::Key << "approach" << YAML::Value << motion.approach << YAML::Key
+      << "lift" << YAML::Value << motion.lift << YAML::Key << "place_leg" << YAML::Value
+      << motion.place_leg << YAML::Key << "retreat" << YAML::Value << motion.retreat << YAML::Key
+      << "place_direction" << YAML::Value;
+  EmitVector(out, motion.place_direction);
+  out << YAML::EndMap;
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/io/yaml_reader.h"
+#include "core/scene/task_spec.h"
+
+namespace placegrasp {
+
+/// Reads the scene's `task:` block (README "Scene file"): `{type: hanging, support: NAME |
+/// [NAMES]}`, `{type: placing, region: {size: [x, y, z], pose: POSE}}` or `{type: insertion,
+/// entry: [x, y, z], axis: [x, y, z], depth: m, tolerance: m}`.
+/// @throws std::invalid_argument "FILE:LINE: task.KEY: ..." for a missing or malformed key.
+TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node);
+
+/// Reads `motion: {approach, lift, place_leg, retreat, place_direction}`, each optional.
+MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node);
+
+/// Both as YAML in the format the readers take.
+void EmitTask(YAML::Emitter& out, const TaskSpec& task);
+void EmitMotion(YAML::Emitter& out, const MotionSettings& motion);
+
+}  // namespace placegrasp

@@ -1,0 +1,201 @@
+#include "sim/box_decomposition.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "core/geometry/mesh_report.h"
+#include "core/geometry/procedural_meshes.h"
+#include "core/sdf/mesh_sdf.h"
+#include "core/sdf/primitive_sdf.h"
+#include "core/util/invalid_field.h"
+
+namespace placegrasp {
+namespace {
+
+constexpr int kBlock = 8;  // cells per block side: a block far from the surface is one query
+
+// Points on every face at most `spacing` apart (a barycentric grid, corners included).
+std::vector<Eigen::Vector3d> SurfaceSamples(const TriangleMesh& mesh, double spacing) {
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3i& f : mesh.faces) {
+    const Eigen::Vector3d &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]],
+                          &c = mesh.vertices[f[2]];
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int n = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        points.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
+      }
+    }
+  }
+  return points;
+}
+
+// The solid cells of the grid, one byte each, x fastest.
+class CellGrid {
+ public:
+  CellGrid(const Eigen::Vector3d& origin, double h, const Eigen::Vector3i& n)
+      : origin_(origin), h_(h), n_(n), solid_(static_cast<size_t>(n.prod()), 0) {}
+  size_t Index(int x, int y, int z) const { return (size_t(z) * n_.y() + y) * n_.x() + x; }
+  Eigen::Vector3d Centre(int x, int y, int z) const {
+    return origin_ + h_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+  }
+  std::uint8_t& at(int x, int y, int z) { return solid_[Index(x, y, z)]; }
+  const Eigen::Vector3i& n() const { return n_; }
+
+ private:
+  Eigen::Vector3d origin_;
+  double h_;
+  Eigen::Vector3i n_;
+  std::vector<std::uint8_t> solid_;
+};
+
+}  // namespace
+
+void DecompositionOptions::Validate() const {
+  RequirePositive(voxel, "voxel");
+  if (max_cells < 1) throw InvalidField("max_cells", "must be 1 or more");
+}
+
+std::vector<BoxPiece> DecomposeIntoBoxes(const TriangleMesh& mesh, const std::string& what,
+                                         const DecompositionOptions& options) {
+  options.Validate();
+  if (mesh.empty()) throw std::invalid_argument(what + ": the mesh has no faces to decompose");
+  const MeshSdf sdf(mesh, what);
+  const Eigen::AlignedBox3d bounds = mesh.Bounds();
+  const double h = options.voxel;
+  const Eigen::Vector3d extent = bounds.sizes();
+  const Eigen::Vector3i n((extent / h).array().ceil().max(1).cast<int>());
+  const double cells = double(n.x()) * n.y() * n.z();
+  if (cells > double(options.max_cells)) {
+    const double fits = h * std::cbrt(cells / double(options.max_cells));
+    char sentence[320];
+    std::snprintf(sentence, sizeof sentence,
+                  "%s: its convex pieces at a %.2f mm voxel need %.0f cells, more than the cap "
+                  "of %ld; use a voxel of %.2f mm or more",
+                  what.c_str(), 1e3 * h, cells, options.max_cells, 1e3 * fits * 1.01);
+    throw std::invalid_argument(sentence);
+  }
+  // The grid is centred on the mesh's bounds.
+  const Eigen::Vector3d origin = bounds.center() - 0.5 * h * n.cast<double>();
+  CellGrid grid(origin, h, n);
+  const Eigen::Vector3i blocks = (n.array() + kBlock - 1) / kBlock;
+  const double block_radius = 0.5 * std::sqrt(3.0) * kBlock * h;
+  tbb::parallel_for(0, blocks.prod(), [&](int b) {
+    const int bx = b % blocks.x(), by = (b / blocks.x()) % blocks.y(),
+              bz = b / blocks.head<2>().prod();
+    const Eigen::Vector3i lo(bx * kBlock, by * kBlock, bz * kBlock);
+    const Eigen::Vector3i hi = (lo.array() + kBlock).min(n.array());
+    const Eigen::Vector3d centre =
+        origin + h * kBlock * (Eigen::Vector3d(bx, by, bz).array() + 0.5).matrix();
+    const double d = sdf.Distance(centre);
+    for (int z = lo.z(); z < hi.z(); ++z) {
+      for (int y = lo.y(); y < hi.y(); ++y) {
+        for (int x = lo.x(); x < hi.x(); ++x) {
+          const bool inside =
+              std::abs(d) > block_radius ? d < 0 : sdf.Distance(grid.Centre(x, y, z)) < 0;
+          grid.at(x, y, z) = inside;
+        }
+      }
+    }
+  });
+  // Greedy merge: the first solid cell grows along x, then its run along y, then its rectangle
+  // along z, as far as every cell is solid and not yet taken.
+  std::vector<BoxPiece> boxes;
+  for (int z = 0; z < n.z(); ++z) {
+    for (int y = 0; y < n.y(); ++y) {
+      for (int x = 0; x < n.x(); ++x) {
+        if (grid.at(x, y, z) != 1) continue;
+        int x1 = x + 1, y1 = y + 1, z1 = z + 1;
+        while (x1 < n.x() && grid.at(x1, y, z) == 1) ++x1;
+        const auto row_solid = [&](int yy, int zz) {
+          for (int xx = x; xx < x1; ++xx) {
+            if (grid.at(xx, yy, zz) != 1) return false;
+          }
+          return true;
+        };
+        while (y1 < n.y() && row_solid(y1, z)) ++y1;
+        const auto slab_solid = [&](int zz) {
+          for (int yy = y; yy < y1; ++yy) {
+            if (!row_solid(yy, zz)) return false;
+          }
+          return true;
+        };
+        while (z1 < n.z() && slab_solid(z1)) ++z1;
+        for (int zz = z; zz < z1; ++zz) {
+          for (int yy = y; yy < y1; ++yy) {
+            for (int xx = x; xx < x1; ++xx) grid.at(xx, yy, zz) = 2;
+          }
+        }
+        const Eigen::Vector3d lo = origin + h * Eigen::Vector3d(x, y, z);
+        const Eigen::Vector3d size = h * Eigen::Vector3d(x1 - x, y1 - y, z1 - z);
+        boxes.push_back({lo + 0.5 * size, size});
+      }
+    }
+  }
+  if (boxes.empty()) {
+    throw std::invalid_argument(what + ": no cell centre of a " + std::to_string(1e3 * h) +
+                                " mm grid lies inside the mesh; use a smaller voxel, or check "
+                                "that the mesh is a solid with outward faces");
+  }
+  return boxes;
+}
+
+DecompositionError MeasureDecomposition(const TriangleMesh& mesh,
+                                        const std::vector<BoxPiece>& pieces, double voxel,
+                                        double spacing) {
+  RequirePositive(spacing, "spacing");
+  DecompositionError error;
+  error.pieces = static_cast<int>(pieces.size());
+  error.voxel = voxel;
+  error.bound = 0.5 * std::sqrt(3.0) * voxel;
+  error.spacing = spacing;
+  const MeshReport report = AnalyseMesh(mesh);
+  error.mesh_volume = report.volume;
+  for (const BoxPiece& box : pieces) error.pieces_volume += box.size.prod();
+  error.volume_ratio = report.closed && report.volume > 0
+                           ? error.pieces_volume / report.volume
+                           : std::numeric_limits<double>::quiet_NaN();
+  std::vector<BoxSdf> fields;
+  for (const BoxPiece& box : pieces) fields.emplace_back(box.size);
+  const std::vector<Eigen::Vector3d> samples = SurfaceSamples(mesh, spacing);
+  std::vector<double> nearest(samples.size());
+  tbb::parallel_for(size_t{0}, samples.size(), [&](size_t i) {
+    double d = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < pieces.size() && d > 0; ++k) {
+      d = std::min(d, fields[k].Distance(samples[i] - pieces[k].centre));
+    }
+    nearest[i] = std::max(d, 0.0);
+  });
+  for (double d : nearest) error.mesh_to_pieces = std::max(error.mesh_to_pieces, d);
+  const MeshSdf solid(mesh, "the decomposed mesh");
+  std::vector<double> beyond(pieces.size(), 0.0);
+  tbb::parallel_for(size_t{0}, pieces.size(), [&](size_t k) {
+    const TriangleMesh faces =
+        BoxMesh(pieces[k].size)
+            .Transformed(Eigen::Isometry3d(Eigen::Translation3d(pieces[k].centre)));
+    for (const Eigen::Vector3d& p : SurfaceSamples(faces, spacing)) {
+      beyond[k] = std::max(beyond[k], solid.Distance(p));
+    }
+  });
+  for (double d : beyond) error.pieces_to_mesh = std::max(error.pieces_to_mesh, d);
+  return error;
+}
+
+std::string FormatDecompositionError(const DecompositionError& error) {
+  char line[220];
+  std::snprintf(line, sizeof line,
+                "%d boxes (%.1f mm voxel), mesh to boxes %.2f mm, boxes to mesh %.2f mm (bound "
+                "%.2f), volume x%.3f",
+                error.pieces, 1e3 * error.voxel, 1e3 * error.mesh_to_pieces,
+                1e3 * error.pieces_to_mesh, 1e3 * error.bound, error.volume_ratio);
+  return line;
+}
+
+}  // namespace placegrasp

@@ -1,0 +1,352 @@
+#include "sim/physics_model.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/grasps/gripper.h"
+#include "core/util/invalid_field.h"
+
+namespace placegrasp {
+namespace {
+
+constexpr const char* kModelFile = "placegrasp.xml";
+constexpr double kSqueezeTravel =
+    0.01;  // the fingers' actuator reaches its force limit over it [m]
+
+std::string Numbers(const double* values, int count) {
+  std::ostringstream out;
+  out.precision(17);
+  for (int i = 0; i < count; ++i) out << (i ? " " : "") << values[i];
+  return out.str();
+}
+std::string Vec(const Eigen::Vector3d& v) { return Numbers(v.data(), 3); }
+// MuJoCo's quaternions are w x y z.
+std::string Quat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  const double wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
+  return Numbers(wxyz, 4);
+}
+std::string PoseAttributes(const Eigen::Isometry3d& X) {
+  return "pos=\"" + Vec(X.translation()) + "\" quat=\"" + Quat(X.linear()) + "\"";
+}
+
+std::string BoxGeom(const std::string& name, const Eigen::Isometry3d& X,
+                    const Eigen::Vector3d& size, const std::string& extra) {
+  return "<geom name=\"" + name + "\" type=\"box\" size=\"" + Vec(0.5 * size) + "\" " +
+         PoseAttributes(X) + " " + extra + "/>\n";
+}
+
+}  // namespace
+
+void PhysicsSettings::Validate() const {
+  RequirePositive(timestep, "timestep");
+  if (iterations < 1) throw InvalidField("iterations", "must be 1 or more");
+  if (noslip_iterations < 0) throw InvalidField("noslip_iterations", "must be 0 or more");
+  RequirePositive(contact_time, "contact_time");
+  RequirePositive(object_voxel, "object_voxel");
+  RequirePositive(environment_voxel, "environment_voxel");
+  RequirePositive(object_density, "object_density");
+  RequirePositive(object_friction, "object_friction");
+  RequirePositive(finger_friction, "finger_friction");
+  RequirePositive(environment_friction, "environment_friction");
+  RequirePositive(rolling_friction, "rolling_friction");
+  RequirePositive(grasp_force, "grasp_force");
+  RequirePositive(hand_speed, "hand_speed");
+  RequirePositive(transfer_speed, "transfer_speed");
+  RequirePositive(finger_speed, "finger_speed");
+  RequirePositive(turn_speed, "turn_speed");
+  RequirePositive(settle_time, "settle_time");
+  RequirePositive(compliance_time, "compliance_time");
+  RequirePositive(push_limit, "push_limit");
+  RequirePositive(insertion_speed, "insertion_speed");
+  if (compliance_time < 2 * timestep) {
+    throw InvalidField("compliance_time", "must be at least two time steps");
+  }
+}
+
+nlohmann::json PhysicsSettings::ToJson() const {
+  return {{"engine", std::string("MuJoCo ") + mj_versionString()},
+          {"timestep", timestep},
+          {"iterations", iterations},
+          {"noslip_iterations", noslip_iterations},
+          {"integrator", "Euler"},
+          {"cone", "elliptic"},
+          {"contact_time", contact_time},
+          {"object_voxel", object_voxel},
+          {"environment_voxel", environment_voxel},
+          {"object_density", object_density},
+          {"friction",
+           {{"object", object_friction},
+            {"finger", finger_friction},
+            {"environment", environment_friction},
+            {"rolling", rolling_friction}}},
+          {"grasp_force", grasp_force},
+          {"hand_speed", hand_speed},
+          {"transfer_speed", transfer_speed},
+          {"finger_speed", finger_speed},
+          {"turn_speed", turn_speed},
+          {"settle_time", settle_time},
+          {"compliance_time", compliance_time},
+          {"insertion_speed", insertion_speed},
+          {"push_limit", push_limit}};
+}
+
+PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
+    : settings_(settings) {
+  settings.Validate();
+  DecompositionOptions pieces;
+  pieces.voxel = settings.environment_voxel;
+  const std::string env_friction = "friction=\"" + std::to_string(settings.environment_friction) +
+                                   " 0.005 " + std::to_string(settings.rolling_friction) +
+                                   "\" condim=\"6\"";
+  std::ostringstream xml;
+  xml.precision(17);
+  xml << "<mujoco model=\"placegrasp\">\n<compiler angle=\"radian\" autolimits=\"true\"/>\n"
+      << "<option timestep=\"" << settings.timestep << "\" iterations=\"" << settings.iterations
+      << "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"" << settings.noslip_iterations
+      << "\" gravity=\"0 0 -9.81\"/>\n"
+      // Contacts as stiff as the step allows (time constant two steps): MuJoCo's default lets a
+      // light finger squeezed at 70 N sink centimetres into a mug's wall.
+      << "<default><geom solref=\"" << settings.contact_time
+      << " 1\" solimp=\"0.95 0.99 0.001\"/></default>\n"
+      << "<size njmax=\"4000\" nconmax=\"1000\" nstack=\"4000000\"/>\n<worldbody>\n";
+
+  // Environment: static geoms of the world body.
+  std::vector<std::string> names;
+  for (size_t i = 0; i < scene.environment.size(); ++i) {
+    const EnvironmentPart& part = scene.environment[i];
+    const std::string prefix = "env" + std::to_string(i) + "_";
+    const std::string pose = PoseAttributes(part.X_WP);
+    switch (part.shape) {
+      case EnvironmentPart::Shape::kBox:
+        xml << BoxGeom(prefix + "0", part.X_WP, part.size, env_friction);
+        break;
+      case EnvironmentPart::Shape::kSphere:
+        xml << "<geom name=\"" << prefix << "0\" type=\"sphere\" size=\"" << part.radius << "\" "
+            << pose << " " << env_friction << "/>\n";
+        break;
+      case EnvironmentPart::Shape::kCylinder:
+      case EnvironmentPart::Shape::kCapsule:
+        xml << "<geom name=\"" << prefix << "0\" type=\""
+            << (part.shape == EnvironmentPart::Shape::kCylinder ? "cylinder" : "capsule")
+            << "\" size=\"" << part.radius << " " << 0.5 * part.length << "\" " << pose << " "
+            << env_friction << "/>\n";
+        break;
+      case EnvironmentPart::Shape::kMesh:
+      case EnvironmentPart::Shape::kField: {
+        // Mesh parts are in their frame; field parts' meshes are in world (X_WP is identity).
+        const std::vector<BoxPiece> boxes = DecomposeIntoBoxes(part.mesh, part.name, pieces);
+        pieces_.push_back({part.name, &part.mesh, boxes, settings.environment_voxel});
+        for (size_t k = 0; k < boxes.size(); ++k) {
+          xml << BoxGeom(prefix + std::to_string(k),
+                         part.X_WP * Eigen::Translation3d(boxes[k].centre), boxes[k].size,
+                         env_friction);
+        }
+        break;
+      }
+    }
+  }
+
+  // The object: a free body of box pieces.
+  pieces.voxel = settings.object_voxel;
+  object_pieces_ = DecomposeIntoBoxes(scene.object.mesh_O, "the object", pieces);
+  pieces_.push_back({"object", &scene.object.mesh_O, object_pieces_, settings.object_voxel});
+  xml << "<body name=\"object\" " << PoseAttributes(scene.object.X_WO0) << ">\n<freejoint/>\n";
+  for (size_t k = 0; k < object_pieces_.size(); ++k) {
+    xml << BoxGeom("obj_" + std::to_string(k),
+                   Eigen::Isometry3d(Eigen::Translation3d(object_pieces_[k].centre)),
+                   object_pieces_[k].size,
+                   "density=\"" + std::to_string(settings.object_density) + "\" friction=\"" +
+                       std::to_string(settings.object_friction) + " 0.005 0.0001\"");
+  }
+  xml << "</body>\n";
+
+  // The hand: a mocap target and the free hand welded to it; fingers closed at q = 0, their
+  // inner faces at y = ±q.
+  const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
+  const std::vector<GripperBox> boxes = gripper.Boxes(0.0);
+  const double half_open = 0.5 * scene.gripper.max_opening;
+  xml << "<body name=\"target\" mocap=\"true\"/>\n<body name=\"hand\">\n<freejoint/>\n";
+  const std::string finger = "friction=\"" + std::to_string(settings.finger_friction) +
+                             " 0.01 0.0001\" condim=\"4\" density=\"2000\"";
+  for (const GripperBox& box : boxes) {
+    if (box.name == "palm") xml << BoxGeom("palm", box.X_GB, box.size, finger);
+  }
+  for (const GripperBox& box : boxes) {
+    if (box.name == "palm") continue;
+    const bool left = box.X_GB.translation().y() > 0;
+    const std::string side = left ? "left" : "right";
+    xml << "<body name=\"" << side << "_finger\">\n<joint name=\"" << side
+        << "\" type=\"slide\" axis=\"0 " << (left ? 1 : -1) << " 0\" range=\"0 " << half_open
+        << "\" damping=\"20\" armature=\"0.01\"/>\n"
+        << BoxGeom("finger_" + side, box.X_GB, box.size, finger) << "</body>\n";
+  }
+  xml << "</body>\n</worldbody>\n"
+      << "<equality>\n<weld name=\"drive\" body1=\"hand\" body2=\"target\" solref=\""
+      << 2 * settings.timestep << " 1\"/>\n"
+      << "<joint joint1=\"right\" joint2=\"left\" polycoef=\"0 1 0 0 0\" solref=\""
+      << 2 * settings.timestep << " 1\"/>\n</equality>\n"
+      << "<contact><exclude body1=\"hand\" body2=\"left_finger\"/>"
+      << "<exclude body1=\"hand\" body2=\"right_finger\"/>"
+      << "<exclude body1=\"left_finger\" body2=\"right_finger\"/></contact>\n"
+      << "<actuator><position name=\"squeeze\" joint=\"left\" kp=\""
+      << settings.grasp_force / kSqueezeTravel << "\" forcelimited=\"true\" forcerange=\""
+      << -settings.grasp_force << " " << settings.grasp_force
+      << "\" ctrllimited=\"true\" ctrlrange=\"" << -kSqueezeTravel << " " << half_open
+      << "\"/></actuator>\n</mujoco>\n";
+  mjcf_ = xml.str();
+
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kModelFile, static_cast<int>(mjcf_.size())) != 0) {
+    throw std::invalid_argument("the physics model is too large for MuJoCo's virtual file system");
+  }
+  const int file = mj_findFileVFS(vfs.get(), kModelFile);
+  std::memcpy(vfs->filedata[file], mjcf_.data(), mjcf_.size());
+  char error[1000] = "";
+  model_ = mj_loadXML(kModelFile, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (!model_)
+    throw std::invalid_argument(std::string("MuJoCo refused the scene's model: ") + error);
+
+  roles_.resize(model_->ngeom);
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const std::string name = mj_id2name(model_, mjOBJ_GEOM, g);
+    GeomRole& role = roles_[g];
+    if (name.rfind("env", 0) == 0) {
+      role.kind = GeomRole::Kind::kEnvironment;
+      role.part = std::stoi(name.substr(3));
+    } else if (name.rfind("obj_", 0) == 0) {
+      role.kind = GeomRole::Kind::kObject;
+    } else if (name == "palm") {
+      role.kind = GeomRole::Kind::kPalm;
+    } else {
+      role.kind = GeomRole::Kind::kFinger;
+    }
+  }
+  object_body_ = mj_name2id(model_, mjOBJ_BODY, "object");
+  hand_body_ = mj_name2id(model_, mjOBJ_BODY, "hand");
+  target_mocap_ = model_->body_mocapid[mj_name2id(model_, mjOBJ_BODY, "target")];
+  weld_ = mj_name2id(model_, mjOBJ_EQUALITY, "drive");
+  finger_actuator_ = mj_name2id(model_, mjOBJ_ACTUATOR, "squeeze");
+  finger_joint_ = mj_name2id(model_, mjOBJ_JOINT, "left");
+}
+
+std::vector<std::pair<std::string, DecompositionError>> PhysicsModel::MeasurePieces() const {
+  std::vector<std::pair<std::string, DecompositionError>> out;
+  for (const Pieces& p : pieces_) {
+    out.emplace_back(p.name, MeasureDecomposition(*p.mesh, p.boxes, p.voxel, 0.002));
+  }
+  return out;
+}
+
+PhysicsModel::~PhysicsModel() {
+  if (model_) mj_deleteModel(model_);
+}
+
+PhysicsState::PhysicsState(const PhysicsModel& model) : model_(model) {
+  data_ = mj_makeData(model.model());
+}
+
+PhysicsState::~PhysicsState() { mj_deleteData(data_); }
+
+namespace {
+
+void SetFreePose(const mjModel* m, mjData* d, int body, const Eigen::Isometry3d& X) {
+  const int q = m->jnt_qposadr[m->body_jntadr[body]];
+  const Eigen::Quaterniond r(X.linear());
+  const double values[7] = {
+      X.translation().x(), X.translation().y(), X.translation().z(), r.w(), r.x(), r.y(), r.z()};
+  std::memcpy(d->qpos + q, values, sizeof values);
+}
+
+Eigen::Isometry3d BodyPose(const mjData* d, int body) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);
+  X.linear() = Eigen::Quaterniond(d->xquat[4 * body], d->xquat[4 * body + 1],
+                                  d->xquat[4 * body + 2], d->xquat[4 * body + 3])
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
+}  // namespace
+
+void PhysicsState::Reset(const Eigen::Isometry3d& X_WO, const Eigen::Isometry3d& X_WG,
+                         double width) {
+  const mjModel* m = model_.model();
+  mj_resetData(m, data_);
+  SetFreePose(m, data_, model_.object_body(), X_WO);
+  SetFreePose(m, data_, model_.hand_body(), X_WG);
+  const int left = m->jnt_qposadr[model_.finger_joint()];
+  data_->qpos[left] = data_->qpos[left + 1] = 0.5 * width;  // the right finger's slide follows
+  data_->ctrl[model_.finger_actuator()] = 0.5 * width;
+  SetWeldTimeConstant(2 * m->opt.timestep);
+  Step(X_WG, width);
+  mj_forward(m, data_);
+}
+
+void PhysicsState::SetWeldTimeConstant(double seconds) {
+  const_cast<mjModel*>(model_.model())->eq_solref[mjNREF * model_.weld()] = seconds;
+}
+
+void PhysicsState::Step(const Eigen::Isometry3d& X_WG_target, double width) {
+  const mjModel* m = model_.model();
+  const int mocap = model_.target_mocap();
+  const Eigen::Quaterniond r(X_WG_target.linear());
+  Eigen::Map<Eigen::Vector3d>(data_->mocap_pos + 3 * mocap) = X_WG_target.translation();
+  const double wxyz[4] = {r.w(), r.x(), r.y(), r.z()};
+  std::memcpy(data_->mocap_quat + 4 * mocap, wxyz, sizeof wxyz);
+  // The fingers' command moves at the hand's finger speed (as a real hand's does), so they
+  // cannot tunnel through a thin wall within a step.
+  // Closing aims 1 cm past closed, so the squeeze reaches the force limit wherever the fingers
+  // stop.
+  double& command = data_->ctrl[model_.finger_actuator()];
+  const double most = 0.5 * model_.settings().finger_speed * m->opt.timestep;
+  const double aim = width > 0 ? 0.5 * width : -kSqueezeTravel;
+  const double now = data_->qpos[m->jnt_qposadr[model_.finger_joint()]];
+  if (aim > command) command = std::max(command, now);  // opening starts where the fingers are
+  command += std::clamp(aim - command, -most, most);
+  // A robot arm carries the hand: its weight is cancelled at each of its bodies' centres.
+  for (int b = model_.hand_body(); b < m->nbody; ++b) {
+    if (b != model_.hand_body() && m->body_rootid[b] != model_.hand_body()) continue;
+    for (int k = 0; k < 3; ++k) {
+      data_->xfrc_applied[6 * b + k] = -m->body_mass[b] * m->opt.gravity[k];
+    }
+  }
+  mj_step(m, data_);
+}
+
+double PhysicsState::time() const { return data_->time; }
+Eigen::Isometry3d PhysicsState::ObjectPose() const { return BodyPose(data_, model_.object_body()); }
+Eigen::Isometry3d PhysicsState::HandPose() const { return BodyPose(data_, model_.hand_body()); }
+double PhysicsState::FingerWidth() const {
+  const int left = model_.model()->jnt_qposadr[model_.finger_joint()];
+  return data_->qpos[left] + data_->qpos[left + 1];  // the right finger's slide follows
+}
+double PhysicsState::ObjectSpeed() const {
+  const int v = model_.model()->jnt_dofadr[model_.model()->body_jntadr[model_.object_body()]];
+  return Eigen::Map<const Eigen::Vector3d>(data_->qvel + v).norm();
+}
+double PhysicsState::ObjectAngularSpeed() const {
+  const int v = model_.model()->jnt_dofadr[model_.model()->body_jntadr[model_.object_body()]];
+  return Eigen::Map<const Eigen::Vector3d>(data_->qvel + v + 3).norm();
+}
+
+std::vector<PhysicsState::Contact> PhysicsState::Contacts() const {
+  std::vector<Contact> out;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    out.push_back({model_.role(c.geom1), model_.role(c.geom2),
+                   Eigen::Map<const Eigen::Vector3d>(c.pos), c.dist});
+  }
+  return out;
+}
+
+}  // namespace placegrasp

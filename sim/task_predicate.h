@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+
+#include "core/scene/scene.h"
+#include "sim/physics_model.h"
+
+namespace placegrasp {
+
+/// The verdict on the settled object, from what a robot would see and nothing of the placing
+/// set (DESIGN §9):
+/// - every task: the object at rest (below 2 cm/s and 0.2 rad/s);
+/// - hanging: touching one of the `support` parts and no other part (off the table), every
+///   contact with the support above the object's centre of mass (borne from above: the peg
+///   through the handle, not the mug lying on the rack's base);
+/// - placing: every corner of the object's box pieces inside the region (to within 1 mm);
+/// - insertion: the tip (the object's origin) `depth` or more past the entry along the axis and
+///   within `tolerance` of the axis line, the object's insertion axis within 10° of it.
+struct TaskVerdict {
+  bool success = false;
+  std::string reason;  ///< "ok", or what failed ("fell", "not at rest", "jammed", ...)
+};
+
+TaskVerdict JudgeTask(const TaskSpec& task, const Scene& scene, const PhysicsModel& model,
+                      const PhysicsState& state);
+
+}  // namespace placegrasp

@@ -1,0 +1,301 @@
+#include "sim/trial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include "core/grasps/held_grasp.h"
+#include "sim/task_predicate.h"
+
+namespace placegrasp {
+namespace {
+
+constexpr double kSlip = 0.01;            // in-hand drift that counts as a slip [m]
+constexpr double kSlipAngle = 0.2;        // [rad]
+constexpr double kPushed = 0.005;         // object moved by the approach [m]
+constexpr double kCloseTime = 0.5;        // [s]
+constexpr double kOpenTime = 0.5;         // [s]
+constexpr double kTransferHeight = 0.08;  // the transfer's rise above both ends [m]
+constexpr double kBlocked = 0.001;        // stopped this far short of x_f on the leg [m]
+constexpr double kReleaseMargin = 0.02;   // the fingers open this much wider than the grasp [m]
+
+double Angle(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle(); }
+
+Eigen::Isometry3d Shifted(const Eigen::Isometry3d& X, const Eigen::Vector3d& t_W) {
+  Eigen::Isometry3d out = X;
+  out.translation() += t_W;
+  return out;
+}
+
+// Position and orientation interpolated with a smooth start and stop (s = 3u² − 2u³), so the
+// held object feels no jerk.
+Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double u) {
+  const double s = u * u * (3 - 2 * u);
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = (1 - s) * a.translation() + s * b.translation();
+  out.linear() =
+      Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  return out;
+}
+
+class Trial {
+ public:
+  Trial(const Scene& scene, const PhysicsModel& model, bool record)
+      : scene_(scene), model_(model), state_(model), record_(record) {}
+
+  PhysicsState& state() { return state_; }
+  const std::optional<std::string>& failure() const { return failure_; }
+  TrialStage stage() const { return stage_; }
+  std::vector<TrialKeyframe>& keyframes() { return keyframes_; }
+
+  void Begin(TrialStage stage) { stage_ = stage; }
+  void Fail(const std::string& reason) {
+    if (!failure_) failure_ = reason;
+  }
+
+  // What the stage forbids, checked after every step.
+  struct Watch {
+    bool hand_environment = true;           // the gripper touching the environment
+    bool object_environment = false;        // the held object touching the environment
+    std::optional<Eigen::Isometry3d> X_GO;  // the object's pose in the hand, while held
+    std::optional<Eigen::Isometry3d> X_WO;  // the object's pose, while it must stay put
+  };
+
+  // Drives the hand's target from `from` to `to` in `duration` seconds at fingers `width`.
+  void Move(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, double duration,
+            double width, const Watch& watch) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(duration / timestep())));
+    for (int i = 1; i <= steps && !failure_; ++i) {
+      StepAndCheck(Interpolate(from, to, double(i) / steps), width, watch);
+    }
+  }
+  void Hold(const Eigen::Isometry3d& at, double duration, double width, const Watch& watch) {
+    Move(at, at, duration, width, watch);
+  }
+
+  void StepAndCheck(const Eigen::Isometry3d& target, double width, const Watch& watch) {
+    state_.Step(target, width);
+    Record();
+    Check(watch);
+  }
+
+  void Check(const Watch& watch) {
+    for (const PhysicsState::Contact& c : state_.Contacts()) {
+      const auto is = [&](GeomRole::Kind kind) {
+        return c.first.kind == kind || c.second.kind == kind;
+      };
+      const int part = c.first.kind == GeomRole::Kind::kEnvironment    ? c.first.part
+                       : c.second.kind == GeomRole::Kind::kEnvironment ? c.second.part
+                                                                       : -1;
+      if (part < 0) continue;
+      const std::string name = scene_.environment[part].name;
+      if (watch.hand_environment && (is(GeomRole::Kind::kPalm) || is(GeomRole::Kind::kFinger))) {
+        return Fail("the gripper hits " + name);
+      }
+      if (watch.object_environment && is(GeomRole::Kind::kObject)) {
+        return Fail("the object hits " + name);
+      }
+    }
+    if (watch.X_GO) {
+      const Eigen::Isometry3d drift = watch.X_GO->inverse() * ObjectInHand();
+      if (drift.translation().norm() > kSlip || Angle(drift.linear()) > kSlipAngle) {
+        return Fail(Format("slip: the object moved %.1f mm, %.2f rad in the hand",
+                           1e3 * drift.translation().norm(), Angle(drift.linear())));
+      }
+    }
+    if (watch.X_WO) {
+      const Eigen::Isometry3d moved = watch.X_WO->inverse() * state_.ObjectPose();
+      if (moved.translation().norm() > kPushed || Angle(moved.linear()) > kSlipAngle) {
+        return Fail(Format("the gripper pushed the object %.1f mm, %.2f rad",
+                           1e3 * moved.translation().norm(), Angle(moved.linear())));
+      }
+    }
+  }
+
+  Eigen::Isometry3d ObjectInHand() const {
+    return state_.HandPose().inverse() * state_.ObjectPose();
+  }
+  double timestep() const { return model_.settings().timestep; }
+
+  static std::string Format(const char* format, double a, double b = 0) {
+    char text[200];
+    std::snprintf(text, sizeof text, format, a, b);
+    return text;
+  }
+
+ private:
+  void Record() {
+    if (!record_ || state_.time() + 1e-9 < next_keyframe_) return;
+    next_keyframe_ = state_.time() + kKeyframeInterval;
+    keyframes_.push_back(
+        {state_.time(), stage_, state_.ObjectPose(), state_.HandPose(), state_.FingerWidth()});
+  }
+
+  const Scene& scene_;
+  const PhysicsModel& model_;
+  PhysicsState state_;
+  bool record_;
+  double next_keyframe_ = 0;
+  TrialStage stage_ = TrialStage::kPregrasp;
+  std::optional<std::string> failure_;
+  std::vector<TrialKeyframe> keyframes_;
+};
+
+}  // namespace
+
+void RequireTask(const Scene& scene) {
+  if (!scene.task) {
+    throw std::invalid_argument(
+        (scene.path.empty() ? std::string("the scene") : scene.path) +
+        " states no task, so a trial has nothing to judge; add `task: {type: hanging, support: "
+        "PART}`, `{type: placing, region: {size, pose}}` or `{type: insertion, entry, axis, "
+        "depth, tolerance}` (README \"Scene file\")");
+  }
+}
+
+TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp& grasp,
+                      const Eigen::Isometry3d& X_WOf, bool record_keyframes) {
+  RequireTask(scene);
+  CheckGraspWidth(grasp.width, scene.gripper.max_opening);
+  const PhysicsSettings& settings = model.settings();
+  const MotionSettings& motion = scene.motion;
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Isometry3d& g0 = grasp.X_WG;
+  const Eigen::Isometry3d gf = GripperAtPlacement(X_WOf, scene.object.X_WO0, g0);
+  const Eigen::Isometry3d pregrasp = Shifted(g0, -motion.approach * g0.linear().col(2));
+  const Eigen::Isometry3d lifted = Shifted(g0, motion.lift * up);
+  const Eigen::Isometry3d preplace = Shifted(gf, -motion.place_leg * motion.place_direction);
+  const double top =
+      std::max(lifted.translation().z(), preplace.translation().z()) + kTransferHeight;
+  const Eigen::Isometry3d raised = Shifted(lifted, (top - lifted.translation().z()) * up);
+  const Eigen::Isometry3d over = Shifted(preplace, (top - preplace.translation().z()) * up);
+  const double width = grasp.width;
+  const auto travel = [&](double distance, double speed) {
+    return std::max(0.1, distance / speed);
+  };
+
+  Trial trial(scene, model, record_keyframes);
+  PhysicsState& state = trial.state();
+  state.Reset(scene.object.X_WO0, pregrasp, width);
+  using Watch = Trial::Watch;
+
+  // Pregrasp: the hand appears there; it must be clear.
+  trial.Begin(TrialStage::kPregrasp);
+  trial.Check(Watch{});
+  // Approach: along +z_G into g0; the object must stay where it stands.
+  if (!trial.failure()) {
+    trial.Begin(TrialStage::kApproach);
+    Watch watch;
+    watch.X_WO = scene.object.X_WO0;
+    trial.Move(pregrasp, g0, travel(motion.approach, settings.hand_speed), width, watch);
+  }
+  // Close: the fingers squeeze until they stop on the object.
+  Eigen::Isometry3d X_GO = Eigen::Isometry3d::Identity();
+  if (!trial.failure()) {
+    trial.Begin(TrialStage::kClose);
+    trial.Hold(g0, kCloseTime, 0.0, Watch{});
+    if (!trial.failure() && state.FingerWidth() < 0.0005)
+      trial.Fail("missed: the fingers closed on nothing");
+    X_GO = trial.ObjectInHand();
+  }
+  const auto held = [&](bool object_environment) {
+    Watch watch;
+    watch.X_GO = X_GO;
+    watch.object_environment = object_environment;
+    return watch;
+  };
+  if (!trial.failure()) {
+    trial.Begin(TrialStage::kLift);
+    trial.Move(g0, lifted, travel(motion.lift, settings.hand_speed), 0.0, held(false));
+  }
+  if (!trial.failure()) {
+    trial.Begin(TrialStage::kTransfer);
+    const double rise = top - lifted.translation().z();
+    trial.Move(lifted, raised, travel(rise, settings.transfer_speed), 0.0, held(true));
+    const double across = (over.translation() - raised.translation()).norm();
+    const double turn = Angle(raised.linear().transpose() * over.linear());
+    trial.Move(raised, over,
+               std::max(travel(across, settings.transfer_speed), turn / settings.turn_speed), 0.0,
+               held(true));
+  }
+  if (!trial.failure()) {
+    trial.Begin(TrialStage::kPrePlace);
+    const double down = top - preplace.translation().z();
+    trial.Move(over, preplace, travel(down, settings.transfer_speed), 0.0, held(true));
+    trial.Hold(preplace, 0.1, 0.0, held(true));
+  }
+  // Place: along the leg into g_f, the object may touch its support. Insertion comes with a
+  // compliant wrist that stops pushing at its force limit.
+  bool stalled = false;
+  double short_of = 0;  // how far the held object stopped before x_f along the leg
+  if (!trial.failure()) {
+    trial.Begin(TrialStage::kPlace);
+    const bool compliant = scene.task->type == TaskSpec::Type::kInsertion;
+    if (compliant) state.SetWeldTimeConstant(settings.compliance_time);
+    const double speed = compliant ? settings.insertion_speed : settings.hand_speed;
+    const int steps = std::max(
+        1, static_cast<int>(std::ceil(travel(motion.place_leg, speed) / settings.timestep)));
+    double u = 0;
+    Watch watch;
+    for (int i = 1; i <= steps && !trial.failure(); ++i) {
+      const double next = double(i) / steps;
+      const Eigen::Isometry3d target = Interpolate(preplace, gf, next);
+      const double lag =
+          (target.translation() - state.HandPose().translation()).dot(motion.place_direction);
+      if (compliant && lag > settings.push_limit) {
+        stalled = true;  // the force limit: hold the target where it is
+      } else {
+        u = next;
+      }
+      trial.StepAndCheck(Interpolate(preplace, gf, u), 0.0, watch);
+    }
+    trial.Hold(Interpolate(preplace, gf, u), 0.2, 0.0, watch);
+    short_of = (X_WOf.translation() - state.ObjectPose().translation()).dot(motion.place_direction);
+  }
+  // Open: 2 cm wider than the grasp (within the stroke), so the fingers let go cleanly.
+  const double release = std::min(scene.gripper.max_opening, width + kReleaseMargin);
+  if (!trial.failure()) {
+    trial.Begin(TrialStage::kOpen);
+    trial.Hold(state.HandPose(), kOpenTime, release, Watch{});
+  }
+  if (!trial.failure()) {
+    trial.Begin(TrialStage::kRetreat);
+    state.SetWeldTimeConstant(2 * settings.timestep);
+    const Eigen::Isometry3d from = state.HandPose();
+    const Eigen::Isometry3d away = Shifted(from, -motion.retreat * from.linear().col(2));
+    trial.Move(from, away, travel(motion.retreat, settings.hand_speed), release, Watch{});
+    if (!trial.failure()) {
+      trial.Begin(TrialStage::kSettle);
+      trial.Hold(away, settings.settle_time, release, Watch{});
+    }
+  }
+
+  TrialOutcome outcome;
+  outcome.grasp = grasp.id;
+  if (trial.failure()) {
+    outcome.stage = trial.stage();
+    outcome.reason = *trial.failure();
+  } else {
+    const TaskVerdict verdict = JudgeTask(*scene.task, scene, model, state);
+    outcome.success = verdict.success;
+    outcome.stage = verdict.success ? TrialStage::kDone : TrialStage::kSettle;
+    outcome.reason = verdict.reason;
+    const bool insertion = scene.task->type == TaskSpec::Type::kInsertion;
+    if (!verdict.success && insertion && (stalled || short_of > kBlocked)) {
+      outcome.stage = TrialStage::kPlace;
+      outcome.reason = Trial::Format("jammed: the object stopped %.1f mm short along the leg; ",
+                                     1e3 * short_of) +
+                       (stalled ? "the wrist reached its force limit; " : "") + verdict.reason;
+    }
+  }
+  outcome.X_WO_final = state.ObjectPose();
+  outcome.position_error = (outcome.X_WO_final.translation() - X_WOf.translation()).norm();
+  outcome.rotation_error = Angle(X_WOf.linear().transpose() * outcome.X_WO_final.linear());
+  outcome.sim_time = state.time();
+  outcome.keyframes = std::move(trial.keyframes());
+  return outcome;
+}
+
+}  // namespace placegrasp
