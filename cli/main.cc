@@ -15,6 +15,7 @@
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/mesh_report.h"
 #include "core/io/atomic_file.h"
+#include "core/io/json_pose.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/scene/grasps_request.h"
 #include "core/scene/scene.h"
@@ -25,8 +26,10 @@
 #include "experiments/runners/experiment_runner.h"
 #include "experiments/runners/paper_experiment.h"
 #include "experiments/runners/solver_comparison.h"
+#include "experiments/trials/trial_runner.h"
 #include "output/result_mesh.h"
 #include "output/result_viewer.h"
+#include "output/trial_replay.h"
 #include "solvers/filter_request.h"
 #include "solvers/placement_methods.h"
 
@@ -271,6 +274,41 @@ int RunView(const std::string& result, const std::string& out) {
   return 0;
 }
 
+struct TrialArguments {
+  std::string scene, result, out, html;
+  int grasp = -1;
+  TrialRequest request;
+  bool quiet = false;
+};
+
+int RunTrialCommand(TrialArguments a) {
+  if (a.grasp >= 0) a.request.grasp = a.grasp;
+  a.request.keyframes = !a.html.empty();
+  a.request.progress = !a.quiet;
+  a.request.Validate();  // before the scene is loaded
+  const Scene scene = LoadScene(a.scene, !a.quiet);
+  const nlohmann::json result = ReadJsonFile(a.result, "result");
+  const TrialReport report = RunTrials(scene, result, a.request);
+  nlohmann::json document = TrialReportToJson(report);
+  OutputFiles outputs;
+  if (!a.html.empty()) {
+    outputs.AddText(
+        a.html,
+        TrialReplayPage(scene, document,
+                        "placegrasp trial: " + std::filesystem::path(a.scene).filename().string()));
+  }
+  for (nlohmann::json& trial : document["trials"]) trial.erase("keyframes");
+  outputs.AddText(a.out, document.dump(2) + "\n");
+  outputs.Commit();
+  for (const TrialOutcome& t : report.trials) {
+    std::printf("grasp %d: %s (%s: %s)\n", t.grasp, t.success ? "success" : "failure",
+                ToString(t.stage), t.reason.c_str());
+  }
+  std::printf("%d of %zu trials succeeded; wrote %s%s%s\n", document["successes"].get<int>(),
+              report.trials.size(), a.out.c_str(), a.html.empty() ? "" : " and ", a.html.c_str());
+  return 0;
+}
+
 int RunInspect(const std::string& path, double scale) {
   const TriangleMesh mesh = LoadMesh(path).Scaled(scale);
   const MeshReport report = AnalyseMesh(mesh);
@@ -411,6 +449,28 @@ int Main(int argc, char** argv) {
   view_cmd->add_option("result", view_result, "result file of filter or demo (JSON)")->required();
   view_cmd->add_option("--out", view_out, "page to write (HTML)")->required();
 
+  TrialArguments trial;
+  CLI::App* trial_cmd = app.add_subcommand(
+      "trial", "execute a result's grasp and its witness placement in physics (MuJoCo)");
+  trial_cmd->add_option("scene", trial.scene, "scene file (YAML) with a task: block")->required();
+  trial_cmd->add_option("--result", trial.result, "result file of filter or demo (JSON)")
+      ->required();
+  trial_cmd->add_option("--out", trial.out, "trial report to write (JSON)")->required();
+  trial_cmd->add_option("--grasp", trial.grasp, "the grasp id to execute (default: the selected)");
+  trial_cmd->add_flag("--all", trial.request.all, "execute every feasible grasp");
+  trial_cmd->add_option("--html", trial.html, "also write a replay page (HTML)");
+  trial_cmd->add_option("--timestep", trial.request.physics.timestep, "physics time step [s]")
+      ->capture_default_str();
+  trial_cmd
+      ->add_option("--object-voxel", trial.request.physics.object_voxel,
+                   "cell of the object's box pieces [m]")
+      ->capture_default_str();
+  trial_cmd
+      ->add_option("--environment-voxel", trial.request.physics.environment_voxel,
+                   "cell of the environment meshes' box pieces [m]")
+      ->capture_default_str();
+  trial_cmd->add_flag("--quiet", trial.quiet, "no progress bars");
+
   std::string mesh_path;
   double scale = 1.0;
   SenseArguments sense;
@@ -459,6 +519,7 @@ int Main(int argc, char** argv) {
     }
     if (*demo_cmd) return RunDemo(task, demo_out, quiet);
     if (*view_cmd) return RunView(view_result, view_out);
+    if (*trial_cmd) return RunTrialCommand(trial);
     if (*sense_cmd) return RunSense(sense);
     if (*grasps_cmd) return RunGraspsCommand(grasps);
     if (*inspect_cmd) {

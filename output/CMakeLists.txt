@@ -10,7 +10,7 @@ set(viewer_dir ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
 set(three_dir ${viewer_dir}/node_modules/three)
 set(viewer_files ${three_dir}/build/three.module.min.js
   ${three_dir}/examples/jsm/controls/OrbitControls.js ${three_dir}/LICENSE ${viewer_dir}/viewer.js
-  ${viewer_dir}/view.html)
+  ${viewer_dir}/replay.js ${viewer_dir}/view.html)
 foreach(file IN LISTS viewer_files)
   if(NOT EXISTS ${file})
     message(FATAL_ERROR "${file} is missing: run `make deps`, which runs npm ci in output/viewer")
@@ -19,6 +19,7 @@ endforeach()
 set(viewer_assets "Three=${three_dir}/build/three.module.min.js"
   "OrbitControls=${three_dir}/examples/jsm/controls/OrbitControls.js"
   "ThreeLicense=${three_dir}/LICENSE" "ViewerScript=${viewer_dir}/viewer.js"
+  "ReplayScript=${viewer_dir}/replay.js"
   "PageTemplate=${viewer_dir}/view.html")
 string(REPLACE ";" "|" viewer_assets "${viewer_assets}")
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc

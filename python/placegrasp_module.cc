@@ -26,6 +26,7 @@
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/runners/experiment_runner.h"
 #include "experiments/runners/solver_comparison.h"
+#include "experiments/trials/trial_runner.h"
 #include "output/result_mesh.h"
 #include "output/result_viewer.h"
 #include "solvers/filter_request.h"
@@ -670,6 +671,30 @@ PYBIND11_MODULE(placegrasp, m) {
         py::call_guard<py::gil_scoped_release>(),
         "Runs a published experiment from its config (`placegrasp experiment`) and returns the "
         "names of the files written to out_dir.");
+  const PhysicsSettings physics;
+  m.def(
+      "trial",
+      [](const Scene& s, const std::string& result, std::optional<int> grasp, bool all,
+         double timestep, double object_voxel, double environment_voxel, bool keyframes) {
+        TrialRequest request;
+        request.grasp = grasp;
+        request.all = all;
+        request.physics.timestep = timestep;
+        request.physics.object_voxel = object_voxel;
+        request.physics.environment_voxel = environment_voxel;
+        request.keyframes = keyframes;
+        std::string text;
+        {
+          py::gil_scoped_release release;
+          text = TrialReportToJson(RunTrials(s, ReadJsonFile(result, "result"), request)).dump();
+        }
+        return py::module_::import("json").attr("loads")(text);
+      },
+      py::arg("scene"), py::arg("result"), py::arg("grasp") = py::none(), py::arg("all") = false,
+      py::arg("timestep") = physics.timestep, py::arg("object_voxel") = physics.object_voxel,
+      py::arg("environment_voxel") = physics.environment_voxel, py::arg("keyframes") = false,
+      "Executes a result file's selected grasp (or `grasp`, or `all` feasible ones) with its "
+      "witness x_f in physics (`placegrasp trial`): the trial.json document as a dict.");
   m.def(
       "write_view",
       [](const std::string& result, const std::string& out) {

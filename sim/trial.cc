@@ -114,6 +114,19 @@ class Trial {
     }
   }
 
+  // Whether the gripper touches something of `kind`.
+  bool Touching(GeomRole::Kind kind) const {
+    for (const PhysicsState::Contact& c : state_.Contacts()) {
+      const bool hand_first =
+          c.first.kind == GeomRole::Kind::kPalm || c.first.kind == GeomRole::Kind::kFinger;
+      const bool hand_second =
+          c.second.kind == GeomRole::Kind::kPalm || c.second.kind == GeomRole::Kind::kFinger;
+      if ((hand_first && c.second.kind == kind) || (hand_second && c.first.kind == kind))
+        return true;
+    }
+    return false;
+  }
+
   Eigen::Isometry3d ObjectInHand() const {
     return state_.HandPose().inverse() * state_.ObjectPose();
   }
@@ -266,6 +279,9 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
     const Eigen::Isometry3d from = state.HandPose();
     const Eigen::Isometry3d away = Shifted(from, -motion.retreat * from.linear().col(2));
     trial.Move(from, away, travel(motion.retreat, settings.hand_speed), release, Watch{});
+    if (!trial.failure() && trial.Touching(GeomRole::Kind::kObject)) {
+      trial.Fail("the object stays caught in the open gripper");
+    }
     if (!trial.failure()) {
       trial.Begin(TrialStage::kSettle);
       trial.Hold(away, settings.settle_time, release, Watch{});

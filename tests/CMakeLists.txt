@@ -56,7 +56,7 @@ set_tests_properties(python.bindings notebooks.demo_analysis PROPERTIES ENVIRONM
   "${python_environment};PLACEGRASP_FIGURES=${CMAKE_CURRENT_BINARY_DIR}/figures")
 # The screenshot the README shows is this test's (build/tests/viewer.png).
 set_tests_properties(viewer.browser PROPERTIES ENVIRONMENT
-  "${python_environment};PLACEGRASP_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/viewer.png")
+  "${python_environment};PLACEGRASP_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/viewer.png;PLACEGRASP_REPLAY_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/replay.png")
 # Decisions against the baseline committed before the redesign (tests/regression/baseline/):
 # the same feasibility, reasons, witnesses and clearances for the demo, an all-placements
 # nominal run, a hybrid run, a comparison and the real-mesh config (when ../shared/data is there).

@@ -1,5 +1,6 @@
 #include "core/io/json_pose.h"
 
+#include <fstream>
 #include <stdexcept>
 
 #include "core/geometry/pose.h"
@@ -68,6 +69,12 @@ nlohmann::json VectorToJson(const Eigen::VectorXd& v) {
   nlohmann::json out = nlohmann::json::array();
   for (int i = 0; i < v.size(); ++i) out.push_back(v[i]);
   return out;
+}
+
+nlohmann::json ReadJsonFile(const std::string& path, const std::string& kind) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot open " + kind + " file '" + path + "'");
+  return ParseJson(in, kind + " file '" + path + "'");
 }
 
 }  // namespace placegrasp

@@ -11,6 +11,10 @@ namespace placegrasp {
 /// parse errors and number overflow.
 nlohmann::json ParseJson(std::istream& in, const std::string& what);
 
+/// The JSON document in the file `path`; `kind` names it in errors ("result").
+/// @throws std::invalid_argument "cannot open KIND file 'PATH'" or ParseJson's sentence.
+nlohmann::json ReadJsonFile(const std::string& path, const std::string& kind);
+
 /// A pose in a JSON file, in any form of DESIGN §2. @throws std::invalid_argument naming `what`.
 Eigen::Isometry3d PoseFromJson(const nlohmann::json& value, const std::string& what);
 

@@ -29,3 +29,7 @@ gripper: {preset: franka_panda}
 d_safe: 0.005
 grasps: {detector: multiview, count: 200, seed: 1}
 sdf: {voxel: 0.002, padding: 0.03}
+# What a physics trial judges (placegrasp trial): the mug borne by the rack alone; the last leg
+# slides it down the peg from 12 cm beyond the placement.
+task: {type: hanging, support: rack}
+motion: {place_direction: [-0.634637372397231, 0.0, -0.772810070817363], place_leg: 0.12}

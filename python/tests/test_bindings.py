@@ -257,3 +257,23 @@ def test_run_experiment_writes_its_files(tmp_path):
         assert (tmp_path / "out" / name).stat().st_size > 0
     manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
     assert manifest["commit"] == "test"
+
+
+def test_trial_runs_the_selected_grasp_as_the_cli_does(tmp_path, cli):
+    """placegrasp.trial and `placegrasp trial` execute the same grasp to the same verdict."""
+    out = tmp_path / "demo"
+    assert cli("demo", "--out", str(out), "--quiet").returncode == 0
+    scene = placegrasp.Scene.load(str(out / "scene.yaml"))
+    report = placegrasp.trial(scene, str(out / "result.json"), keyframes=True)
+    (trial,) = report["trials"]
+    assert trial["stage"] in {"pregrasp", "approach", "close", "lift", "transfer", "pre-place",
+                              "place", "open", "retreat", "settle", "done"}
+    assert trial["success"] == (trial["stage"] == "done")
+    assert trial["keyframes"] and report["physics"]["timestep"] > 0
+    run = cli("trial", str(out / "scene.yaml"), "--result", str(out / "result.json"), "--out",
+              str(tmp_path / "trial.json"), "--quiet")
+    assert run.returncode == 0, run.stderr
+    import json
+    (from_cli,) = json.loads((tmp_path / "trial.json").read_text())["trials"]
+    assert (from_cli["grasp"], from_cli["stage"], from_cli["reason"]) == (
+        trial["grasp"], trial["stage"], trial["reason"])

@@ -175,6 +175,28 @@ CASES = [
       "s.yaml": scene()}, ["view", "r.json"],
      "result file 'r.json' has a value of the wrong type ([json.exception.type_error.302] type "
      "must be string, but is number); give a result file written by placegrasp filter or demo"),
+    # Physics trials.
+    ("trial: a scene without task", {"s.yaml": scene(), "r.json": '{"grasps": [], "selected": null}'},
+     ["trial", "s.yaml", "--result", "r.json"],
+     "s.yaml states no task, so a trial has nothing to judge; add `task: {type: hanging, support: "
+     "PART}`, `{type: placing, region: {size, pose}}` or `{type: insertion, entry, axis, depth, "
+     "tolerance}` (README \"Scene file\")"),
+    ("trial: unknown task", {"s.yaml": scene(append="task: {type: stacking}\n"), "r.json": "{}"},
+     ["trial", "s.yaml", "--result", "r.json"],
+     "s.yaml:16: task.type: unknown task 'stacking'; use hanging, placing or insertion"),
+    ("trial: hanging without support", {"s.yaml": scene(append="task: {type: hanging}\n"),
+                                        "r.json": "{}"},
+     ["trial", "s.yaml", "--result", "r.json"], "s.yaml:16: task.support: missing; this key is required"),
+    ("trial: a key of another task", {"s.yaml": scene(append="task: {type: placing, support: post}\n"),
+                                      "r.json": "{}"},
+     ["trial", "s.yaml", "--result", "r.json"], "s.yaml:16: task.support: applies to `type: hanging` only"),
+    ("trial: a result that selected nothing",
+     {"s.yaml": scene(append="task: {type: hanging, support: post}\n"),
+      "r.json": '{"grasps": [], "selected": null}'}, ["trial", "s.yaml", "--result", "r.json"],
+     "the result selected no grasp (none is feasible); name one with --grasp ID"),
+    ("trial: one grasp and all", {"s.yaml": scene(), "r.json": "{}"},
+     ["trial", "s.yaml", "--result", "r.json", "--grasp", "3", "--all"],
+     "--grasp and --all exclude each other; give one"),
     # Resource limits.
     ("limit: SDF grid memory", {"s.yaml": scene({"sdf: {voxel: 0.004}": "sdf: {voxel: 0.0001}"})},
      ["filter", "s.yaml"], "the SDF grid at voxel 0.0001 m over a region of 0.450679 x 0.263209 x 0.352277 m needs 167377 MB, more than the 2048 MB cap; use `sdf: {voxel: 0.0005}` or larger, or raise the cap (sdf.max_memory_mb)"),
