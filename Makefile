@@ -58,10 +58,13 @@ fuzz:
 	cmake --build build-fuzz -j$(JOBS) --target $(FUZZ_TARGETS:%=%_fuzzer)
 	scripts/run-fuzzers build-fuzz $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
-# The benchmark suite of notebooks_data/bench (about 2 minutes on 2 cores).
+# The benchmark suite of notebooks_data/bench (about 3 minutes on 2 cores): the filter, then
+# physics trials.
 bench: build
 	@mkdir -p notebooks_data/bench
 	$(BUILD_DIR)/bench/placegrasp_bench --out notebooks_data/bench/latest.json \
+	  --commit $$(git rev-parse --short HEAD)
+	$(BUILD_DIR)/bench/placegrasp_trial_bench --out notebooks_data/bench/trials.json \
 	  --commit $$(git rev-parse --short HEAD)
 
 # The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores).

@@ -47,6 +47,7 @@ class CellGrid {
     return origin_ + h_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
   }
   std::uint8_t& at(int x, int y, int z) { return solid_[Index(x, y, z)]; }
+  std::uint8_t at(const Eigen::Vector3i& c) const { return solid_[Index(c.x(), c.y(), c.z())]; }
   const Eigen::Vector3i& n() const { return n_; }
 
  private:
@@ -55,6 +56,59 @@ class CellGrid {
   Eigen::Vector3i n_;
   std::vector<std::uint8_t> solid_;
 };
+
+// The solid cells of `grid` as boxes: the first cell not yet taken (in the order's sweep) grows
+// along order[0] as far as cells are solid and free, then that run along order[1], then that
+// rectangle along order[2].
+std::vector<BoxPiece> MergeCells(const CellGrid& grid, const Eigen::Vector3i& order,
+                                 const Eigen::Vector3d& origin, double h) {
+  const Eigen::Vector3i n = grid.n();
+  std::vector<std::uint8_t> taken(static_cast<size_t>(n.prod()), 0);
+  const auto index = [&](const Eigen::Vector3i& c) {
+    return (size_t(c.z()) * n.y() + c.y()) * n.x() + c.x();
+  };
+  const auto free = [&](const Eigen::Vector3i& c) { return grid.at(c) && !taken[index(c)]; };
+  // Every cell of the box [lo, hi) is solid and free.
+  const auto all_free = [&](const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) {
+    for (int z = lo.z(); z < hi.z(); ++z) {
+      for (int y = lo.y(); y < hi.y(); ++y) {
+        for (int x = lo.x(); x < hi.x(); ++x) {
+          if (!free({x, y, z})) return false;
+        }
+      }
+    }
+    return true;
+  };
+  std::vector<BoxPiece> boxes;
+  const int a = order[0], b = order[1], c = order[2];
+  Eigen::Vector3i cell;
+  for (cell[c] = 0; cell[c] < n[c]; ++cell[c]) {
+    for (cell[b] = 0; cell[b] < n[b]; ++cell[b]) {
+      for (cell[a] = 0; cell[a] < n[a]; ++cell[a]) {
+        if (!free(cell)) continue;
+        Eigen::Vector3i hi = cell + Eigen::Vector3i::Ones();
+        for (int axis : {a, b, c}) {
+          while (hi[axis] < n[axis]) {
+            Eigen::Vector3i lo = cell;
+            lo[axis] = hi[axis];
+            Eigen::Vector3i top = hi;
+            top[axis] = hi[axis] + 1;
+            if (!all_free(lo, top)) break;
+            ++hi[axis];
+          }
+        }
+        for (int z = cell.z(); z < hi.z(); ++z) {
+          for (int y = cell.y(); y < hi.y(); ++y) {
+            for (int x = cell.x(); x < hi.x(); ++x) taken[index({x, y, z})] = 1;
+          }
+        }
+        const Eigen::Vector3d size = h * (hi - cell).cast<double>();
+        boxes.push_back({origin + h * cell.cast<double>() + 0.5 * size, size});
+      }
+    }
+  }
+  return boxes;
+}
 
 }  // namespace
 
@@ -105,39 +159,14 @@ std::vector<BoxPiece> DecomposeIntoBoxes(const TriangleMesh& mesh, const std::st
       }
     }
   });
-  // Greedy merge: the first solid cell grows along x, then its run along y, then its rectangle
-  // along z, as far as every cell is solid and not yet taken.
+  // Greedy merge, in each of the six axis orders; the fewest boxes win (a mug's wall merges
+  // into columns along its axis, a shelf board into one slab).
   std::vector<BoxPiece> boxes;
-  for (int z = 0; z < n.z(); ++z) {
-    for (int y = 0; y < n.y(); ++y) {
-      for (int x = 0; x < n.x(); ++x) {
-        if (grid.at(x, y, z) != 1) continue;
-        int x1 = x + 1, y1 = y + 1, z1 = z + 1;
-        while (x1 < n.x() && grid.at(x1, y, z) == 1) ++x1;
-        const auto row_solid = [&](int yy, int zz) {
-          for (int xx = x; xx < x1; ++xx) {
-            if (grid.at(xx, yy, zz) != 1) return false;
-          }
-          return true;
-        };
-        while (y1 < n.y() && row_solid(y1, z)) ++y1;
-        const auto slab_solid = [&](int zz) {
-          for (int yy = y; yy < y1; ++yy) {
-            if (!row_solid(yy, zz)) return false;
-          }
-          return true;
-        };
-        while (z1 < n.z() && slab_solid(z1)) ++z1;
-        for (int zz = z; zz < z1; ++zz) {
-          for (int yy = y; yy < y1; ++yy) {
-            for (int xx = x; xx < x1; ++xx) grid.at(xx, yy, zz) = 2;
-          }
-        }
-        const Eigen::Vector3d lo = origin + h * Eigen::Vector3d(x, y, z);
-        const Eigen::Vector3d size = h * Eigen::Vector3d(x1 - x, y1 - y, z1 - z);
-        boxes.push_back({lo + 0.5 * size, size});
-      }
-    }
+  for (const Eigen::Vector3i& order : {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 1),
+                                       Eigen::Vector3i(1, 0, 2), Eigen::Vector3i(1, 2, 0),
+                                       Eigen::Vector3i(2, 0, 1), Eigen::Vector3i(2, 1, 0)}) {
+    std::vector<BoxPiece> merged = MergeCells(grid, order, origin, h);
+    if (boxes.empty() || merged.size() < boxes.size()) boxes = std::move(merged);
   }
   if (boxes.empty()) {
     throw std::invalid_argument(what + ": no cell centre of a " + std::to_string(1e3 * h) +

@@ -11,7 +11,8 @@ namespace placegrasp {
 /// a socket) enters the physics as convex pieces. Ours are boxes built from the mesh's own signed
 /// distance (the exact MeshSdf): a grid of cells of side h in the mesh's frame, a cell solid
 /// when its centre is inside the mesh, and the solid cells merged greedily into boxes (runs
-/// along x, then rows along y, then slabs along z).
+/// along one axis, then rows along the second, then slabs along the third; of the six axis
+/// orders the one giving the fewest boxes).
 ///
 /// Bound, by construction: every point of a box lies within h·√3/2 of the mesh's solid (it is
 /// within that of its cell's centre, which is inside). The other way, a feature thinner than a

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/util/enum_names.h"
-#include "experiments/evaluation/ground_truth_oracle.h"
+#include "experiments/evaluation/clearance_oracle.h"
 #include "experiments/fixtures/task_scenarios.h"
 
 namespace placegrasp {

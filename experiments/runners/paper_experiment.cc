@@ -34,7 +34,7 @@ struct ScenarioTruth {
   std::vector<PickTruth> pick;
   std::vector<PlaceTruth> place;
   std::vector<char> successful;
-  std::unique_ptr<GroundTruthOracle> oracle;
+  std::unique_ptr<ClearanceOracle> oracle;
   size_t true_placements = 0;
   double seconds = 0;
 };
@@ -66,8 +66,8 @@ ScenarioTruth GroundTruth(const std::string& task, const std::string& meshes, in
   t.scenario =
       MakeTaskScenario(task, index, c.seed, c.grasps, meshes == "real" ? &c.real : nullptr);
   t.grasps = CandidateGrasps(t.scenario.scene);
-  t.oracle = std::make_unique<GroundTruthOracle>(t.scenario, c.oracle);
-  const GroundTruthOracle& oracle = *t.oracle;
+  t.oracle = std::make_unique<ClearanceOracle>(t.scenario, c.oracle);
+  const ClearanceOracle& oracle = *t.oracle;
   t.true_placements = oracle.placements().size();
   t.pick.resize(t.grasps.size());
   t.place.resize(t.grasps.size());

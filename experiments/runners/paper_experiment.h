@@ -14,7 +14,7 @@ namespace placegrasp {
 bool SodgFeasible(const std::string& task, const std::string& part);
 
 /// Tables I–III of the paper, measured: per task × scenario, the ground truth of every
-/// candidate (GroundTruthOracle), every method's feasibility and executed top-k, and the
+/// candidate (ClearanceOracle), every method's feasibility and executed top-k, and the
 /// ablation over placing sets. Writes, all together or not at all: success.csv (Table I: task
 /// success and success under execution noise), recall.csv (Table II: recall over Vanilla's
 /// executed grasps and over every candidate), ablation.csv (Table III), per_grasp.csv (truth

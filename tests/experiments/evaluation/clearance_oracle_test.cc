@@ -1,4 +1,4 @@
-#include "experiments/evaluation/ground_truth_oracle.h"
+#include "experiments/evaluation/clearance_oracle.h"
 
 #include <gtest/gtest.h>
 
@@ -45,8 +45,8 @@ EnvironmentPart PostInTheWay() {
   return Box("post", {0.01, 0.1, 0.01}, Translation(0.265, 0, 0.105));
 }
 
-TEST(GroundTruthOracle, ACleanPlacementIsAchievable) {
-  const GroundTruthOracle oracle(CubeOnPedestal());
+TEST(ClearanceOracle, ACleanPlacementIsAchievable) {
+  const ClearanceOracle oracle(CubeOnPedestal());
   EXPECT_EQ(oracle.placements().size(), 21u * 21u);  // 10× finer in both factors
   const PickTruth pick = oracle.Pick(TopGrasp());
   EXPECT_TRUE(pick.ok) << pick.reason;
@@ -55,52 +55,52 @@ TEST(GroundTruthOracle, ACleanPlacementIsAchievable) {
   EXPECT_EQ(place.checked, 1);
 }
 
-TEST(GroundTruthOracle, APlacementThatCollidesOnlyAlongTheApproachIsNot) {
+TEST(ClearanceOracle, APlacementThatCollidesOnlyAlongTheApproachIsNot) {
   TaskScenario s = CubeOnPedestal();
   s.scene.environment.push_back(PostInTheWay());
   {
-    const GroundTruthOracle oracle(s);
+    const ClearanceOracle oracle(s);
     EXPECT_FALSE(oracle.Place(TopGrasp()).achievable);
     for (size_t i = 0; i < oracle.placements().size(); ++i) EXPECT_FALSE(oracle.ObjectFits(i));
   }
   // The same places with a last leg too short to reach the post: the places themselves are free.
   s.approach_distance = 0.004;
-  const GroundTruthOracle oracle(s);
+  const ClearanceOracle oracle(s);
   EXPECT_TRUE(oracle.Place(TopGrasp()).achievable);
 }
 
-TEST(GroundTruthOracle, AnObjectThatPenetratesItsSupportIsNotPlaced) {
+TEST(ClearanceOracle, AnObjectThatPenetratesItsSupportIsNotPlaced) {
   TaskScenario s = CubeOnPedestal();
   s.nominal.translation().z() -= 0.005;  // 4 mm into the pedestal
   s.rotation.point = s.nominal.translation();
-  const GroundTruthOracle oracle(s);
+  const ClearanceOracle oracle(s);
   EXPECT_FALSE(oracle.Place(TopGrasp()).achievable);
   EXPECT_FALSE(oracle.ObjectFits(0));
 }
 
-TEST(GroundTruthOracle, AGripperThatHitsTheEnvironmentAtTheGoalIsNotPlaced) {
+TEST(ClearanceOracle, AGripperThatHitsTheEnvironmentAtTheGoalIsNotPlaced) {
   TaskScenario s = CubeOnPedestal();
   // A roof 2 cm above the cube's top: the cube fits under it, the hand above the cube does not.
   s.scene.environment.push_back(Box("roof", {0.2, 0.2, 0.01}, Translation(0.3, 0, 0.166)));
-  const GroundTruthOracle oracle(s);
+  const ClearanceOracle oracle(s);
   EXPECT_TRUE(oracle.ObjectFits(0));
   EXPECT_FALSE(oracle.Place(TopGrasp()).achievable);
 }
 
-TEST(GroundTruthOracle, PickFailuresSayWhy) {
+TEST(ClearanceOracle, PickFailuresSayWhy) {
   TaskScenario s = CubeOnPedestal();
   Grasp deep = TopGrasp();
   deep.X_WG.translation().z() = 0.02;  // fingertips in the table, the palm above the cube
-  EXPECT_EQ(GroundTruthOracle(s).Pick(deep).reason, "collision_at_g0");
+  EXPECT_EQ(ClearanceOracle(s).Pick(deep).reason, "collision_at_g0");
   s.scene.environment.push_back(Box("shelf_above", {0.3, 0.3, 0.01}, Translation(0, 0, 0.15)));
-  EXPECT_EQ(GroundTruthOracle(s).Pick(TopGrasp()).reason, "collision_on_approach");
+  EXPECT_EQ(ClearanceOracle(s).Pick(TopGrasp()).reason, "collision_on_approach");
   Grasp beside = TopGrasp();  // 20 cm off the cube: nothing between the fingers
   beside.X_WG.translation().x() += 0.2;
-  EXPECT_EQ(GroundTruthOracle(CubeOnPedestal()).Pick(beside).reason, "no_contacts");
+  EXPECT_EQ(ClearanceOracle(CubeOnPedestal()).Pick(beside).reason, "no_contacts");
 }
 
-TEST(GroundTruthOracle, ExecutionNoiseCountsTheDrawsThatStillFit) {
-  const GroundTruthOracle oracle(CubeOnPedestal());
+TEST(ClearanceOracle, ExecutionNoiseCountsTheDrawsThatStillFit) {
+  const ClearanceOracle oracle(CubeOnPedestal());
   const PlaceTruth place = oracle.Place(TopGrasp());
   ASSERT_TRUE(place.achievable);
   EXPECT_EQ(oracle.NoiseSuccesses(place, 1e-5, 1e-5, 20, 3), 20);
@@ -110,14 +110,14 @@ TEST(GroundTruthOracle, ExecutionNoiseCountsTheDrawsThatStillFit) {
   EXPECT_EQ(oracle.NoiseSuccesses(PlaceTruth{}, 1e-5, 1e-5, 20, 3), 0);
 }
 
-TEST(GroundTruthOracle, RejectsBadOptionsAndOpenMeshes) {
+TEST(ClearanceOracle, RejectsBadOptionsAndOpenMeshes) {
   OracleOptions options;
   options.refinement = 0.5;
-  EXPECT_THROW(GroundTruthOracle(CubeOnPedestal(), options), std::invalid_argument);
+  EXPECT_THROW(ClearanceOracle(CubeOnPedestal(), options), std::invalid_argument);
   TaskScenario s = CubeOnPedestal();
   s.scene.object.mesh_O.faces.pop_back();
   try {
-    GroundTruthOracle oracle(s);
+    ClearanceOracle oracle(s);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("is not closed"), std::string::npos) << e.what();

@@ -39,9 +39,11 @@ struct PlaceTruth {
   long checked = 0;    ///< placements looked at
 };
 
-/// The ground truth of the paper experiments, sharing no approximation with the filter: exact
-/// triangle meshes and solid primitives through FCL (GST_INDEP), no SDF, no d_safe, no samples
-/// of the gripper.
+/// The exact geometric check of clearance claims, sharing no approximation with the filter:
+/// exact triangle meshes and solid primitives through FCL (GST_INDEP), no SDF, no d_safe, no
+/// samples of the gripper. It says whether the geometry is free, not whether the task succeeds:
+/// that is a physics trial's verdict (sim/, README "Physics trials"). The committed paper tables
+/// still use it as their ground truth; their rerun on trials is the next step.
 ///
 /// Pick: the mesh antipodal test (contacts inside the friction cone, no penetration) and the
 /// gripper free of the table and environment at g0 and along its straight approach.
@@ -54,11 +56,11 @@ struct PlaceTruth {
 /// environment is computed and the next pose is max(d, motion_step) farther, so the motion is
 /// certified free between poses wherever it keeps more than motion_step away.
 /// Thread-safe; the object's part of (b) and (c) is computed once per placement.
-class GroundTruthOracle {
+class ClearanceOracle {
  public:
   /// @throws std::invalid_argument for invalid options or an object mesh that is not closed.
-  GroundTruthOracle(const TaskScenario& scenario, const OracleOptions& options = {});
-  ~GroundTruthOracle();
+  ClearanceOracle(const TaskScenario& scenario, const OracleOptions& options = {});
+  ~ClearanceOracle();
 
   PickTruth Pick(const Grasp& grasp) const;
   PlaceTruth Place(const Grasp& grasp) const;

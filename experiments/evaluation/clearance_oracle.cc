@@ -1,4 +1,4 @@
-#include "experiments/evaluation/ground_truth_oracle.h"
+#include "experiments/evaluation/clearance_oracle.h"
 
 #include <cmath>
 #include <random>
@@ -44,7 +44,7 @@ void OracleOptions::Validate() const {
   positive(friction, "friction");
 }
 
-GroundTruthOracle::GroundTruthOracle(const TaskScenario& scenario, const OracleOptions& options)
+ClearanceOracle::ClearanceOracle(const TaskScenario& scenario, const OracleOptions& options)
     : scenario_(scenario),
       options_(options),
       environment_(scenario.scene.environment),
@@ -58,9 +58,9 @@ GroundTruthOracle::GroundTruthOracle(const TaskScenario& scenario, const OracleO
   for (size_t i = 0; i < placements_.size(); ++i) object_fits_[i] = 0;
 }
 
-GroundTruthOracle::~GroundTruthOracle() = default;
+ClearanceOracle::~ClearanceOracle() = default;
 
-PickTruth GroundTruthOracle::Pick(const Grasp& grasp) const {
+PickTruth ClearanceOracle::Pick(const Grasp& grasp) const {
   AntipodalCheckOptions antipodal;
   antipodal.friction = options_.friction;
   const HeldGrasp held(scenario_.scene.object.X_WO0, grasp.X_WG);
@@ -78,14 +78,14 @@ PickTruth GroundTruthOracle::Pick(const Grasp& grasp) const {
   return free ? PickTruth{true, "ok"} : PickTruth{false, "collision_on_approach"};
 }
 
-bool GroundTruthOracle::ObjectFitsAt(const Eigen::Isometry3d& X_WOf) const {
+bool ClearanceOracle::ObjectFitsAt(const Eigen::Isometry3d& X_WOf) const {
   const Eigen::Vector3d back = -scenario_.approach_W;
   return StraightMotionFree(scenario_.approach_distance, options_.motion_step, [&](double s) {
     return environment_.BodyDistance(object_, Shift(s * back) * X_WOf);
   });
 }
 
-bool GroundTruthOracle::ObjectFits(int index) const {
+bool ClearanceOracle::ObjectFits(int index) const {
   signed char known = object_fits_[index].load(std::memory_order_relaxed);
   if (known == 0) {
     known = ObjectFitsAt(placements_[index].X_WOf) ? 1 : 2;
@@ -94,15 +94,15 @@ bool GroundTruthOracle::ObjectFits(int index) const {
   return known == 1;
 }
 
-bool GroundTruthOracle::GripperApproachFree(const Grasp& grasp,
-                                            const Eigen::Isometry3d& X_WGf) const {
+bool ClearanceOracle::GripperApproachFree(const Grasp& grasp,
+                                          const Eigen::Isometry3d& X_WGf) const {
   const Eigen::Vector3d back = -scenario_.approach_W;
   return StraightMotionFree(scenario_.approach_distance, options_.motion_step, [&](double s) {
     return environment_.Distance(gripper_, grasp.width, Shift(s * back) * X_WGf);
   });
 }
 
-PlaceTruth GroundTruthOracle::Place(const Grasp& grasp) const {
+PlaceTruth ClearanceOracle::Place(const Grasp& grasp) const {
   PlaceTruth truth;
   const HeldGrasp held(scenario_.scene.object.X_WO0, grasp.X_WG);
   for (size_t i = 0; i < placements_.size(); ++i) {
@@ -117,8 +117,8 @@ PlaceTruth GroundTruthOracle::Place(const Grasp& grasp) const {
   return truth;
 }
 
-int GroundTruthOracle::NoiseSuccesses(const PlaceTruth& truth, double sigma_translation,
-                                      double sigma_rotation, int draws, std::uint64_t seed) const {
+int ClearanceOracle::NoiseSuccesses(const PlaceTruth& truth, double sigma_translation,
+                                    double sigma_rotation, int draws, std::uint64_t seed) const {
   if (!truth.achievable) return 0;
   std::mt19937_64 engine(seed);
   std::normal_distribution<double> normal;
