@@ -71,7 +71,7 @@ CASES = [
      "s.yaml:2: not valid YAML: end of sequence flow not found"),
     ("scene: unknown key", {"s.yaml": scene(append="colour: red\n")}, ["filter", "s.yaml"],
      "s.yaml:16: colour: unknown key; expected one of d_safe, environment, grasps, gripper, "
-     "object, placing_set, sdf, sensing"),
+     "motion, object, placing_set, sdf, sensing, task"),
     ("scene: NaN d_safe", {"s.yaml": scene({"d_safe: 0.005": "d_safe: .nan"})}, ["filter", "s.yaml"],
      "s.yaml:13: d_safe: must be a finite number, got .nan"),
     ("scene: negative d_safe", {"s.yaml": scene({"d_safe: 0.005": "d_safe: -0.01"})},

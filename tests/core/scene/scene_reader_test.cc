@@ -136,8 +136,8 @@ struct Malformed {
 TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
   const Malformed cases[] = {
       {"unknown top-level key", "d_safe: 0.005", "d_saf: 0.005",
-       "d_saf: unknown key; expected one of d_safe, environment, grasps, gripper, object, "
-       "placing_set, sdf",
+       "d_saf: unknown key; expected one of d_safe, environment, grasps, gripper, motion, "
+       "object, placing_set, sdf",
        "d_saf"},
       {"unknown pose key", "pose: {xyz: [0.0, 0.0, -0.02]}", "pose: {xyzz: [0.0, 0.0, -0.02]}",
        "environment[0].pose.xyzz: unknown key; expected one of matrix, quat_wxyz, rpy, xyz",
