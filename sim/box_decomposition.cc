@@ -42,13 +42,17 @@ class CellGrid {
  public:
   CellGrid(const Eigen::Vector3d& origin, double h, const Eigen::Vector3i& n)
       : origin_(origin), h_(h), n_(n), solid_(static_cast<size_t>(n.prod()), 0) {}
-  size_t Index(int x, int y, int z) const { return (size_t(z) * n_.y() + y) * n_.x() + x; }
-  Eigen::Vector3d Centre(int x, int y, int z) const {
-    return origin_ + h_ * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+  size_t Index(const Eigen::Vector3i& c) const {
+    return (size_t(c.z()) * n_.y() + c.y()) * n_.x() + c.x();
   }
-  std::uint8_t& at(int x, int y, int z) { return solid_[Index(x, y, z)]; }
-  std::uint8_t at(const Eigen::Vector3i& c) const { return solid_[Index(c.x(), c.y(), c.z())]; }
+  Eigen::Vector3d Corner(const Eigen::Vector3i& c) const { return origin_ + h_ * c.cast<double>(); }
+  Eigen::Vector3d Centre(const Eigen::Vector3i& c) const {
+    return Corner(c) + Eigen::Vector3d::Constant(0.5 * h_);
+  }
+  std::uint8_t& at(const Eigen::Vector3i& c) { return solid_[Index(c)]; }
+  std::uint8_t at(const Eigen::Vector3i& c) const { return solid_[Index(c)]; }
   const Eigen::Vector3i& n() const { return n_; }
+  double h() const { return h_; }
 
  private:
   Eigen::Vector3d origin_;
@@ -60,14 +64,10 @@ class CellGrid {
 // The solid cells of `grid` as boxes: the first cell not yet taken (in the order's sweep) grows
 // along order[0] as far as cells are solid and free, then that run along order[1], then that
 // rectangle along order[2].
-std::vector<BoxPiece> MergeCells(const CellGrid& grid, const Eigen::Vector3i& order,
-                                 const Eigen::Vector3d& origin, double h) {
+std::vector<BoxPiece> MergeCells(const CellGrid& grid, const Eigen::Vector3i& order) {
   const Eigen::Vector3i n = grid.n();
   std::vector<std::uint8_t> taken(static_cast<size_t>(n.prod()), 0);
-  const auto index = [&](const Eigen::Vector3i& c) {
-    return (size_t(c.z()) * n.y() + c.y()) * n.x() + c.x();
-  };
-  const auto free = [&](const Eigen::Vector3i& c) { return grid.at(c) && !taken[index(c)]; };
+  const auto free = [&](const Eigen::Vector3i& c) { return grid.at(c) && !taken[grid.Index(c)]; };
   // Every cell of the box [lo, hi) is solid and free.
   const auto all_free = [&](const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) {
     for (int z = lo.z(); z < hi.z(); ++z) {
@@ -99,11 +99,11 @@ std::vector<BoxPiece> MergeCells(const CellGrid& grid, const Eigen::Vector3i& or
         }
         for (int z = cell.z(); z < hi.z(); ++z) {
           for (int y = cell.y(); y < hi.y(); ++y) {
-            for (int x = cell.x(); x < hi.x(); ++x) taken[index({x, y, z})] = 1;
+            for (int x = cell.x(); x < hi.x(); ++x) taken[grid.Index({x, y, z})] = 1;
           }
         }
-        const Eigen::Vector3d size = h * (hi - cell).cast<double>();
-        boxes.push_back({origin + h * cell.cast<double>() + 0.5 * size, size});
+        const Eigen::Vector3d size = grid.h() * (hi - cell).cast<double>();
+        boxes.push_back({grid.Corner(cell) + 0.5 * size, size});
       }
     }
   }
@@ -152,9 +152,8 @@ std::vector<BoxPiece> DecomposeIntoBoxes(const TriangleMesh& mesh, const std::st
     for (int z = lo.z(); z < hi.z(); ++z) {
       for (int y = lo.y(); y < hi.y(); ++y) {
         for (int x = lo.x(); x < hi.x(); ++x) {
-          const bool inside =
-              std::abs(d) > block_radius ? d < 0 : sdf.Distance(grid.Centre(x, y, z)) < 0;
-          grid.at(x, y, z) = inside;
+          const Eigen::Vector3i cell(x, y, z);
+          grid.at(cell) = std::abs(d) > block_radius ? d < 0 : sdf.Distance(grid.Centre(cell)) < 0;
         }
       }
     }
@@ -162,10 +161,10 @@ std::vector<BoxPiece> DecomposeIntoBoxes(const TriangleMesh& mesh, const std::st
   // Greedy merge, in each of the six axis orders; the fewest boxes win (a mug's wall merges
   // into columns along its axis, a shelf board into one slab).
   std::vector<BoxPiece> boxes;
-  for (const Eigen::Vector3i& order : {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 1),
-                                       Eigen::Vector3i(1, 0, 2), Eigen::Vector3i(1, 2, 0),
-                                       Eigen::Vector3i(2, 0, 1), Eigen::Vector3i(2, 1, 0)}) {
-    std::vector<BoxPiece> merged = MergeCells(grid, order, origin, h);
+  for (const Eigen::Vector3i& order :
+       {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 1), Eigen::Vector3i(1, 0, 2),
+        Eigen::Vector3i(1, 2, 0), Eigen::Vector3i(2, 0, 1), Eigen::Vector3i(2, 1, 0)}) {
+    std::vector<BoxPiece> merged = MergeCells(grid, order);
     if (boxes.empty() || merged.size() < boxes.size()) boxes = std::move(merged);
   }
   if (boxes.empty()) {

@@ -111,14 +111,13 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
       << "<option timestep=\"" << settings.timestep << "\" iterations=\"" << settings.iterations
       << "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"" << settings.noslip_iterations
       << "\" gravity=\"0 0 -9.81\"/>\n"
-      // Contacts as stiff as the step allows (time constant two steps): MuJoCo's default lets a
-      // light finger squeezed at 70 N sink centimetres into a mug's wall.
+      // Stiff contacts (PhysicsSettings::contact_time): MuJoCo's default lets a light finger
+      // squeezed at 70 N sink centimetres into a mug's wall.
       << "<default><geom solref=\"" << settings.contact_time
       << " 1\" solimp=\"0.95 0.99 0.001\"/></default>\n"
       << "<size njmax=\"4000\" nconmax=\"1000\" nstack=\"4000000\"/>\n<worldbody>\n";
 
   // Environment: static geoms of the world body.
-  std::vector<std::string> names;
   for (size_t i = 0; i < scene.environment.size(); ++i) {
     const EnvironmentPart& part = scene.environment[i];
     const std::string prefix = "env" + std::to_string(i) + "_";
@@ -287,13 +286,15 @@ void PhysicsState::Reset(const Eigen::Isometry3d& X_WO, const Eigen::Isometry3d&
   const int left = m->jnt_qposadr[model_.finger_joint()];
   data_->qpos[left] = data_->qpos[left + 1] = 0.5 * width;  // the right finger's slide follows
   data_->ctrl[model_.finger_actuator()] = 0.5 * width;
-  SetWeldTimeConstant(2 * m->opt.timestep);
+  SetCompliantWrist(false);
   Step(X_WG, width);
   mj_forward(m, data_);
 }
 
-void PhysicsState::SetWeldTimeConstant(double seconds) {
-  const_cast<mjModel*>(model_.model())->eq_solref[mjNREF * model_.weld()] = seconds;
+void PhysicsState::SetCompliantWrist(bool compliant) {
+  const PhysicsSettings& s = model_.settings();
+  const_cast<mjModel*>(model_.model())->eq_solref[mjNREF * model_.weld()] =
+      compliant ? s.compliance_time : 2 * s.timestep;
 }
 
 void PhysicsState::Step(const Eigen::Isometry3d& X_WG_target, double width) {

@@ -83,8 +83,10 @@ class PhysicsState {
   void Reset(const Eigen::Isometry3d& X_WO, const Eigen::Isometry3d& X_WG, double width);
   /// One step with the hand's target at X_WG_target and the fingers commanded `width` apart.
   void Step(const Eigen::Isometry3d& X_WG_target, double width);
-  /// The weld's time constant: stiff (2 steps) or the compliant wrist's.
-  void SetWeldTimeConstant(double seconds);
+  /// The hand's drive: stiff (a weld of two time steps), or the compliant wrist of insertion
+  /// (PhysicsSettings::compliance_time). It is the model's weld, so a model serves one trial
+  /// at a time.
+  void SetCompliantWrist(bool compliant);
 
   double time() const;
   Eigen::Isometry3d ObjectPose() const;
@@ -97,6 +99,16 @@ class PhysicsState {
     GeomRole first, second;
     Eigen::Vector3d point;
     double distance;  ///< negative: penetration
+    bool Involves(GeomRole::Kind kind) const { return first.kind == kind || second.kind == kind; }
+    bool InvolvesGripper() const {
+      return Involves(GeomRole::Kind::kPalm) || Involves(GeomRole::Kind::kFinger);
+    }
+    /// The environment part it touches, or −1.
+    int EnvironmentPart() const {
+      return first.kind == GeomRole::Kind::kEnvironment    ? first.part
+             : second.kind == GeomRole::Kind::kEnvironment ? second.part
+                                                           : -1;
+    }
   };
   std::vector<Contact> Contacts() const;
 

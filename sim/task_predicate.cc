@@ -4,19 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "sim/sentence.h"
 
 namespace placegrasp {
 namespace {
 
 // Resting on the region's floor, a piece's corner may sink a fraction of a millimetre into it.
 constexpr double kRegionTolerance = 0.001;
-
-std::string Format(const char* format, double a, double b = 0) {
-  char text[200];
-  std::snprintf(text, sizeof text, format, a, b);
-  return text;
-}
 
 bool Supports(const TaskSpec& task, const Scene& scene, int part) {
   return std::find(task.support.begin(), task.support.end(), scene.environment[part].name) !=
@@ -31,20 +26,19 @@ TaskVerdict Hanging(const TaskSpec& task, const Scene& scene, const PhysicsModel
   bool borne = false;
   double lowest = INFINITY;
   for (const PhysicsState::Contact& c : state.Contacts()) {
-    const bool object_first = c.first.kind == GeomRole::Kind::kObject;
-    const GeomRole& other = object_first ? c.second : c.first;
-    if (!object_first && c.second.kind != GeomRole::Kind::kObject) continue;
-    if (other.kind != GeomRole::Kind::kEnvironment) return {false, "still touches the gripper"};
-    if (!Supports(task, scene, other.part)) {
-      return {false, "fell: rests on " + scene.environment[other.part].name};
+    if (!c.Involves(GeomRole::Kind::kObject)) continue;
+    const int part = c.EnvironmentPart();
+    if (part < 0) return {false, "still touches the gripper"};
+    if (!Supports(task, scene, part)) {
+      return {false, "fell: rests on " + scene.environment[part].name};
     }
     borne = true;
     lowest = std::min(lowest, c.point.z() - centre.z());
   }
   if (!borne) return {false, "fell: touches no support"};
   if (lowest <= 0) {
-    return {false, Format("not hanging: a support contact is %.1f mm below the centre of mass",
-                          -1e3 * lowest)};
+    return {false, Sentence("not hanging: a support contact is %.1f mm below the centre of mass",
+                            -1e3 * lowest)};
   }
   return {true, "ok"};
 }
@@ -62,7 +56,7 @@ TaskVerdict Placing(const TaskSpec& task, const PhysicsModel& model, const Physi
   }
   if (outside > kRegionTolerance) {
     return {false,
-            Format("outside the region: a point of the object %.1f mm beyond it", 1e3 * outside)};
+            Sentence("outside the region: a point of the object %.1f mm beyond it", 1e3 * outside)};
   }
   return {true, "ok"};
 }
@@ -75,15 +69,15 @@ TaskVerdict Insertion(const TaskSpec& task, const Scene& scene, const PhysicsSta
   const double tilt = std::acos(std::clamp(
       (X_WO.linear() * scene.object.insertion_axis_O).normalized().dot(task.axis), -1.0, 1.0));
   if (depth < task.depth) {
-    return {false, Format("not inserted: the tip %.1f mm past the entry of %.1f mm required",
-                          1e3 * depth, 1e3 * task.depth)};
+    return {false, Sentence("not inserted: the tip %.1f mm past the entry of %.1f mm required",
+                            1e3 * depth, 1e3 * task.depth)};
   }
   if (lateral > task.tolerance) {
-    return {false, Format("not inserted: the tip %.1f mm off the axis (tolerance %.1f mm)",
-                          1e3 * lateral, 1e3 * task.tolerance)};
+    return {false, Sentence("not inserted: the tip %.1f mm off the axis (tolerance %.1f mm)",
+                            1e3 * lateral, 1e3 * task.tolerance)};
   }
   if (tilt > 10 * M_PI / 180) {
-    return {false, Format("not inserted: tilted %.1f deg from the axis", tilt * 180 / M_PI)};
+    return {false, Sentence("not inserted: tilted %.1f deg from the axis", tilt * 180 / M_PI)};
   }
   return {true, "ok"};
 }
@@ -93,8 +87,8 @@ TaskVerdict Insertion(const TaskSpec& task, const Scene& scene, const PhysicsSta
 TaskVerdict JudgeTask(const TaskSpec& task, const Scene& scene, const PhysicsModel& model,
                       const PhysicsState& state) {
   if (state.ObjectSpeed() > 0.02 || state.ObjectAngularSpeed() > 0.2) {
-    return {false, Format("not at rest: still moving at %.3f m/s, %.2f rad/s", state.ObjectSpeed(),
-                          state.ObjectAngularSpeed())};
+    return {false, Sentence("not at rest: still moving at %.3f m/s, %.2f rad/s",
+                            state.ObjectSpeed(), state.ObjectAngularSpeed())};
   }
   switch (task.type) {
     case TaskSpec::Type::kHanging:

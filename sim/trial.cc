@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/grasps/held_grasp.h"
+#include "sim/sentence.h"
 #include "sim/task_predicate.h"
 
 namespace placegrasp {
@@ -83,46 +84,33 @@ class Trial {
 
   void Check(const Watch& watch) {
     for (const PhysicsState::Contact& c : state_.Contacts()) {
-      const auto is = [&](GeomRole::Kind kind) {
-        return c.first.kind == kind || c.second.kind == kind;
-      };
-      const int part = c.first.kind == GeomRole::Kind::kEnvironment    ? c.first.part
-                       : c.second.kind == GeomRole::Kind::kEnvironment ? c.second.part
-                                                                       : -1;
+      const int part = c.EnvironmentPart();
       if (part < 0) continue;
       const std::string name = scene_.environment[part].name;
-      if (watch.hand_environment && (is(GeomRole::Kind::kPalm) || is(GeomRole::Kind::kFinger))) {
-        return Fail("the gripper hits " + name);
-      }
-      if (watch.object_environment && is(GeomRole::Kind::kObject)) {
+      if (watch.hand_environment && c.InvolvesGripper()) return Fail("the gripper hits " + name);
+      if (watch.object_environment && c.Involves(GeomRole::Kind::kObject)) {
         return Fail("the object hits " + name);
       }
     }
     if (watch.X_GO) {
       const Eigen::Isometry3d drift = watch.X_GO->inverse() * ObjectInHand();
       if (drift.translation().norm() > kSlip || Angle(drift.linear()) > kSlipAngle) {
-        return Fail(Format("slip: the object moved %.1f mm, %.2f rad in the hand",
-                           1e3 * drift.translation().norm(), Angle(drift.linear())));
+        return Fail(Sentence("slip: the object moved %.1f mm, %.2f rad in the hand",
+                             1e3 * drift.translation().norm(), Angle(drift.linear())));
       }
     }
     if (watch.X_WO) {
       const Eigen::Isometry3d moved = watch.X_WO->inverse() * state_.ObjectPose();
       if (moved.translation().norm() > kPushed || Angle(moved.linear()) > kSlipAngle) {
-        return Fail(Format("the gripper pushed the object %.1f mm, %.2f rad",
-                           1e3 * moved.translation().norm(), Angle(moved.linear())));
+        return Fail(Sentence("the gripper pushed the object %.1f mm, %.2f rad",
+                             1e3 * moved.translation().norm(), Angle(moved.linear())));
       }
     }
   }
 
-  // Whether the gripper touches something of `kind`.
-  bool Touching(GeomRole::Kind kind) const {
+  bool GripperTouchesObject() const {
     for (const PhysicsState::Contact& c : state_.Contacts()) {
-      const bool hand_first =
-          c.first.kind == GeomRole::Kind::kPalm || c.first.kind == GeomRole::Kind::kFinger;
-      const bool hand_second =
-          c.second.kind == GeomRole::Kind::kPalm || c.second.kind == GeomRole::Kind::kFinger;
-      if ((hand_first && c.second.kind == kind) || (hand_second && c.first.kind == kind))
-        return true;
+      if (c.InvolvesGripper() && c.Involves(GeomRole::Kind::kObject)) return true;
     }
     return false;
   }
@@ -131,12 +119,6 @@ class Trial {
     return state_.HandPose().inverse() * state_.ObjectPose();
   }
   double timestep() const { return model_.settings().timestep; }
-
-  static std::string Format(const char* format, double a, double b = 0) {
-    char text[200];
-    std::snprintf(text, sizeof text, format, a, b);
-    return text;
-  }
 
  private:
   void Record() {
@@ -246,7 +228,7 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
   if (!trial.failure()) {
     trial.Begin(TrialStage::kPlace);
     const bool compliant = scene.task->type == TaskSpec::Type::kInsertion;
-    if (compliant) state.SetWeldTimeConstant(settings.compliance_time);
+    if (compliant) state.SetCompliantWrist(true);
     const double speed = compliant ? settings.insertion_speed : settings.hand_speed;
     const int steps = std::max(
         1, static_cast<int>(std::ceil(travel(motion.place_leg, speed) / settings.timestep)));
@@ -275,11 +257,11 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
   }
   if (!trial.failure()) {
     trial.Begin(TrialStage::kRetreat);
-    state.SetWeldTimeConstant(2 * settings.timestep);
+    state.SetCompliantWrist(false);
     const Eigen::Isometry3d from = state.HandPose();
     const Eigen::Isometry3d away = Shifted(from, -motion.retreat * from.linear().col(2));
     trial.Move(from, away, travel(motion.retreat, settings.hand_speed), release, Watch{});
-    if (!trial.failure() && trial.Touching(GeomRole::Kind::kObject)) {
+    if (!trial.failure() && trial.GripperTouchesObject()) {
       trial.Fail("the object stays caught in the open gripper");
     }
     if (!trial.failure()) {
@@ -301,9 +283,9 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
     const bool insertion = scene.task->type == TaskSpec::Type::kInsertion;
     if (!verdict.success && insertion && (stalled || short_of > kBlocked)) {
       outcome.stage = TrialStage::kPlace;
-      outcome.reason = Trial::Format("jammed: the object stopped %.1f mm short along the leg; ",
-                                     1e3 * short_of) +
-                       (stalled ? "the wrist reached its force limit; " : "") + verdict.reason;
+      outcome.reason =
+          Sentence("jammed: the object stopped %.1f mm short along the leg; ", 1e3 * short_of) +
+          (stalled ? "the wrist reached its force limit; " : "") + verdict.reason;
     }
   }
   outcome.X_WO_final = state.ObjectPose();

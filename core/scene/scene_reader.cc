@@ -16,8 +16,8 @@
 #include "core/placement/clearance.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_fields.h"
-#include "core/scene/task_entries.h"
 #include "core/scene/sensor_entries.h"
+#include "core/scene/task_entries.h"
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {
@@ -315,10 +315,9 @@ Scene ReadSceneFile(const YamlReader& in) {
                                 ":1: the scene must be a mapping with object, "
                                 "environment, placing_set and grasps");
   }
-  in.ExpectMap(
-      root, "",
-      {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf", "sensing",
-       "task", "motion"});
+  in.ExpectMap(root, "",
+               {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf",
+                "sensing", "task", "motion"});
   Scene scene;
   scene.path = path;
   if (root["sensing"]) scene.sensing = ReadSensing(in, root["sensing"]);

@@ -6,7 +6,6 @@
 
 #include "core/scene/scene.h"
 #include "core/scene/scene_fields.h"
-#include "core/scene/task_entries.h"
 
 namespace placegrasp {
 
@@ -24,6 +23,41 @@ void EmitPose(YAML::Emitter& out, const Eigen::Isometry3d& pose) {
 
 void EmitVector(YAML::Emitter& out, const Eigen::Vector3d& v) {
   out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+}
+
+void EmitTask(YAML::Emitter& out, const TaskSpec& task) {
+  out << YAML::BeginMap << YAML::Key << "type" << YAML::Value << ToString(task.type);
+  switch (task.type) {
+    case TaskSpec::Type::kHanging:
+      out << YAML::Key << "support" << YAML::Value << YAML::Flow << task.support;
+      break;
+    case TaskSpec::Type::kPlacing:
+      out << YAML::Key << "region" << YAML::Value << YAML::BeginMap << YAML::Key << "size"
+          << YAML::Value;
+      EmitVector(out, task.region_size);
+      out << YAML::Key << "pose" << YAML::Value;
+      EmitPose(out, task.region_pose);
+      out << YAML::EndMap;
+      break;
+    case TaskSpec::Type::kInsertion:
+      out << YAML::Key << "entry" << YAML::Value;
+      EmitVector(out, task.entry);
+      out << YAML::Key << "axis" << YAML::Value;
+      EmitVector(out, task.axis);
+      out << YAML::Key << "depth" << YAML::Value << task.depth << YAML::Key << "tolerance"
+          << YAML::Value << task.tolerance;
+      break;
+  }
+  out << YAML::EndMap;
+}
+
+void EmitMotion(YAML::Emitter& out, const MotionSettings& motion) {
+  out << YAML::BeginMap << YAML::Key << "approach" << YAML::Value << motion.approach << YAML::Key
+      << "lift" << YAML::Value << motion.lift << YAML::Key << "place_leg" << YAML::Value
+      << motion.place_leg << YAML::Key << "retreat" << YAML::Value << motion.retreat << YAML::Key
+      << "place_direction" << YAML::Value;
+  EmitVector(out, motion.place_direction);
+  out << YAML::EndMap;
 }
 
 template <typename T>

@@ -1,14 +1,6 @@
 #include "core/scene/task_entries.h"
 
 namespace placegrasp {
-namespace {
-
-void EmitVector(YAML::Emitter& out, const Eigen::Vector3d& v) {
-  out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
-}
-
-}  // namespace
-
 TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node) {
   in.ExpectMap(node, "task", {"type", "support", "region", "entry", "axis", "depth", "tolerance"});
   TaskSpec task;
@@ -70,46 +62,6 @@ MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node) {
     motion.place_direction = in.Direction(node["place_direction"], "motion.place_direction");
   }
   return motion;
-}
-
-void EmitTask(YAML::Emitter& out, const TaskSpec& task) {
-  out << YAML::BeginMap << YAML::Key << "type" << YAML::Value << ToString(task.type);
-  switch (task.type) {
-    case TaskSpec::Type::kHanging:
-      out << YAML::Key << "support" << YAML::Value << YAML::Flow << task.support;
-      break;
-    case TaskSpec::Type::kPlacing:
-      out << YAML::Key << "region" << YAML::Value << YAML::BeginMap << YAML::Key << "size"
-          << YAML::Value;
-      EmitVector(out, task.region_size);
-      out << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-          << "matrix" << YAML::Value << YAML::BeginSeq;
-      for (int r = 0; r < 4; ++r) {
-        out << YAML::BeginSeq;
-        for (int c = 0; c < 4; ++c) out << task.region_pose.matrix()(r, c);
-        out << YAML::EndSeq;
-      }
-      out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
-      break;
-    case TaskSpec::Type::kInsertion:
-      out << YAML::Key << "entry" << YAML::Value;
-      EmitVector(out, task.entry);
-      out << YAML::Key << "axis" << YAML::Value;
-      EmitVector(out, task.axis);
-      out << YAML::Key << "depth" << YAML::Value << task.depth << YAML::Key << "tolerance"
-          << YAML::Value << task.tolerance;
-      break;
-  }
-  out << YAML::EndMap;
-}
-
-void EmitMotion(YAML::Emitter& out, const MotionSettings& motion) {
-  out << YAML::BeginMap << YAML::Key << "approach" << YAML::Value << motion.approach << YAML::Key
-      << "lift" << YAML::Value << motion.lift << YAML::Key << "place_leg" << YAML::Value
-      << motion.place_leg << YAML::Key << "retreat" << YAML::Value << motion.retreat << YAML::Key
-      << "place_direction" << YAML::Value;
-  EmitVector(out, motion.place_direction);
-  out << YAML::EndMap;
 }
 
 }  // namespace placegrasp

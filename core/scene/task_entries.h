@@ -16,8 +16,4 @@ TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node);
 /// Reads `motion: {approach, lift, place_leg, retreat, place_direction}`, each optional.
 MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node);
 
-/// Both as YAML in the format the readers take.
-void EmitTask(YAML::Emitter& out, const TaskSpec& task);
-void EmitMotion(YAML::Emitter& out, const MotionSettings& motion);
-
 }  // namespace placegrasp

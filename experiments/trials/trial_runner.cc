@@ -70,8 +70,6 @@ std::vector<Planned> Requested(const Scene& scene, const json& result,
   throw std::invalid_argument("the result has no grasp " + std::to_string(id));
 }
 
-json Matrix(const Eigen::Isometry3d& X) { return PoseToJson(X); }
-
 }  // namespace
 
 void TrialRequest::Validate() const {
@@ -127,7 +125,7 @@ json TrialReportToJson(const TrialReport& report) {
         {"success", t.success},
         {"stage", ToString(t.stage)},
         {"reason", t.reason},
-        {"final_pose", Matrix(t.X_WO_final)},
+        {"final_pose", PoseToJson(t.X_WO_final)},
         {"error_from_x_f", {{"position", t.position_error}, {"rotation", t.rotation_error}}},
         {"sim_time", t.sim_time}};
     if (!t.keyframes.empty()) {
@@ -135,8 +133,8 @@ json TrialReportToJson(const TrialReport& report) {
       for (const TrialKeyframe& k : t.keyframes) {
         frames.push_back({{"t", k.time},
                           {"stage", ToString(k.stage)},
-                          {"object", Matrix(k.X_WO)},
-                          {"gripper", Matrix(k.X_WG)},
+                          {"object", PoseToJson(k.X_WO)},
+                          {"gripper", PoseToJson(k.X_WG)},
                           {"width", k.width}});
       }
       entry["keyframes"] = frames;

@@ -10,21 +10,17 @@ import subprocess
 import pytest
 from PIL import Image
 
-from test_viewer_page import browse
+from test_viewer_page import browse, demo  # noqa: F401 (demo is a fixture used below)
 
 
 @pytest.fixture(scope="module")
-def replay(tmp_path_factory):
-    cli = os.environ.get("PLACEGRASP_CLI")
-    if not cli:
-        pytest.skip("PLACEGRASP_CLI is not set (run these tests through ctest / make test)")
-    out = tmp_path_factory.mktemp("trial")
-    for args in (["demo", "--out", str(out), "--quiet"],
-                 ["trial", str(out / "scene.yaml"), "--result", str(out / "result.json"), "--out",
-                  str(out / "trial.json"), "--html", str(out / "trial.html"), "--quiet"]):
-        completed = subprocess.run([cli, *args], capture_output=True, text=True, timeout=600)
-        assert completed.returncode == 0, completed.stderr
-    return out
+def replay(demo):
+    completed = subprocess.run(
+        [os.environ["PLACEGRASP_CLI"], "trial", str(demo / "scene.yaml"), "--result",
+         str(demo / "result.json"), "--out", str(demo / "trial.json"), "--html",
+         str(demo / "trial.html"), "--quiet"], capture_output=True, text=True, timeout=600)
+    assert completed.returncode == 0, completed.stderr
+    return demo
 
 
 def test_the_replay_page_needs_no_network_and_holds_the_trial(replay):

@@ -101,6 +101,34 @@ TEST_F(SceneFile, RoundTripsThroughSceneToYaml) {
   EXPECT_EQ(again.grasps.seed, scene.grasps.seed);
 }
 
+TEST_F(SceneFile, TaskAndMotionRoundTripThroughSceneToYaml) {
+  for (const std::string task :
+       {"task: {type: hanging, support: [table, rack]}",
+        "task: {type: placing, region: {size: [0.2, 0.3, 0.1], pose: {xyz: [0.1, 0.2, 0.3], "
+        "rpy: [0, 0, 0.4]}}}",
+        "task: {type: insertion, entry: [0.1, 0.2, 0.01], axis: [0, 0, -1], depth: 0.008, "
+        "tolerance: 0.001}"}) {
+    const Scene scene = LoadScene(Write(
+        std::string(kValidScene) + task +
+        "\nmotion: {approach: 0.12, lift: 0.04, place_leg: 0.09, place_direction: [1, 0, 0]}\n"));
+    const Scene again = LoadScene(Write(SceneToYaml(scene), "again.yaml"));
+    ASSERT_TRUE(scene.task && again.task) << task;
+    EXPECT_EQ(again.task->type, scene.task->type);
+    EXPECT_EQ(again.task->support, scene.task->support);
+    EXPECT_EQ(again.task->region_size, scene.task->region_size);
+    EXPECT_TRUE(again.task->region_pose.isApprox(scene.task->region_pose, 1e-15));
+    EXPECT_EQ(again.task->entry, scene.task->entry);
+    EXPECT_EQ(again.task->axis, scene.task->axis);
+    EXPECT_EQ(again.task->depth, scene.task->depth);
+    EXPECT_EQ(again.task->tolerance, scene.task->tolerance);
+    EXPECT_EQ(again.motion.approach, 0.12);
+    EXPECT_EQ(again.motion.lift, 0.04);
+    EXPECT_EQ(again.motion.place_leg, 0.09);
+    EXPECT_EQ(again.motion.retreat, MotionSettings().retreat);
+    EXPECT_EQ(again.motion.place_direction, Eigen::Vector3d::UnitX());
+  }
+}
+
 TEST_F(SceneFile, ReadsObjectKindMugFrameAndDetectorSettings) {
   std::string text = kValidScene;
   const std::string pose = "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}";
