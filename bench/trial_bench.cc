@@ -36,10 +36,11 @@ int Run(int trials, const std::string& out, const std::string& commit) {
   int done = 0, successes = 0;
   double sim_s = 0;
   start = Clock::now();
+  PhysicsState state(model);
   for (size_t i = 0; i < run.grasps.size() && done < trials; ++i) {
     const GraspDecision& d = run.filter.decisions[i];
     if (!d.feasible()) continue;
-    const TrialOutcome o = RunTrial(scene, model, run.grasps[i], d.witness()->X_WOf);
+    const TrialOutcome o = RunTrial(scene, state, run.grasps[i], d.witness()->X_WOf);
     ++done, successes += o.success, sim_s += o.sim_time;
   }
   const double trials_s = SecondsSince(start);

@@ -11,11 +11,17 @@
 
 #include "core/grasps/gripper.h"
 #include "core/util/invalid_field.h"
+#include "sim/mujoco_callbacks.h"
+#include "sim/piece_clusters.h"
 
 namespace placegrasp {
 namespace {
 
 constexpr const char* kModelFile = "placegrasp.xml";
+constexpr int kMaxContacts = 1000;
+// Friction far harder than the normal direction (MuJoCo's impratio): with 10, soft friction let
+// 133 of 161 pinched scanned mugs turn 0.2 rad in the fingers while carried, with 100 two.
+constexpr double kImpRatio = 100;
 constexpr double kSqueezeTravel =
     0.01;  // the fingers' actuator reaches its force limit over it [m]
 
@@ -40,6 +46,24 @@ std::string BoxGeom(const std::string& name, const Eigen::Isometry3d& X,
                     const Eigen::Vector3d& size, const std::string& extra) {
   return "<geom name=\"" + name + "\" type=\"box\" size=\"" + Vec(0.5 * size) + "\" " +
          PoseAttributes(X) + " " + extra + "/>\n";
+}
+
+// Clusters of about √n pieces: as many clusters as pieces in each, which balances the
+// body-pair pruning against the geom pairs within a body pair.
+int ClusterSize(const std::vector<BoxPiece>& pieces) {
+  return std::max(16, static_cast<int>(std::ceil(std::sqrt(double(pieces.size())))));
+}
+
+// MuJoCo filters bodies welded together per geom pair, after enumerating the pairs; an exclude
+// drops the whole body pair first.
+std::string ExcludePairs(const std::vector<std::string>& bodies) {
+  std::string out;
+  for (size_t a = 0; a < bodies.size(); ++a) {
+    for (size_t b = a + 1; b < bodies.size(); ++b) {
+      out += "<exclude body1=\"" + bodies[a] + "\" body2=\"" + bodies[b] + "\"/>\n";
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -77,6 +101,7 @@ nlohmann::json PhysicsSettings::ToJson() const {
           {"noslip_iterations", noslip_iterations},
           {"integrator", "Euler"},
           {"cone", "elliptic"},
+          {"impratio", kImpRatio},
           {"contact_time", contact_time},
           {"object_voxel", object_voxel},
           {"environment_voxel", environment_voxel},
@@ -102,37 +127,58 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
   settings.Validate();
   DecompositionOptions pieces;
   pieces.voxel = settings.environment_voxel;
-  const std::string env_friction = "friction=\"" + std::to_string(settings.environment_friction) +
-                                   " 0.005 " + std::to_string(settings.rolling_friction) +
-                                   "\" condim=\"6\"";
+  // Rolling resistance (condim 6: six constraint rows a contact) where an object hangs, so
+  // it stops swinging; plain friction (three rows) elsewhere.
+  const auto env_friction_of = [&](const EnvironmentPart& part) {
+    const bool support =
+        scene.task && scene.task->type == TaskSpec::Type::kHanging &&
+        std::count(scene.task->support.begin(), scene.task->support.end(), part.name) > 0;
+    return "friction=\"" + std::to_string(settings.environment_friction) + " 0.005 " +
+           std::to_string(settings.rolling_friction) + "\" condim=\"" + (support ? "6" : "3") +
+           "\"";
+  };
   std::ostringstream xml;
   xml.precision(17);
   xml << "<mujoco model=\"placegrasp\">\n<compiler angle=\"radian\" autolimits=\"true\"/>\n"
       << "<option timestep=\"" << settings.timestep << "\" iterations=\"" << settings.iterations
-      << "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"" << settings.noslip_iterations
+      << "\" cone=\"elliptic\" impratio=\"" << kImpRatio << "\" noslip_iterations=\""
+      << settings.noslip_iterations
       << "\" gravity=\"0 0 -9.81\"/>\n"
       // Stiff contacts (PhysicsSettings::contact_time): MuJoCo's default lets a light finger
       // squeezed at 70 N sink centimetres into a mug's wall.
       << "<default><geom solref=\"" << settings.contact_time
       << " 1\" solimp=\"0.95 0.99 0.001\"/></default>\n"
-      << "<size njmax=\"4000\" nconmax=\"1000\" nstack=\"4000000\"/>\n<worldbody>\n";
+      // Room for kMaxContacts contacts of 4 rows on average (MuJoCo 2.2 also holds an njmax²
+      // matrix, 190 MB here); its default stack would be 1.4 GB, while a trial of the default
+      // task peaks at 16 k numbers.
+      << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << 4 * kMaxContacts
+      << "\" nstack=\"500000\"/>\n<worldbody>\n";
 
-  // Environment: static geoms of the world body.
+  // Environment: static bodies (not the world body's geoms, which MuJoCo tests against every
+  // geom of every body), a mesh's pieces in clusters (piece_clusters.h).
+  std::vector<std::string> static_bodies, object_bodies;
+  const auto static_body = [&](const std::string& name) {
+    static_bodies.push_back(name);
+    return "<body name=\"" + name + "\">\n";
+  };
   for (size_t i = 0; i < scene.environment.size(); ++i) {
     const EnvironmentPart& part = scene.environment[i];
     const std::string prefix = "env" + std::to_string(i) + "_";
     const std::string pose = PoseAttributes(part.X_WP);
+    const std::string env_friction = env_friction_of(part);
     switch (part.shape) {
       case EnvironmentPart::Shape::kBox:
-        xml << BoxGeom(prefix + "0", part.X_WP, part.size, env_friction);
+        xml << static_body(prefix + "body")
+            << BoxGeom(prefix + "0", part.X_WP, part.size, env_friction);
         break;
       case EnvironmentPart::Shape::kSphere:
-        xml << "<geom name=\"" << prefix << "0\" type=\"sphere\" size=\"" << part.radius << "\" "
-            << pose << " " << env_friction << "/>\n";
+        xml << static_body(prefix + "body") << "<geom name=\"" << prefix
+            << "0\" type=\"sphere\" size=\"" << part.radius << "\" " << pose << " " << env_friction
+            << "/>\n";
         break;
       case EnvironmentPart::Shape::kCylinder:
       case EnvironmentPart::Shape::kCapsule:
-        xml << "<geom name=\"" << prefix << "0\" type=\""
+        xml << static_body(prefix + "body") << "<geom name=\"" << prefix << "0\" type=\""
             << (part.shape == EnvironmentPart::Shape::kCylinder ? "cylinder" : "capsule")
             << "\" size=\"" << part.radius << " " << 0.5 * part.length << "\" " << pose << " "
             << env_friction << "/>\n";
@@ -142,27 +188,44 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
         // Mesh parts are in their frame; field parts' meshes are in world (X_WP is identity).
         const std::vector<BoxPiece> boxes = DecomposeIntoBoxes(part.mesh, part.name, pieces);
         pieces_.push_back({part.name, &part.mesh, boxes, settings.environment_voxel});
-        for (size_t k = 0; k < boxes.size(); ++k) {
-          xml << BoxGeom(prefix + std::to_string(k),
-                         part.X_WP * Eigen::Translation3d(boxes[k].centre), boxes[k].size,
-                         env_friction);
+        const std::vector<std::vector<int>> clusters = ClusterPieces(boxes, ClusterSize(boxes));
+        for (size_t c = 0; c < clusters.size(); ++c) {
+          xml << static_body(prefix + "c" + std::to_string(c));
+          for (int k : clusters[c]) {
+            xml << BoxGeom(prefix + std::to_string(k),
+                           part.X_WP * Eigen::Translation3d(boxes[k].centre), boxes[k].size,
+                           env_friction);
+          }
+          xml << "</body>\n";
         }
-        break;
+        continue;
       }
     }
+    xml << "</body>\n";
   }
 
-  // The object: a free body of box pieces.
+  // The object: a free body of box pieces, its clusters after the first in child bodies welded
+  // to it (MuJoCo sums their inertia into the one rigid body).
   pieces.voxel = settings.object_voxel;
   object_pieces_ = DecomposeIntoBoxes(scene.object.mesh_O, "the object", pieces);
   pieces_.push_back({"object", &scene.object.mesh_O, object_pieces_, settings.object_voxel});
-  xml << "<body name=\"object\" " << PoseAttributes(scene.object.X_WO0) << ">\n<freejoint/>\n";
-  for (size_t k = 0; k < object_pieces_.size(); ++k) {
-    xml << BoxGeom("obj_" + std::to_string(k),
-                   Eigen::Isometry3d(Eigen::Translation3d(object_pieces_[k].centre)),
-                   object_pieces_[k].size,
-                   "density=\"" + std::to_string(settings.object_density) + "\" friction=\"" +
-                       std::to_string(settings.object_friction) + " 0.005 0.0001\"");
+  const std::string object_material = "density=\"" + std::to_string(settings.object_density) +
+                                      "\" friction=\"" + std::to_string(settings.object_friction) +
+                                      " 0.005 0.0001\"";
+  const std::vector<std::vector<int>> clusters =
+      ClusterPieces(object_pieces_, ClusterSize(object_pieces_));
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    const std::string name = c == 0 ? "object" : "object_c" + std::to_string(c);
+    object_bodies.push_back(name);
+    xml << "<body name=\"" << name << "\" "
+        << (c == 0 ? PoseAttributes(scene.object.X_WO0) + ">\n<freejoint/>\n" : ">\n");
+    for (int k : clusters[c]) {
+      xml << BoxGeom("obj_" + std::to_string(k),
+                     Eigen::Isometry3d(Eigen::Translation3d(object_pieces_[k].centre)),
+                     object_pieces_[k].size, object_material);
+    }
+    if (c == 0) continue;  // the object's body closes after its children
+    xml << "</body>\n";
   }
   xml << "</body>\n";
 
@@ -183,7 +246,7 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
     const std::string side = left ? "left" : "right";
     xml << "<body name=\"" << side << "_finger\">\n<joint name=\"" << side
         << "\" type=\"slide\" axis=\"0 " << (left ? 1 : -1) << " 0\" range=\"0 " << half_open
-        << "\" damping=\"20\" armature=\"0.01\"/>\n"
+        << "\" damping=\"100\" armature=\"1\"/>\n"
         << BoxGeom("finger_" + side, box.X_GB, box.size, finger) << "</body>\n";
   }
   xml << "</body>\n</worldbody>\n"
@@ -193,7 +256,8 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
       << 2 * settings.timestep << " 1\"/>\n</equality>\n"
       << "<contact><exclude body1=\"hand\" body2=\"left_finger\"/>"
       << "<exclude body1=\"hand\" body2=\"right_finger\"/>"
-      << "<exclude body1=\"left_finger\" body2=\"right_finger\"/></contact>\n"
+      << "<exclude body1=\"left_finger\" body2=\"right_finger\"/>\n"
+      << ExcludePairs(static_bodies) << ExcludePairs(object_bodies) << "</contact>\n"
       << "<actuator><position name=\"squeeze\" joint=\"left\" kp=\""
       << settings.grasp_force / kSqueezeTravel << "\" forcelimited=\"true\" forcerange=\""
       << -settings.grasp_force << " " << settings.grasp_force
@@ -201,6 +265,7 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
       << "\"/></actuator>\n</mujoco>\n";
   mjcf_ = xml.str();
 
+  InstallMujocoCallbacks();
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), kModelFile, static_cast<int>(mjcf_.size())) != 0) {
@@ -250,10 +315,14 @@ PhysicsModel::~PhysicsModel() {
 }
 
 PhysicsState::PhysicsState(const PhysicsModel& model) : model_(model) {
-  data_ = mj_makeData(model.model());
+  m_ = mj_copyModel(nullptr, model.model());
+  data_ = mj_makeData(m_);
 }
 
-PhysicsState::~PhysicsState() { mj_deleteData(data_); }
+PhysicsState::~PhysicsState() {
+  mj_deleteData(data_);
+  mj_deleteModel(m_);
+}
 
 namespace {
 
@@ -279,7 +348,7 @@ Eigen::Isometry3d BodyPose(const mjData* d, int body) {
 
 void PhysicsState::Reset(const Eigen::Isometry3d& X_WO, const Eigen::Isometry3d& X_WG,
                          double width) {
-  const mjModel* m = model_.model();
+  const mjModel* m = m_;
   mj_resetData(m, data_);
   SetFreePose(m, data_, model_.object_body(), X_WO);
   SetFreePose(m, data_, model_.hand_body(), X_WG);
@@ -287,18 +356,27 @@ void PhysicsState::Reset(const Eigen::Isometry3d& X_WO, const Eigen::Isometry3d&
   data_->qpos[left] = data_->qpos[left + 1] = 0.5 * width;  // the right finger's slide follows
   data_->ctrl[model_.finger_actuator()] = 0.5 * width;
   SetCompliantWrist(false);
+  SetEnvironmentCollisions(true);
   Step(X_WG, width);
   mj_forward(m, data_);
 }
 
+void PhysicsState::SetEnvironmentCollisions(bool on) {
+  const mjModel* original = model_.model();
+  for (int g = 0; g < m_->ngeom; ++g) {
+    if (model_.role(g).kind != GeomRole::Kind::kEnvironment) continue;
+    m_->geom_contype[g] = on ? original->geom_contype[g] : 0;
+    m_->geom_conaffinity[g] = on ? original->geom_conaffinity[g] : 0;
+  }
+}
+
 void PhysicsState::SetCompliantWrist(bool compliant) {
   const PhysicsSettings& s = model_.settings();
-  const_cast<mjModel*>(model_.model())->eq_solref[mjNREF * model_.weld()] =
-      compliant ? s.compliance_time : 2 * s.timestep;
+  m_->eq_solref[mjNREF * model_.weld()] = compliant ? s.compliance_time : 2 * s.timestep;
 }
 
 void PhysicsState::Step(const Eigen::Isometry3d& X_WG_target, double width) {
-  const mjModel* m = model_.model();
+  const mjModel* m = m_;
   const int mocap = model_.target_mocap();
   const Eigen::Quaterniond r(X_WG_target.linear());
   Eigen::Map<Eigen::Vector3d>(data_->mocap_pos + 3 * mocap) = X_WG_target.translation();
@@ -322,21 +400,40 @@ void PhysicsState::Step(const Eigen::Isometry3d& X_WG_target, double width) {
     }
   }
   mj_step(m, data_);
+  // MuJoCo drops what does not fit, or resets a diverged simulation, and only counts a
+  // warning: such a step is not physics.
+  if (data_->warning[mjWARN_CONTACTFULL].number || data_->warning[mjWARN_CNSTRFULL].number) {
+    throw std::runtime_error(
+        "the physics ran out of room for contacts (over " + std::to_string(kMaxContacts) +
+        " at once); use coarser box pieces (--object-voxel, --environment-voxel)");
+  }
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
+    if (data_->warning[w].number) {
+      throw std::runtime_error(
+          "the physics diverged (MuJoCo met a non-finite state); try a smaller --timestep");
+    }
+  }
 }
 
 double PhysicsState::time() const { return data_->time; }
 Eigen::Isometry3d PhysicsState::ObjectPose() const { return BodyPose(data_, model_.object_body()); }
 Eigen::Isometry3d PhysicsState::HandPose() const { return BodyPose(data_, model_.hand_body()); }
 double PhysicsState::FingerWidth() const {
-  const int left = model_.model()->jnt_qposadr[model_.finger_joint()];
+  const int left = m_->jnt_qposadr[model_.finger_joint()];
   return data_->qpos[left] + data_->qpos[left + 1];  // the right finger's slide follows
 }
+double PhysicsState::SqueezeForce() const {
+  return -data_->actuator_force[model_.finger_actuator()];  // the actuator opens the left finger
+}
+Eigen::Vector3d PhysicsState::ObjectCentreOfMass() const {
+  return Eigen::Map<const Eigen::Vector3d>(data_->subtree_com + 3 * model_.object_body());
+}
 double PhysicsState::ObjectSpeed() const {
-  const int v = model_.model()->jnt_dofadr[model_.model()->body_jntadr[model_.object_body()]];
+  const int v = m_->jnt_dofadr[m_->body_jntadr[model_.object_body()]];
   return Eigen::Map<const Eigen::Vector3d>(data_->qvel + v).norm();
 }
 double PhysicsState::ObjectAngularSpeed() const {
-  const int v = model_.model()->jnt_dofadr[model_.model()->body_jntadr[model_.object_body()]];
+  const int v = m_->jnt_dofadr[m_->body_jntadr[model_.object_body()]];
   return Eigen::Map<const Eigen::Vector3d>(data_->qvel + v + 3).norm();
 }
 

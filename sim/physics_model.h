@@ -71,7 +71,10 @@ class PhysicsModel {
   int finger_actuator_ = -1, finger_joint_ = -1;
 };
 
-/// One simulation of a PhysicsModel (its own mjData), for one trial at a time.
+/// One simulation of a PhysicsModel, for one trial at a time; Reset starts the next. It holds
+/// its own copy of the mjModel (the wrist's stiffness is a model parameter in MuJoCo 2.2) and
+/// its own mjData, so states on different threads share one PhysicsModel, and a worker
+/// allocates its state once rather than per trial.
 class PhysicsState {
  public:
   explicit PhysicsState(const PhysicsModel& model);
@@ -84,14 +87,22 @@ class PhysicsState {
   /// One step with the hand's target at X_WG_target and the fingers commanded `width` apart.
   void Step(const Eigen::Isometry3d& X_WG_target, double width);
   /// The hand's drive: stiff (a weld of two time steps), or the compliant wrist of insertion
-  /// (PhysicsSettings::compliance_time). It is the model's weld, so a model serves one trial
-  /// at a time.
+  /// (PhysicsSettings::compliance_time).
   void SetCompliantWrist(bool compliant);
+
+  /// Whether the environment collides (with the hand and the object). Off for the transfer,
+  /// which a motion planner would route around the environment (README "Physics trials").
+  void SetEnvironmentCollisions(bool on);
+
+  const PhysicsModel& model() const { return model_; }
 
   double time() const;
   Eigen::Isometry3d ObjectPose() const;
   Eigen::Isometry3d HandPose() const;
   double FingerWidth() const;
+  double SqueezeForce() const;  ///< the fingers' actuator force, positive closing [N]
+  /// The object's centre of mass in world (of all its pieces).
+  Eigen::Vector3d ObjectCentreOfMass() const;
   double ObjectSpeed() const;         ///< linear [m/s]
   double ObjectAngularSpeed() const;  ///< [rad/s]
 
@@ -114,6 +125,7 @@ class PhysicsState {
 
  private:
   const PhysicsModel& model_;
+  mjModel_* m_ = nullptr;  // this state's copy of model_.model()
   mjData_* data_ = nullptr;
 };
 

@@ -24,11 +24,13 @@ struct PhysicsSettings {
   /// stops a mug swinging on a peg for ever.
   double rolling_friction = 0.002;
   double grasp_force = 70;      ///< the fingers' squeeze limit [N] (Franka Hand: 70 N continuous)
-  double hand_speed = 0.15;     ///< of the approach, lift, place leg and retreat [m/s]
+  double hand_speed = 0.25;     ///< of the approach, lift, place leg and retreat [m/s]
   double transfer_speed = 0.4;  ///< of the transfer [m/s]
-  double turn_speed = 1.5;      ///< of the transfer's rotation [rad/s]
+  double turn_speed = 3.0;      ///< of the transfer's rotation [rad/s]
   double finger_speed = 0.05;   ///< how fast the opening width changes [m/s]
-  double settle_time = 1.0;     ///< the object free after the retreat, before the verdict [s]
+  /// The object free after the retreat, before the verdict: until it has been at rest for
+  /// 0.3 s, for at most this long [s].
+  double settle_time = 2.0;
   /// Insertion's compliant place: the hand follows its target through a soft weld of this time
   /// constant (a compliant wrist: lateral and rotational give), and stops advancing once it
   /// lags by `push_limit` along the leg (a force limit).

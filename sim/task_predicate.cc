@@ -1,7 +1,5 @@
 #include "sim/task_predicate.h"
 
-#include <mujoco/mujoco.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -12,23 +10,21 @@ namespace {
 
 // Resting on the region's floor, a piece's corner may sink a fraction of a millimetre into it.
 constexpr double kRegionTolerance = 0.001;
+constexpr double kRestSpeed = 0.02;        // [m/s]
+constexpr double kRestAngularSpeed = 0.2;  // [rad/s]
 
 bool Supports(const TaskSpec& task, const Scene& scene, int part) {
   return std::find(task.support.begin(), task.support.end(), scene.environment[part].name) !=
          task.support.end();
 }
 
-TaskVerdict Hanging(const TaskSpec& task, const Scene& scene, const PhysicsModel& model,
-                    const PhysicsState& state) {
-  const Eigen::Vector3d centre =
-      state.ObjectPose() *
-      Eigen::Map<const Eigen::Vector3d>(model.model()->body_ipos + 3 * model.object_body());
+TaskVerdict Hanging(const TaskSpec& task, const Scene& scene, const PhysicsState& state) {
+  const Eigen::Vector3d centre = state.ObjectCentreOfMass();
   bool borne = false;
   double lowest = INFINITY;
   for (const PhysicsState::Contact& c : state.Contacts()) {
     if (!c.Involves(GeomRole::Kind::kObject)) continue;
     const int part = c.EnvironmentPart();
-    if (part < 0) return {false, "still touches the gripper"};
     if (!Supports(task, scene, part)) {
       return {false, "fell: rests on " + scene.environment[part].name};
     }
@@ -84,15 +80,24 @@ TaskVerdict Insertion(const TaskSpec& task, const Scene& scene, const PhysicsSta
 
 }  // namespace
 
+bool AtRest(const PhysicsState& state) {
+  return state.ObjectSpeed() <= kRestSpeed && state.ObjectAngularSpeed() <= kRestAngularSpeed;
+}
+
 TaskVerdict JudgeTask(const TaskSpec& task, const Scene& scene, const PhysicsModel& model,
                       const PhysicsState& state) {
-  if (state.ObjectSpeed() > 0.02 || state.ObjectAngularSpeed() > 0.2) {
+  for (const PhysicsState::Contact& c : state.Contacts()) {
+    if (c.Involves(GeomRole::Kind::kObject) && c.InvolvesGripper()) {
+      return {false, "still touches the gripper"};
+    }
+  }
+  if (!AtRest(state)) {
     return {false, Sentence("not at rest: still moving at %.3f m/s, %.2f rad/s",
                             state.ObjectSpeed(), state.ObjectAngularSpeed())};
   }
   switch (task.type) {
     case TaskSpec::Type::kHanging:
-      return Hanging(task, scene, model, state);
+      return Hanging(task, scene, state);
     case TaskSpec::Type::kPlacing:
       return Placing(task, model, state);
     case TaskSpec::Type::kInsertion:

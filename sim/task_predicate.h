@@ -9,7 +9,7 @@ namespace placegrasp {
 
 /// The verdict on the settled object, from what a robot would see and nothing of the placing
 /// set (DESIGN §9):
-/// - every task: the object at rest (below 2 cm/s and 0.2 rad/s);
+/// - every task: the object clear of the gripper and at rest (below 2 cm/s and 0.2 rad/s);
 /// - hanging: touching one of the `support` parts and no other part (off the table), every
 ///   contact with the support above the object's centre of mass (borne from above: the peg
 ///   through the handle, not the mug lying on the rack's base);
@@ -20,6 +20,9 @@ struct TaskVerdict {
   bool success = false;
   std::string reason;  ///< "ok", or what failed ("fell", "not at rest", "jammed", ...)
 };
+
+/// At rest: below 2 cm/s and 0.2 rad/s.
+bool AtRest(const PhysicsState& state);
 
 TaskVerdict JudgeTask(const TaskSpec& task, const Scene& scene, const PhysicsModel& model,
                       const PhysicsState& state);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <optional>
 #include <stdexcept>
 
@@ -13,11 +14,16 @@
 namespace placegrasp {
 namespace {
 
-constexpr double kSlip = 0.01;            // in-hand drift that counts as a slip [m]
+constexpr double kSlip = 0.01;            // in-hand slide that counts as a slip [m]
 constexpr double kSlipAngle = 0.2;        // [rad]
 constexpr double kPushed = 0.005;         // object moved by the approach [m]
-constexpr double kCloseTime = 0.5;        // [s]
-constexpr double kOpenTime = 0.5;         // [s]
+constexpr double kCloseTime = 1.0;        // at most [s]
+constexpr double kOpenTime = 0.5;         // at most [s]
+constexpr double kSteadyTime = 0.05;      // the fingers have stopped when their opening
+constexpr double kSteadyWidth = 0.00002;  // changes less than this over that time [s], [m]
+constexpr double kFullSqueeze = 0.99;     // of the grasp force
+constexpr double kRestTime = 0.3;         // settled: at rest this long [s]
+constexpr double kCaught = 0.5;  // caught: the object's motion within this much of the retreat's
 constexpr double kTransferHeight = 0.08;  // the transfer's rise above both ends [m]
 constexpr double kBlocked = 0.001;        // stopped this far short of x_f on the leg [m]
 constexpr double kReleaseMargin = 0.02;   // the fingers open this much wider than the grasp [m]
@@ -43,10 +49,9 @@ Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3
 
 class Trial {
  public:
-  Trial(const Scene& scene, const PhysicsModel& model, bool record)
-      : scene_(scene), model_(model), state_(model), record_(record) {}
+  Trial(const Scene& scene, PhysicsState& state, bool record)
+      : scene_(scene), state_(state), record_(record) {}
 
-  PhysicsState& state() { return state_; }
   const std::optional<std::string>& failure() const { return failure_; }
   TrialStage stage() const { return stage_; }
   std::vector<TrialKeyframe>& keyframes() { return keyframes_; }
@@ -75,6 +80,16 @@ class Trial {
   void Hold(const Eigen::Isometry3d& at, double duration, double width, const Watch& watch) {
     Move(at, at, duration, width, watch);
   }
+  // Holds for at most `duration` seconds, ending early after the step at which `done()` holds.
+  template <typename Done>
+  void HoldUntil(const Eigen::Isometry3d& at, double duration, double width, const Watch& watch,
+                 Done done) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(duration / timestep())));
+    for (int i = 1; i <= steps && !failure_; ++i) {
+      StepAndCheck(at, width, watch);
+      if (done()) break;
+    }
+  }
 
   void StepAndCheck(const Eigen::Isometry3d& target, double width, const Watch& watch) {
     state_.Step(target, width);
@@ -93,10 +108,16 @@ class Trial {
       }
     }
     if (watch.X_GO) {
-      const Eigen::Isometry3d drift = watch.X_GO->inverse() * ObjectInHand();
-      if (drift.translation().norm() > kSlip || Angle(drift.linear()) > kSlipAngle) {
-        return Fail(Sentence("slip: the object moved %.1f mm, %.2f rad in the hand",
-                             1e3 * drift.translation().norm(), Angle(drift.linear())));
+      // The slide is measured where the fingers hold it: how far the TCP moved over the object's
+      // surface (the object's origin swings far on a small turn about the pinch, which the
+      // angle bounds on its own).
+      const Eigen::Isometry3d X_GO = ObjectInHand();
+      const double slide =
+          (X_GO.inverse().translation() - watch.X_GO->inverse().translation()).norm();
+      const double turn = Angle(watch.X_GO->linear().transpose() * X_GO.linear());
+      if (slide > kSlip || turn > kSlipAngle) {
+        return Fail(Sentence("slip: the object slid %.1f mm and turned %.2f rad in the hand",
+                             1e3 * slide, turn));
       }
     }
     if (watch.X_WO) {
@@ -108,17 +129,10 @@ class Trial {
     }
   }
 
-  bool GripperTouchesObject() const {
-    for (const PhysicsState::Contact& c : state_.Contacts()) {
-      if (c.InvolvesGripper() && c.Involves(GeomRole::Kind::kObject)) return true;
-    }
-    return false;
-  }
-
   Eigen::Isometry3d ObjectInHand() const {
     return state_.HandPose().inverse() * state_.ObjectPose();
   }
-  double timestep() const { return model_.settings().timestep; }
+  double timestep() const { return state_.model().settings().timestep; }
 
  private:
   void Record() {
@@ -129,8 +143,7 @@ class Trial {
   }
 
   const Scene& scene_;
-  const PhysicsModel& model_;
-  PhysicsState state_;
+  PhysicsState& state_;
   bool record_;
   double next_keyframe_ = 0;
   TrialStage stage_ = TrialStage::kPregrasp;
@@ -152,8 +165,15 @@ void RequireTask(const Scene& scene) {
 
 TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp& grasp,
                       const Eigen::Isometry3d& X_WOf, bool record_keyframes) {
+  PhysicsState state(model);
+  return RunTrial(scene, state, grasp, X_WOf, record_keyframes);
+}
+
+TrialOutcome RunTrial(const Scene& scene, PhysicsState& state, const Grasp& grasp,
+                      const Eigen::Isometry3d& X_WOf, bool record_keyframes) {
   RequireTask(scene);
   CheckGraspWidth(grasp.width, scene.gripper.max_opening);
+  const PhysicsModel& model = state.model();
   const PhysicsSettings& settings = model.settings();
   const MotionSettings& motion = scene.motion;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
@@ -171,8 +191,7 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
     return std::max(0.1, distance / speed);
   };
 
-  Trial trial(scene, model, record_keyframes);
-  PhysicsState& state = trial.state();
+  Trial trial(scene, state, record_keyframes);
   state.Reset(scene.object.X_WO0, pregrasp, width);
   using Watch = Trial::Watch;
 
@@ -186,11 +205,20 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
     watch.X_WO = scene.object.X_WO0;
     trial.Move(pregrasp, g0, travel(motion.approach, settings.hand_speed), width, watch);
   }
-  // Close: the fingers squeeze until they stop on the object.
+  // Close: the fingers squeeze until they stop on the object (their opening steady over
+  // kSteadyTime) and squeeze with the full force, for at most kCloseTime.
   Eigen::Isometry3d X_GO = Eigen::Isometry3d::Identity();
   if (!trial.failure()) {
     trial.Begin(TrialStage::kClose);
-    trial.Hold(g0, kCloseTime, 0.0, Watch{});
+    const double start = state.time();
+    std::deque<double> widths;  // over the last kSteadyTime
+    trial.HoldUntil(g0, kCloseTime, 0.0, Watch{}, [&] {
+      widths.push_back(state.FingerWidth());
+      if (state.time() - start < kSteadyTime) return false;
+      widths.pop_front();
+      return std::abs(widths.back() - widths.front()) < kSteadyWidth &&
+             state.SqueezeForce() >= kFullSqueeze * settings.grasp_force;
+    });
     if (!trial.failure() && state.FingerWidth() < 0.0005)
       trial.Fail("missed: the fingers closed on nothing");
     X_GO = trial.ObjectInHand();
@@ -207,24 +235,29 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
   }
   if (!trial.failure()) {
     trial.Begin(TrialStage::kTransfer);
+    // Up, across and down to the pre-place pose without the environment: a robot's motion
+    // planner routes the transfer, which neither the method nor the trial decides. The held
+    // object still feels the motion.
+    state.SetEnvironmentCollisions(false);
     const double rise = top - lifted.translation().z();
-    trial.Move(lifted, raised, travel(rise, settings.transfer_speed), 0.0, held(true));
+    trial.Move(lifted, raised, travel(rise, settings.transfer_speed), 0.0, held(false));
     const double across = (over.translation() - raised.translation()).norm();
     const double turn = Angle(raised.linear().transpose() * over.linear());
     trial.Move(raised, over,
                std::max(travel(across, settings.transfer_speed), turn / settings.turn_speed), 0.0,
-               held(true));
+               held(false));
+    const double down = top - preplace.translation().z();
+    trial.Move(over, preplace, travel(down, settings.transfer_speed), 0.0, held(false));
   }
+  // Pre-place: the environment back; the gripper and the object must be clear of it there.
   if (!trial.failure()) {
     trial.Begin(TrialStage::kPrePlace);
-    const double down = top - preplace.translation().z();
-    trial.Move(over, preplace, travel(down, settings.transfer_speed), 0.0, held(true));
+    state.SetEnvironmentCollisions(true);
     trial.Hold(preplace, 0.1, 0.0, held(true));
   }
   // Place: along the leg into g_f, the object may touch its support. Insertion comes with a
-  // compliant wrist that stops pushing at its force limit.
-  bool stalled = false;
-  double short_of = 0;  // how far the held object stopped before x_f along the leg
+  // compliant wrist that stops pushing at its force limit; a plug still short of x_f along the
+  // leg then is jammed, whatever it might do once let go (a connector does not fall in).
   if (!trial.failure()) {
     trial.Begin(TrialStage::kPlace);
     const bool compliant = scene.task->type == TaskSpec::Type::kInsertion;
@@ -233,6 +266,7 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
     const int steps = std::max(
         1, static_cast<int>(std::ceil(travel(motion.place_leg, speed) / settings.timestep)));
     double u = 0;
+    bool stalled = false;
     Watch watch;
     for (int i = 1; i <= steps && !trial.failure(); ++i) {
       const double next = double(i) / steps;
@@ -247,26 +281,45 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
       trial.StepAndCheck(Interpolate(preplace, gf, u), 0.0, watch);
     }
     trial.Hold(Interpolate(preplace, gf, u), 0.2, 0.0, watch);
-    short_of = (X_WOf.translation() - state.ObjectPose().translation()).dot(motion.place_direction);
+    const double short_of =
+        (X_WOf.translation() - state.ObjectPose().translation()).dot(motion.place_direction);
+    if (compliant && !trial.failure() && short_of > kBlocked) {
+      trial.Fail(
+          Sentence("jammed: the object stopped %.1f mm short along the leg", 1e3 * short_of) +
+          (stalled ? "; the wrist reached its force limit" : ""));
+    }
   }
   // Open: 2 cm wider than the grasp (within the stroke), so the fingers let go cleanly.
   const double release = std::min(scene.gripper.max_opening, width + kReleaseMargin);
   if (!trial.failure()) {
     trial.Begin(TrialStage::kOpen);
-    trial.Hold(state.HandPose(), kOpenTime, release, Watch{});
+    trial.HoldUntil(state.HandPose(), kOpenTime, release, Watch{},
+                    [&] { return state.FingerWidth() >= release - kSteadyWidth; });
   }
   if (!trial.failure()) {
     trial.Begin(TrialStage::kRetreat);
     state.SetCompliantWrist(false);
     const Eigen::Isometry3d from = state.HandPose();
     const Eigen::Isometry3d away = Shifted(from, -motion.retreat * from.linear().col(2));
+    const Eigen::Isometry3d object_before = state.ObjectPose();
     trial.Move(from, away, travel(motion.retreat, settings.hand_speed), release, Watch{});
-    if (!trial.failure() && trial.GripperTouchesObject()) {
-      trial.Fail("the object stays caught in the open gripper");
+    // Caught: the object went along with the hand (not merely touching a finger as it falls).
+    const Eigen::Vector3d lag = (state.ObjectPose().translation() - object_before.translation()) -
+                                (state.HandPose().translation() - from.translation());
+    if (!trial.failure() && lag.norm() < kCaught * motion.retreat) {
+      trial.Fail(
+          Sentence("the object stays caught in the open gripper: it followed the hand "
+                   "back to within %.0f mm",
+                   1e3 * lag.norm()));
     }
     if (!trial.failure()) {
       trial.Begin(TrialStage::kSettle);
-      trial.Hold(away, settings.settle_time, release, Watch{});
+      // Until the object has been at rest for kRestTime, for at most settle_time.
+      double rest_since = state.time();
+      trial.HoldUntil(away, settings.settle_time, release, Watch{}, [&] {
+        if (!AtRest(state)) rest_since = state.time();
+        return state.time() - rest_since >= kRestTime;
+      });
     }
   }
 
@@ -280,13 +333,6 @@ TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp
     outcome.success = verdict.success;
     outcome.stage = verdict.success ? TrialStage::kDone : TrialStage::kSettle;
     outcome.reason = verdict.reason;
-    const bool insertion = scene.task->type == TaskSpec::Type::kInsertion;
-    if (!verdict.success && insertion && (stalled || short_of > kBlocked)) {
-      outcome.stage = TrialStage::kPlace;
-      outcome.reason =
-          Sentence("jammed: the object stopped %.1f mm short along the leg; ", 1e3 * short_of) +
-          (stalled ? "the wrist reached its force limit; " : "") + verdict.reason;
-    }
   }
   outcome.X_WO_final = state.ObjectPose();
   outcome.position_error = (outcome.X_WO_final.translation() - X_WOf.translation()).norm();

@@ -12,8 +12,10 @@ namespace placegrasp {
 
 /// The stages of a trial, in order (DESIGN §9): the hand appears at the pregrasp (back along
 /// −z_G by motion.approach from g0, fingers at the grasp's width), approaches g0, closes, lifts
-/// by motion.lift, is carried up and over (transfer) and down to the pre-place pose (back along
-/// motion.place_direction by motion.place_leg from g_f), places along the leg into g_f, opens,
+/// by motion.lift, is carried up and over and down to the pre-place pose (transfer: back along
+/// motion.place_direction by motion.place_leg from g_f; the environment is out of the transfer's
+/// physics, as a motion planner would route it, and the pre-place pose must be clear of it),
+/// places along the leg into g_f, opens,
 /// retreats along −z_G by motion.retreat, and the object settles on its own.
 enum class TrialStage {
   kPregrasp,
@@ -57,10 +59,14 @@ struct TrialOutcome {
   std::vector<TrialKeyframe> keyframes;           ///< when recorded
 };
 
-/// Executes grasp g0 and the placement x_f on `model` (built from `scene`, the truth), with
-/// the scene's task and motion. Deterministic: the same inputs give the same outcome.
+/// Executes grasp g0 and the placement x_f on `state` (of a model built from `scene`, the
+/// truth), with the scene's task and motion; the state is reset first, so one state serves
+/// trial after trial. Deterministic: the same inputs give the same outcome.
 /// @throws std::invalid_argument when the scene states no `task:` (saying what to add), or the
 /// grasp's width is outside the gripper's opening.
+TrialOutcome RunTrial(const Scene& scene, PhysicsState& state, const Grasp& grasp,
+                      const Eigen::Isometry3d& X_WOf, bool record_keyframes = false);
+/// The same on a fresh state of `model`.
 TrialOutcome RunTrial(const Scene& scene, const PhysicsModel& model, const Grasp& grasp,
                       const Eigen::Isometry3d& X_WOf, bool record_keyframes = false);
 

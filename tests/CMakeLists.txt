@@ -22,7 +22,8 @@ placegrasp_test_suite(experiments_tests ${experiments_tests})
 
 file(GLOB_RECURSE sim_tests CONFIGURE_DEPENDS sim/*_test.cc)
 placegrasp_test_suite(sim_tests ${sim_tests})
-target_link_libraries(sim_tests PRIVATE placegrasp_sim)
+find_package(mujoco REQUIRED)
+target_link_libraries(sim_tests PRIVATE placegrasp_sim mujoco::mujoco)
 
 file(GLOB_RECURSE cli_tests CONFIGURE_DEPENDS cli/*_test.cc)
 placegrasp_test_suite(cli_tests ${cli_tests})

@@ -85,18 +85,17 @@ TrialReport RunTrials(const Scene& scene, const json& result, const TrialRequest
   TrialReport report;
   report.scene = scene.path;
   report.physics = request.physics;
-  // One model per worker: a trial changes its model's weld stiffness while it runs.
-  auto first = std::make_unique<PhysicsModel>(scene, request.physics);
-  report.pieces = first->MeasurePieces();
+  // One model, and one state per worker (a state is reset for each trial).
+  const PhysicsModel model(scene, request.physics);
+  report.pieces = model.MeasurePieces();
   report.trials.resize(planned.size());
-  tbb::enumerable_thread_specific<std::unique_ptr<PhysicsModel>> models;
-  models.local() = std::move(first);
+  tbb::enumerable_thread_specific<std::unique_ptr<PhysicsState>> states;
   ProgressBar bar("trials", static_cast<long>(planned.size()), request.progress);
   tbb::parallel_for(size_t{0}, planned.size(), [&](size_t i) {
-    std::unique_ptr<PhysicsModel>& model = models.local();
-    if (!model) model = std::make_unique<PhysicsModel>(scene, request.physics);
+    std::unique_ptr<PhysicsState>& state = states.local();
+    if (!state) state = std::make_unique<PhysicsState>(model);
     report.trials[i] =
-        RunTrial(scene, *model, planned[i].grasp, planned[i].X_WOf, request.keyframes);
+        RunTrial(scene, *state, planned[i].grasp, planned[i].X_WOf, request.keyframes);
     bar.Advance();
   });
   return report;

@@ -322,5 +322,19 @@ TEST(TrialCases, SameInputsSameOutcome) {
   EXPECT_EQ(a.reason, b.reason);
 }
 
+// A worker's state runs trial after trial: what ran before (here a jam with the compliant
+// wrist) leaves nothing behind.
+TEST(TrialCases, AStateServesTrialAfterTrial) {
+  const InsertionCase c = Insertion();
+  const PhysicsModel model(c.scene, {});
+  const TrialOutcome fresh = RunTrial(c.scene, model, c.grasp, c.x_f);
+  PhysicsState state(model);
+  RunTrial(c.scene, state, c.grasp, Translation(0.003, 0, 0) * c.x_f);
+  const TrialOutcome reused = RunTrial(c.scene, state, c.grasp, c.x_f);
+  EXPECT_EQ(fresh.X_WO_final.matrix(), reused.X_WO_final.matrix());
+  EXPECT_EQ(fresh.reason, reused.reason);
+  EXPECT_EQ(fresh.sim_time, reused.sim_time);
+}
+
 }  // namespace
 }  // namespace placegrasp
