@@ -1,0 +1,52 @@
+#include "core/placement/segment_clearance.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/util/invalid_field.h"
+
+namespace placegrasp {
+
+Eigen::Isometry3d GripperSegment::At(double u) const {
+  Eigen::Isometry3d X = X_WG;
+  X.translation() += u * displacement_W;
+  return X;
+}
+
+SegmentClearance CheckSegment(const ClearanceChecker& checker, const PreparedGripper& gripper,
+                              const GripperSegment& segment, double resolution) {
+  RequirePositive(resolution, "resolution");
+  const double length = segment.displacement_W.norm();
+  SegmentClearance out;
+  // m(s) of bound M, recording the least bound seen.
+  const auto margin = [&](double s) {
+    const double u = length > 0 ? s / length : 0.0;
+    const double bound = checker.Clearance(gripper, segment.At(u), &out.queries);
+    ++out.poses;
+    out.clearance = std::min(out.clearance, bound);
+    return bound - checker.d_safe();
+  };
+  const auto refuse = [&](double s) {
+    out.blocked_at = length > 0 ? s / length : 0.0;
+    return out;
+  };
+  double s = 0, m = margin(0);
+  if (m < 0) return refuse(0);
+  while (s < length) {
+    double gap = std::min(length - s, std::max(2 * m, resolution));
+    while (true) {
+      const double m_next = margin(s + gap);
+      if (m_next < 0) return refuse(s + gap);
+      if (m + m_next >= gap) {
+        s += gap, m = m_next;
+        break;
+      }
+      if (gap <= resolution) return refuse(s);
+      gap = std::max(0.5 * gap, std::min(resolution, gap));
+    }
+  }
+  out.clear = true;
+  return out;
+}
+
+}  // namespace placegrasp
