@@ -14,6 +14,7 @@
 #include "core/sdf/mesh_sdf.h"
 #include "core/sdf/primitive_sdf.h"
 #include "core/util/invalid_field.h"
+#include "sim/piece_clusters.h"
 
 namespace placegrasp {
 namespace {
@@ -192,12 +193,24 @@ DecompositionError MeasureDecomposition(const TriangleMesh& mesh,
                            : std::numeric_limits<double>::quiet_NaN();
   std::vector<BoxSdf> fields;
   for (const BoxPiece& box : pieces) fields.emplace_back(box.size);
+  // The pieces in clusters with their bounding boxes: a cluster no nearer than the nearest
+  // piece found so far is skipped.
+  const std::vector<std::vector<int>> clusters =
+      ClusterPieces(pieces, BalancedClusterSize(pieces.size()));
+  std::vector<Eigen::AlignedBox3d> bounds(clusters.size());
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    for (int k : clusters[c]) {
+      bounds[c].extend(pieces[k].centre - 0.5 * pieces[k].size);
+      bounds[c].extend(pieces[k].centre + 0.5 * pieces[k].size);
+    }
+  }
   const std::vector<Eigen::Vector3d> samples = SurfaceSamples(mesh, spacing);
   std::vector<double> nearest(samples.size());
   tbb::parallel_for(size_t{0}, samples.size(), [&](size_t i) {
     double d = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < pieces.size() && d > 0; ++k) {
-      d = std::min(d, fields[k].Distance(samples[i] - pieces[k].centre));
+    for (size_t c = 0; c < clusters.size() && d > 0; ++c) {
+      if (bounds[c].exteriorDistance(samples[i]) >= d) continue;
+      for (int k : clusters[c]) d = std::min(d, fields[k].Distance(samples[i] - pieces[k].centre));
     }
     nearest[i] = std::max(d, 0.0);
   });

@@ -48,12 +48,6 @@ std::string BoxGeom(const std::string& name, const Eigen::Isometry3d& X,
          PoseAttributes(X) + " " + extra + "/>\n";
 }
 
-// Clusters of about √n pieces: as many clusters as pieces in each, which balances the
-// body-pair pruning against the geom pairs within a body pair.
-int ClusterSize(const std::vector<BoxPiece>& pieces) {
-  return std::max(16, static_cast<int>(std::ceil(std::sqrt(double(pieces.size())))));
-}
-
 // MuJoCo filters bodies welded together per geom pair, after enumerating the pairs; an exclude
 // drops the whole body pair first.
 std::string ExcludePairs(const std::vector<std::string>& bodies) {
@@ -188,7 +182,8 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
         // Mesh parts are in their frame; field parts' meshes are in world (X_WP is identity).
         const std::vector<BoxPiece> boxes = DecomposeIntoBoxes(part.mesh, part.name, pieces);
         pieces_.push_back({part.name, &part.mesh, boxes, settings.environment_voxel});
-        const std::vector<std::vector<int>> clusters = ClusterPieces(boxes, ClusterSize(boxes));
+        const std::vector<std::vector<int>> clusters =
+            ClusterPieces(boxes, BalancedClusterSize(boxes.size()));
         for (size_t c = 0; c < clusters.size(); ++c) {
           xml << static_body(prefix + "c" + std::to_string(c));
           for (int k : clusters[c]) {
@@ -213,7 +208,7 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
                                       "\" friction=\"" + std::to_string(settings.object_friction) +
                                       " 0.005 0.0001\"";
   const std::vector<std::vector<int>> clusters =
-      ClusterPieces(object_pieces_, ClusterSize(object_pieces_));
+      ClusterPieces(object_pieces_, BalancedClusterSize(object_pieces_.size()));
   for (size_t c = 0; c < clusters.size(); ++c) {
     const std::string name = c == 0 ? "object" : "object_c" + std::to_string(c);
     object_bodies.push_back(name);

@@ -1,6 +1,7 @@
 #include "sim/piece_clusters.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -36,6 +37,10 @@ std::vector<std::vector<int>> ClusterPieces(const std::vector<BoxPiece>& pieces,
   std::vector<std::vector<int>> out;
   if (!pieces.empty()) Split(pieces, order.begin(), order.end(), max_pieces, out);
   return out;
+}
+
+int BalancedClusterSize(size_t pieces) {
+  return std::max(16, static_cast<int>(std::ceil(std::sqrt(double(pieces)))));
 }
 
 }  // namespace placegrasp

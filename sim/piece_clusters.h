@@ -18,4 +18,8 @@ namespace placegrasp {
 /// and the clusters are deterministic (ties keep the pieces' order).
 std::vector<std::vector<int>> ClusterPieces(const std::vector<BoxPiece>& pieces, int max_pieces);
 
+/// About √n pieces a cluster (at least 16): as many clusters as pieces in each, which balances
+/// the pruning of cluster pairs against the piece pairs within a cluster pair.
+int BalancedClusterSize(size_t pieces);
+
 }  // namespace placegrasp

@@ -4,13 +4,13 @@
 
 #include <random>
 
-#include "core/geometry/mesh_io.h"
 #include "core/geometry/pose.h"
 #include "core/placement/exact_clearance.h"
 #include "core/sdf/composite_sdf.h"
 #include "core/sdf/environment.h"
 #include "core/sdf/grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
+#include "test_utilities/certification_scenes.h"
 #include "test_utilities/scene_builders.h"
 #include "test_utilities/test_data.h"
 
@@ -60,19 +60,9 @@ CertificationStats Certify(const std::vector<EnvironmentPart>& parts,
   return stats;
 }
 
-Eigen::AlignedBox3d AroundRack(const std::vector<EnvironmentPart>& parts) {
-  Eigen::AlignedBox3d box;
-  for (const auto& p : parts) {
-    if (p.name != "table") box.extend(p.WorldMesh().Bounds());
-  }
-  box.min().array() -= 0.06;
-  box.max().array() += 0.06;
-  return box;
-}
-
 TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceOnThePrimitiveRack) {
   const auto parts = MugHangingTask().environment;
-  const CertificationStats s = Certify(parts, AroundRack(parts), 10000, 21);
+  const CertificationStats s = Certify(parts, test::AroundRack(parts), 10000, 21);
   EXPECT_EQ(s.violations, 0);
   EXPECT_GT(s.clear, 1000) << "too few clear poses: the test would be vacuous";
   RecordProperty("tightest_margin_m", std::to_string(s.tightest_margin));
@@ -82,7 +72,8 @@ TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceOnThePrimitiveRack)
 
 TEST(ClearanceChecker, ConservativeClearImpliesExactMeshToMeshClearance) {
   const auto parts = test::AsMeshParts(MugHangingTask().environment);
-  const CertificationStats s = Certify(parts, AroundRack(MugHangingTask().environment), 10000, 22);
+  const CertificationStats s =
+      Certify(parts, test::AroundRack(MugHangingTask().environment), 10000, 22);
   EXPECT_EQ(s.violations, 0);
   EXPECT_GT(s.clear, 1000);
   std::printf("tessellated rack: %d poses, %d clear, tightest margin %.5f m\n", s.poses, s.clear,
@@ -91,11 +82,7 @@ TEST(ClearanceChecker, ConservativeClearImpliesExactMeshToMeshClearance) {
 
 TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceOnTheNdfRack) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
-  EnvironmentPart rack;
-  rack.name = "rack";
-  rack.shape = EnvironmentPart::Shape::kMesh;
-  rack.mesh = LoadMesh(data + "/meshes/ndf_robot/simple_rack.obj");
-  rack.mesh_path = "simple_rack.obj";
+  const EnvironmentPart rack = test::NdfRackPart(data);
   Eigen::AlignedBox3d focus = rack.mesh.Bounds();
   focus.min().array() -= 0.06;
   focus.max().array() += 0.06;
@@ -136,7 +123,7 @@ TEST(ClearanceChecker, ConservativeIsNeverLessCautiousThanNominal) {
   const auto parts = MugHangingTask().environment;
   const Environment environment(parts);
   const GripperModel gripper(GripperGeometry{}, 0.004);
-  const auto grid = GridSdf::Build(environment.field(), AroundRack(parts), 0.003);
+  const auto grid = GridSdf::Build(environment.field(), test::AroundRack(parts), 0.003);
   const ClearanceChecker conservative(grid, environment.representative_points(), gripper,
                                       ClearanceMode::kConservative, 0.005);
   const ClearanceChecker nominal(grid, environment.representative_points(), gripper,
@@ -144,7 +131,7 @@ TEST(ClearanceChecker, ConservativeIsNeverLessCautiousThanNominal) {
   std::mt19937 rng(24);
   const PreparedGripper prepared = conservative.Prepare(0.03);
   for (int i = 0; i < 2000; ++i) {
-    const Eigen::Isometry3d X_WG = test::RandomPose(rng, AroundRack(parts));
+    const Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(parts));
     const double c = conservative.Clearance(prepared, X_WG), n = nominal.Clearance(prepared, X_WG);
     EXPECT_LE(c, n + 1e-12);
     EXPECT_EQ(conservative.IsClear(prepared, X_WG), c >= 0.005);

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <random>
 
-#include "core/geometry/mesh_io.h"
 #include "core/geometry/pose.h"
 #include "core/placement/exact_clearance.h"
 #include "core/sdf/environment.h"
 #include "core/sdf/grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
+#include "test_utilities/certification_scenes.h"
 #include "test_utilities/scene_builders.h"
 #include "test_utilities/test_data.h"
 
@@ -75,16 +75,6 @@ SegmentStats Certify(const std::vector<EnvironmentPart>& parts, const Eigen::Ali
   return stats;
 }
 
-Eigen::AlignedBox3d AroundRack(const std::vector<EnvironmentPart>& parts) {
-  Eigen::AlignedBox3d box;
-  for (const auto& p : parts) {
-    if (p.name != "table") box.extend(p.WorldMesh().Bounds());
-  }
-  box.min().array() -= 0.06;
-  box.max().array() += 0.06;
-  return box;
-}
-
 void Report(const char* scene, const SegmentStats& s) {
   std::printf("%s: %d segments, %d certified clear, %d refused, %d violations\n", scene, s.segments,
               s.clear, s.refused, s.violations);
@@ -92,7 +82,7 @@ void Report(const char* scene, const SegmentStats& s) {
 
 TEST(SegmentClearance, CertifiedClearSegmentsAreExactlyClearOnThePrimitiveRack) {
   const auto parts = MugHangingTask().environment;
-  const SegmentStats s = Certify(parts, AroundRack(parts), 5000, 31);
+  const SegmentStats s = Certify(parts, test::AroundRack(parts), 5000, 31);
   Report("primitive rack", s);
   EXPECT_EQ(s.violations, 0);
   EXPECT_GT(s.clear, 500) << "too few clear segments: the test would be vacuous";
@@ -101,7 +91,7 @@ TEST(SegmentClearance, CertifiedClearSegmentsAreExactlyClearOnThePrimitiveRack) 
 
 TEST(SegmentClearance, CertifiedClearSegmentsAreExactlyClearOnTheTessellatedRack) {
   const auto parts = test::AsMeshParts(MugHangingTask().environment);
-  const SegmentStats s = Certify(parts, AroundRack(MugHangingTask().environment), 2000, 32);
+  const SegmentStats s = Certify(parts, test::AroundRack(MugHangingTask().environment), 2000, 32);
   Report("tessellated rack", s);
   EXPECT_EQ(s.violations, 0);
   EXPECT_GT(s.clear, 300);
@@ -109,11 +99,7 @@ TEST(SegmentClearance, CertifiedClearSegmentsAreExactlyClearOnTheTessellatedRack
 
 TEST(SegmentClearance, CertifiedClearSegmentsAreExactlyClearOnTheNdfRack) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
-  EnvironmentPart rack;
-  rack.name = "rack";
-  rack.shape = EnvironmentPart::Shape::kMesh;
-  rack.mesh = LoadMesh(data + "/meshes/ndf_robot/simple_rack.obj");
-  rack.mesh_path = "simple_rack.obj";
+  const EnvironmentPart rack = test::NdfRackPart(data);
   Eigen::AlignedBox3d focus = rack.mesh.Bounds();
   focus.min().array() -= 0.06;
   focus.max().array() += 0.06;
