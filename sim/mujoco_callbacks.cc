@@ -12,6 +12,10 @@
 namespace placegrasp {
 namespace {
 
+// Keeps pairs that touch to within rounding (the box test and MuJoCo's narrow phase round
+// differently at dist ≈ 0) [m].
+constexpr double kSlack = 1e-6;
+
 // The half extents, in the geom's frame, of a box that contains the geom.
 Eigen::Vector3d HalfExtents(const mjModel* m, int g) {
   const mjtNum* s = m->geom_size + 3 * g;
@@ -63,7 +67,12 @@ int RejectGeomPair(const mjModel* m, mjData* d, int g1, int g2) {
                         weld2 == m->body_weldid[m->body_parentid[weld1]])) {
     return 1;
   }
-  const double margin = std::max(m->geom_margin[g1], m->geom_margin[g2]);
+  // Planes and height fields have no bounding sphere (rbound 0): MuJoCo's own tests decide.
+  if (m->geom_rbound[g1] <= 0 || m->geom_rbound[g2] <= 0) return 0;
+  const double margin =
+      (mjENABLED(mjENBL_OVERRIDE) ? m->opt.o_margin
+                                  : std::max(m->geom_margin[g1], m->geom_margin[g2])) +
+      kSlack;
   // MuJoCo's bounding sphere test (it follows the filter), first because it is cheaper.
   const Eigen::Map<const Eigen::Vector3d> p1(d->geom_xpos + 3 * g1), p2(d->geom_xpos + 3 * g2);
   const double reach = m->geom_rbound[g1] + m->geom_rbound[g2] + margin;

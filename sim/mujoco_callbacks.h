@@ -16,8 +16,9 @@ namespace placegrasp {
 ///
 /// It is installed as mjcb_contactfilter, which replaces MuJoCo's built-in filter, so it first
 /// applies the same rules (contype/conaffinity, bodies welded together, a body and its parent).
-/// The callback is process-wide; every model of ours uses it. Primitive geoms only (box,
-/// sphere, capsule, cylinder), which are all our models hold.
+/// The callback is process-wide; every model of ours uses it. Boxes, spheres, capsules and
+/// cylinders get the box test (all our models hold); planes and height fields are left to
+/// MuJoCo's own tests.
 int RejectGeomPair(const mjModel_* m, mjData_* d, int geom1, int geom2);
 
 /// MuJoCo reports a fatal error (e.g. its stack is full) through mju_user_error and, without

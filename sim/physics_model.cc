@@ -311,7 +311,12 @@ PhysicsModel::~PhysicsModel() {
 
 PhysicsState::PhysicsState(const PhysicsModel& model) : model_(model) {
   m_ = mj_copyModel(nullptr, model.model());
-  data_ = mj_makeData(m_);
+  try {
+    data_ = mj_makeData(m_);
+  } catch (...) {  // MuJoCo's errors throw (mujoco_callbacks.h)
+    mj_deleteModel(m_);
+    throw;
+  }
 }
 
 PhysicsState::~PhysicsState() {

@@ -92,7 +92,11 @@ class Trial {
   }
 
   void StepAndCheck(const Eigen::Isometry3d& target, double width, const Watch& watch) {
-    state_.Step(target, width);
+    try {
+      state_.Step(target, width);
+    } catch (const std::runtime_error& e) {  // the next Reset starts the state afresh
+      return Fail(std::string("physics error: ") + e.what());
+    }
     Record();
     Check(watch);
   }
@@ -214,7 +218,7 @@ TrialOutcome RunTrial(const Scene& scene, PhysicsState& state, const Grasp& gras
     std::deque<double> widths;  // over the last kSteadyTime
     trial.HoldUntil(g0, kCloseTime, 0.0, Watch{}, [&] {
       widths.push_back(state.FingerWidth());
-      if (state.time() - start < kSteadyTime) return false;
+      if (state.time() - start < kSteadyTime || widths.size() < 2) return false;
       widths.pop_front();
       return std::abs(widths.back() - widths.front()) < kSteadyWidth &&
              state.SqueezeForce() >= kFullSqueeze * settings.grasp_force;

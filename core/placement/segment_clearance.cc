@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/util/invalid_field.h"
 
@@ -16,6 +17,9 @@ Eigen::Isometry3d GripperSegment::At(double u) const {
 SegmentClearance CheckSegment(const ClearanceChecker& checker, const PreparedGripper& gripper,
                               const GripperSegment& segment, double resolution) {
   RequirePositive(resolution, "resolution");
+  if (!segment.X_WG.matrix().allFinite() || !segment.displacement_W.allFinite()) {
+    throw std::invalid_argument("a motion segment's pose or displacement is not finite");
+  }
   const double length = segment.displacement_W.norm();
   SegmentClearance out;
   // m(s) of bound M, recording the least bound seen.

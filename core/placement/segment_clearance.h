@@ -22,8 +22,9 @@ struct SegmentClearance {
   /// The least clearance bound over the poses evaluated (the checker's Clearance(); in
   /// conservative mode ≤ the exact clearance there).
   double clearance = std::numeric_limits<double>::infinity();
-  /// Where the check stopped refused, as u ∈ [0, 1] (NaN when clear): the first pose whose
-  /// bound is under d_safe, or the start of a stretch that passes too close to certify.
+  /// Where a refused check stopped, as u ∈ [0, 1] (NaN when clear): the first evaluated pose
+  /// whose bound is under d_safe, or the start of a stretch too close to certify. Only
+  /// [0, blocked_at] is certified; an unevaluated pose beyond it may be closer still.
   double blocked_at = std::numeric_limits<double>::quiet_NaN();
   int poses = 0;     ///< poses evaluated
   long queries = 0;  ///< field queries
@@ -44,7 +45,8 @@ struct SegmentClearance {
 /// enter the gripper's inside on the way without crossing its surface, which stays clear);
 /// the converse holds up to resolution/2 and the bound's own slack. Nominal mode uses its raw
 /// values: fast, without the guarantee.
-/// @throws std::invalid_argument when resolution is not positive and finite.
+/// @throws std::invalid_argument when resolution is not positive and finite, or the segment's
+/// pose or displacement is not finite.
 SegmentClearance CheckSegment(const ClearanceChecker& checker, const PreparedGripper& gripper,
                               const GripperSegment& segment, double resolution = 0.001);
 
