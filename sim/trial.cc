@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/grasps/held_grasp.h"
+#include "core/scene/grasp_motions.h"
 #include "sim/sentence.h"
 #include "sim/task_predicate.h"
 
@@ -183,9 +184,10 @@ TrialOutcome RunTrial(const Scene& scene, PhysicsState& state, const Grasp& gras
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   const Eigen::Isometry3d& g0 = grasp.X_WG;
   const Eigen::Isometry3d gf = GripperAtPlacement(X_WOf, scene.object.X_WO0, g0);
-  const Eigen::Isometry3d pregrasp = Shifted(g0, -motion.approach * g0.linear().col(2));
-  const Eigen::Isometry3d lifted = Shifted(g0, motion.lift * up);
-  const Eigen::Isometry3d preplace = Shifted(gf, -motion.place_leg * motion.place_direction);
+  const GraspMotions motions = MotionsOf(g0, gf, motion);  // the filter's own segments
+  const Eigen::Isometry3d pregrasp = motions.approach.X_WG;
+  const Eigen::Isometry3d lifted = motions.lift.At(1);
+  const Eigen::Isometry3d preplace = motions.place_leg.X_WG;
   const double top =
       std::max(lifted.translation().z(), preplace.translation().z()) + kTransferHeight;
   const Eigen::Isometry3d raised = Shifted(lifted, (top - lifted.translation().z()) * up);
