@@ -21,6 +21,8 @@
 #include "core/io/atomic_file.h"
 #include "core/placement/discrete_search.h"
 #include "core/placement/exact_clearance.h"
+#include "core/placement/segment_clearance.h"
+#include "core/scene/grasp_motions.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/sdf/cubic_grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
@@ -60,6 +62,46 @@ PairMap FullMap(const std::vector<Grasp>& grasps, const std::vector<Placement>& 
   map.seconds = SecondsSince(start);
   map.queries = std::accumulate(queries.begin(), queries.end(), 0L);
   return map;
+}
+
+// The motion checks (core/placement/segment_clearance.h) over the same map, which the filter
+// does not run yet (issue 19): the approach and the lift per grasp, the place leg and the
+// retreat per pair clear at g_f (the retreat with the gripper at the grasp's width).
+nlohmann::json MotionFigures(const Scene& scene, const std::vector<Grasp>& grasps,
+                             const std::vector<Placement>& placements,
+                             const ClearanceChecker& checker, const PairMap& map) {
+  const size_t n = grasps.size();
+  std::vector<char> approach(n), lift(n);
+  std::vector<long> clear_pairs(n), leg_blocked(n), retreat_blocked(n);
+  const auto start = Clock::now();
+  tbb::parallel_for(size_t{0}, n, [&](size_t g) {
+    const PreparedGripper gripper = checker.Prepare(grasps[g].width);
+    const HeldGrasp held(scene.object.X_WO0, grasps[g].X_WG);
+    const GraspMotions pick = MotionsOf(grasps[g].X_WG, grasps[g].X_WG, scene.motion);
+    approach[g] = !CheckSegment(checker, gripper, pick.approach).clear;
+    lift[g] = !CheckSegment(checker, gripper, pick.lift).clear;
+    for (size_t p = 0; p < placements.size(); ++p) {
+      if (!map.clear[g * placements.size() + p]) continue;
+      ++clear_pairs[g];
+      const GraspMotions m =
+          MotionsOf(grasps[g].X_WG, held.GripperAt(placements[p].X_WOf), scene.motion);
+      if (!CheckSegment(checker, gripper, m.place_leg).clear) {
+        ++leg_blocked[g];
+      } else if (!CheckSegment(checker, gripper, m.retreat).clear) {
+        ++retreat_blocked[g];
+      }
+    }
+  });
+  const double seconds = SecondsSince(start);
+  const auto sum = [](const auto& v) { return std::accumulate(v.begin(), v.end(), 0L); };
+  const double pairs = std::max(1L, sum(clear_pairs));
+  return {{"seconds", seconds},
+          {"over_full_map", seconds / map.seconds},
+          {"grasps_blocked_on_approach", sum(approach) / double(n)},
+          {"grasps_blocked_on_lift", sum(lift) / double(n)},
+          {"clear_pairs", sum(clear_pairs)},
+          {"clear_pairs_blocked_on_place_leg", sum(leg_blocked) / pairs},
+          {"clear_pairs_blocked_on_retreat", sum(retreat_blocked) / pairs}};
 }
 
 // Queries per second of a field at `points`, in parallel.
@@ -233,6 +275,8 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
 
   const PairMap conservative = FullMap(grasps, placements, scene.object.X_WO0, *run->checker);
   const PairMap nominal = FullMap(grasps, placements, scene.object.X_WO0, *nominal_run.checker);
+  const nlohmann::json motion =
+      MotionFigures(scene, grasps, placements, *run->checker, conservative);
   const DiscreteSearch search(placements);
   auto start = Clock::now();
   (void)FilterGrasps(grasps, scene.object.X_WO0, *run->checker, search);
@@ -293,7 +337,8 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
            std::count(conservative.clear.begin(), conservative.clear.end(), 1)},
           {"nominal_clear_pairs", std::count(nominal.clear.begin(), nominal.clear.end(), 1)},
           {"pair_checks_per_s", pairs / conservative.seconds},
-          {"sdf_lookups_per_pair", static_cast<double>(conservative.queries) / pairs}};
+          {"sdf_lookups_per_pair", static_cast<double>(conservative.queries) / pairs},
+          {"motion_checks", motion}};
 }
 
 void PrintMapFigures(const nlohmann::json& m) {
@@ -315,6 +360,16 @@ void PrintMapFigures(const nlohmann::json& m) {
               m["false_feasible_conservative"].get<int>());
   std::printf("%-34s %.3g /s (%.1f lookups a pair)\n", "pair checks",
               m["pair_checks_per_s"].get<double>(), m["sdf_lookups_per_pair"].get<double>());
+  const nlohmann::json& motion = m["motion_checks"];
+  std::printf("%-34s %.3f s (%.2fx the full map)\n", "motion checks (not in the filter)",
+              motion["seconds"].get<double>(), motion["over_full_map"].get<double>());
+  std::printf(
+      "%-34s approach %.1f%%, lift %.1f%% of grasps; place leg %.1f%%, retreat %.1f%% "
+      "of clear pairs\n",
+      "  blocked", 100 * motion["grasps_blocked_on_approach"].get<double>(),
+      100 * motion["grasps_blocked_on_lift"].get<double>(),
+      100 * motion["clear_pairs_blocked_on_place_leg"].get<double>(),
+      100 * motion["clear_pairs_blocked_on_retreat"].get<double>());
 }
 
 int Run(const Arguments& a) {
