@@ -151,9 +151,9 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
   // Environment: static bodies (not the world body's geoms, which MuJoCo tests against every
   // geom of every body), a mesh's pieces in clusters (piece_clusters.h).
   std::vector<std::string> static_bodies, object_bodies;
-  const auto static_body = [&](const std::string& name) {
+  const auto static_body = [&](const std::string& name, const std::string& geoms) {
     static_bodies.push_back(name);
-    return "<body name=\"" + name + "\">\n";
+    return "<body name=\"" + name + "\">\n" + geoms + "</body>\n";
   };
   for (size_t i = 0; i < scene.environment.size(); ++i) {
     const EnvironmentPart& part = scene.environment[i];
@@ -162,21 +162,24 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
     const std::string env_friction = env_friction_of(part);
     switch (part.shape) {
       case EnvironmentPart::Shape::kBox:
-        xml << static_body(prefix + "body")
-            << BoxGeom(prefix + "0", part.X_WP, part.size, env_friction);
+        xml << static_body(prefix + "body",
+                           BoxGeom(prefix + "0", part.X_WP, part.size, env_friction));
         break;
       case EnvironmentPart::Shape::kSphere:
-        xml << static_body(prefix + "body") << "<geom name=\"" << prefix
-            << "0\" type=\"sphere\" size=\"" << part.radius << "\" " << pose << " " << env_friction
-            << "/>\n";
+        xml << static_body(prefix + "body", "<geom name=\"" + prefix +
+                                                "0\" type=\"sphere\" size=\"" +
+                                                Numbers(&part.radius, 1) + "\" " + pose + " " +
+                                                env_friction + "/>\n");
         break;
       case EnvironmentPart::Shape::kCylinder:
-      case EnvironmentPart::Shape::kCapsule:
-        xml << static_body(prefix + "body") << "<geom name=\"" << prefix << "0\" type=\""
-            << (part.shape == EnvironmentPart::Shape::kCylinder ? "cylinder" : "capsule")
-            << "\" size=\"" << part.radius << " " << 0.5 * part.length << "\" " << pose << " "
-            << env_friction << "/>\n";
+      case EnvironmentPart::Shape::kCapsule: {
+        const double size[2] = {part.radius, 0.5 * part.length};
+        const char* type = part.shape == EnvironmentPart::Shape::kCylinder ? "cylinder" : "capsule";
+        xml << static_body(prefix + "body", "<geom name=\"" + prefix + "0\" type=\"" + type +
+                                                "\" size=\"" + Numbers(size, 2) + "\" " + pose +
+                                                " " + env_friction + "/>\n");
         break;
+      }
       case EnvironmentPart::Shape::kMesh:
       case EnvironmentPart::Shape::kField: {
         // Mesh parts are in their frame; field parts' meshes are in world (X_WP is identity).
@@ -185,18 +188,17 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
         const std::vector<std::vector<int>> clusters =
             ClusterPieces(boxes, BalancedClusterSize(boxes.size()));
         for (size_t c = 0; c < clusters.size(); ++c) {
-          xml << static_body(prefix + "c" + std::to_string(c));
+          std::string geoms;
           for (int k : clusters[c]) {
-            xml << BoxGeom(prefix + std::to_string(k),
-                           part.X_WP * Eigen::Translation3d(boxes[k].centre), boxes[k].size,
-                           env_friction);
+            geoms += BoxGeom(prefix + std::to_string(k),
+                             part.X_WP * Eigen::Translation3d(boxes[k].centre), boxes[k].size,
+                             env_friction);
           }
-          xml << "</body>\n";
+          xml << static_body(prefix + "c" + std::to_string(c), geoms);
         }
-        continue;
+        break;
       }
     }
-    xml << "</body>\n";
   }
 
   // The object: a free body of box pieces, its clusters after the first in child bodies welded
@@ -209,18 +211,22 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
                                       " 0.005 0.0001\"";
   const std::vector<std::vector<int>> clusters =
       ClusterPieces(object_pieces_, BalancedClusterSize(object_pieces_.size()));
-  for (size_t c = 0; c < clusters.size(); ++c) {
-    const std::string name = c == 0 ? "object" : "object_c" + std::to_string(c);
-    object_bodies.push_back(name);
-    xml << "<body name=\"" << name << "\" "
-        << (c == 0 ? PoseAttributes(scene.object.X_WO0) + ">\n<freejoint/>\n" : ">\n");
-    for (int k : clusters[c]) {
-      xml << BoxGeom("obj_" + std::to_string(k),
-                     Eigen::Isometry3d(Eigen::Translation3d(object_pieces_[k].centre)),
-                     object_pieces_[k].size, object_material);
+  const auto object_geoms = [&](const std::vector<int>& cluster) {
+    std::string geoms;
+    for (int k : cluster) {
+      geoms += BoxGeom("obj_" + std::to_string(k),
+                       Eigen::Isometry3d(Eigen::Translation3d(object_pieces_[k].centre)),
+                       object_pieces_[k].size, object_material);
     }
-    if (c == 0) continue;  // the object's body closes after its children
-    xml << "</body>\n";
+    return geoms;
+  };
+  object_bodies.push_back("object");
+  xml << "<body name=\"object\" " << PoseAttributes(scene.object.X_WO0) << ">\n<freejoint/>\n"
+      << object_geoms(clusters[0]);
+  for (size_t c = 1; c < clusters.size(); ++c) {
+    object_bodies.push_back("object_c" + std::to_string(c));
+    xml << "<body name=\"" << object_bodies.back() << "\">\n"
+        << object_geoms(clusters[c]) << "</body>\n";
   }
   xml << "</body>\n";
 

@@ -4,7 +4,11 @@
 #include <vector>
 
 #include "core/geometry/mesh_io.h"
+#include "core/placement/clearance.h"
+#include "core/placement/exact_clearance.h"
 #include "core/scene/scene.h"
+#include "core/sdf/environment.h"
+#include "core/sdf/grid_sdf.h"
 
 namespace placegrasp::test {
 
@@ -28,5 +32,24 @@ inline EnvironmentPart NdfRackPart(const std::string& data) {
   rack.mesh_path = "simple_rack.obj";
   return rack;
 }
+
+/// What the certification tests check against: the Panda preset's gripper (4 mm samples), the
+/// conservative checker on a 2 mm grid over `focus` grown by `margin`, and FCL's exact
+/// clearance of the same parts.
+struct CertificationScene {
+  CertificationScene(const std::vector<EnvironmentPart>& parts, const Eigen::AlignedBox3d& focus,
+                     double margin, double d_safe)
+      : environment(parts),
+        checker(GridSdf::Build(
+                    environment.field(),
+                    Eigen::AlignedBox3d(focus.min().array() - margin, focus.max().array() + margin),
+                    0.002),
+                environment.representative_points(), gripper, ClearanceMode::kConservative, d_safe),
+        exact(parts) {}
+  GripperModel gripper{GripperGeometry::FromPreset("franka_panda"), 0.004};
+  Environment environment;
+  ClearanceChecker checker;
+  ExactClearance exact;
+};
 
 }  // namespace placegrasp::test

@@ -28,15 +28,10 @@ struct CertificationStats {
 CertificationStats Certify(const std::vector<EnvironmentPart>& parts,
                            const Eigen::AlignedBox3d& focus, int poses, unsigned seed) {
   const double d_safe = 0.005;
-  const GripperModel gripper(GripperGeometry::FromPreset("franka_panda"), 0.004);
-  const Environment environment(parts);
-  Eigen::AlignedBox3d region = focus;
-  region.min().array() -= 0.12;
-  region.max().array() += 0.12;
-  const auto grid = GridSdf::Build(environment.field(), region, 0.002);
-  const ClearanceChecker checker(grid, environment.representative_points(), gripper,
-                                 ClearanceMode::kConservative, d_safe);
-  const ExactClearance exact(parts);
+  const test::CertificationScene scene(parts, focus, 0.12, d_safe);
+  const GripperModel& gripper = scene.gripper;
+  const ClearanceChecker& checker = scene.checker;
+  const ExactClearance& exact = scene.exact;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> width(0.0, gripper.geometry().max_opening);
   CertificationStats stats;
@@ -83,10 +78,7 @@ TEST(ClearanceChecker, ConservativeClearImpliesExactMeshToMeshClearance) {
 TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceOnTheNdfRack) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
   const EnvironmentPart rack = test::NdfRackPart(data);
-  Eigen::AlignedBox3d focus = rack.mesh.Bounds();
-  focus.min().array() -= 0.06;
-  focus.max().array() += 0.06;
-  const CertificationStats s = Certify({rack}, focus, 10000, 23);
+  const CertificationStats s = Certify({rack}, test::AroundRack({rack}), 10000, 23);
   EXPECT_EQ(s.violations, 0);
   EXPECT_GT(s.clear, 1000);
   std::printf("NDF rack mesh: %d poses, %d clear, tightest margin %.5f m\n", s.poses, s.clear,

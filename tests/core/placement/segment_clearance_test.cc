@@ -6,9 +6,7 @@
 #include <random>
 
 #include "core/geometry/pose.h"
-#include "core/placement/exact_clearance.h"
 #include "core/sdf/environment.h"
-#include "core/sdf/grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "test_utilities/certification_scenes.h"
 #include "test_utilities/scene_builders.h"
@@ -28,15 +26,10 @@ struct SegmentStats {
 // d_safe allows, at least 0.2 mm), and no traced pose may come closer than d_safe.
 SegmentStats Certify(const std::vector<EnvironmentPart>& parts, const Eigen::AlignedBox3d& focus,
                      int segments, unsigned seed) {
-  const GripperModel gripper(GripperGeometry::FromPreset("franka_panda"), 0.004);
-  const Environment environment(parts);
-  Eigen::AlignedBox3d region = focus;
-  region.min().array() -= 0.25;
-  region.max().array() += 0.25;
-  const auto grid = GridSdf::Build(environment.field(), region, 0.002);
-  const ClearanceChecker checker(grid, environment.representative_points(), gripper,
-                                 ClearanceMode::kConservative, kDSafe);
-  const ExactClearance exact(parts);
+  const test::CertificationScene scene(parts, focus, 0.25, kDSafe);
+  const GripperModel& gripper = scene.gripper;
+  const ClearanceChecker& checker = scene.checker;
+  const ExactClearance& exact = scene.exact;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> width(0.0, gripper.geometry().max_opening);
   std::uniform_real_distribution<double> length(0.02, 0.15), unit(-1, 1);
@@ -100,10 +93,7 @@ TEST(SegmentClearance, CertifiedClearSegmentsAreExactlyClearOnTheTessellatedRack
 TEST(SegmentClearance, CertifiedClearSegmentsAreExactlyClearOnTheNdfRack) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
   const EnvironmentPart rack = test::NdfRackPart(data);
-  Eigen::AlignedBox3d focus = rack.mesh.Bounds();
-  focus.min().array() -= 0.06;
-  focus.max().array() += 0.06;
-  const SegmentStats s = Certify({rack}, focus, 3000, 33);
+  const SegmentStats s = Certify({rack}, test::AroundRack({rack}), 3000, 33);
   Report("NDF rack mesh", s);
   EXPECT_EQ(s.violations, 0);
   EXPECT_GT(s.clear, 300);
