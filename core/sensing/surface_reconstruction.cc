@@ -6,6 +6,7 @@
 #include <CGAL/IO/facets_in_complex_2_to_triangle_mesh.h>
 #include <CGAL/Implicit_surface_3.h>
 #include <CGAL/Poisson_reconstruction_function.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_default_triangulation_3.h>
 #include <CGAL/compute_average_spacing.h>
@@ -17,11 +18,13 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -72,6 +75,97 @@ using CholmodSolver =
     PoissonLinearSolver<Eigen::CholmodSupernodalLLT<SymmetricMatrix::EigenType, Eigen::Lower>>;
 using IterativeSolver =
     PoissonLinearSolver<Eigen::ConjugateGradient<SymmetricMatrix::EigenType, Eigen::Lower>>;
+
+using Triangulation = CGAL::Surface_mesh_default_triangulation_3;
+
+// CGAL's mesher grows the surface from points it finds on random rays out of one inner point,
+// drawn from a generator seeded by the clock: a body that no ray meets first is left out (the
+// sphere of the sensing test, in one CI run). So every scanned body gets seeds, the level set's
+// crossings beside the input points on a grid of 10 spacings, and the generator a fixed seed.
+void SeedEveryBody(const PoissonFunction& function, std::vector<PointWithNormal> points,
+                   double spacing, Triangulation* triangulation) {
+  const auto params = CGAL::parameters::point_map(PointMap()).normal_map(NormalMap());
+  points.erase(CGAL::grid_simplify_point_set(points, 10 * spacing, params), points.end());
+  const auto value = [&](const Eigen::Vector3d& x) { return function(Point(x.x(), x.y(), x.z())); };
+  for (const auto& [p, n] : points) {
+    const Eigen::Vector3d normal(n.x(), n.y(), n.z());
+    if (!(normal.norm() > 0)) continue;
+    const Eigen::Vector3d centre(p.x(), p.y(), p.z()), step = 3 * spacing * normal.normalized();
+    Eigen::Vector3d inside = centre - step, outside = centre + step;
+    if (!(value(inside) < 0 && value(outside) > 0)) continue;
+    for (int i = 0; i < 40; ++i) {
+      const Eigen::Vector3d middle = 0.5 * (inside + outside);
+      (value(middle) < 0 ? inside : outside) = middle;
+    }
+    const Eigen::Vector3d seed = 0.5 * (inside + outside);
+    triangulation->insert(Point(seed.x(), seed.y(), seed.z()));
+  }
+}
+
+// Far from every input point the Poisson function has no data: a partial scan's function drifts
+// through its level there, and the mesher finds sheets that bound nothing that was seen (half of
+// the sensing test's facets, all 9 cm or more from the scan, and not the same from run to run).
+// A facet is kept when it lies in a cell of kScanReach spacings next to one holding a point.
+constexpr double kScanReach = 20;
+
+class ScanNeighbourhood {
+ public:
+  ScanNeighbourhood(const std::vector<PointWithNormal>& points, double cell) : cell_(cell) {
+    for (const auto& [p, n] : points) {
+      const Eigen::Vector3i c = CellOf(Eigen::Vector3d(p.x(), p.y(), p.z()));
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dz = -1; dz <= 1; ++dz) cells_.insert(Key(c + Eigen::Vector3i(dx, dy, dz)));
+        }
+      }
+    }
+  }
+  bool Contains(const Eigen::Vector3d& x) const { return cells_.count(Key(CellOf(x))) > 0; }
+
+ private:
+  Eigen::Vector3i CellOf(const Eigen::Vector3d& x) const {
+    return (x / cell_).array().floor().cast<int>();
+  }
+  static uint64_t Key(const Eigen::Vector3i& c) {
+    constexpr int kBits = 21;  // ±2^20 cells an axis: a kilometre at a millimetre
+    const auto field = [](int v) {
+      return static_cast<uint64_t>(v + (1 << (kBits - 1))) & ((1u << kBits) - 1);
+    };
+    return field(c.x()) | field(c.y()) << kBits | field(c.z()) << (2 * kBits);
+  }
+  double cell_;
+  std::unordered_set<uint64_t> cells_;
+};
+
+// Keeps the vertices some face uses, in their order.
+void DropUnusedVertices(TriangleMesh* mesh) {
+  std::vector<int> index(mesh->vertices.size(), -1);
+  for (const Eigen::Vector3i& face : mesh->faces) {
+    for (int k = 0; k < 3; ++k) index[face[k]] = 0;
+  }
+  std::vector<Eigen::Vector3d> used;
+  for (size_t i = 0; i < index.size(); ++i) {
+    if (index[i] < 0) continue;
+    index[i] = static_cast<int>(used.size());
+    used.push_back(mesh->vertices[i]);
+  }
+  for (Eigen::Vector3i& face : mesh->faces) {
+    for (int k = 0; k < 3; ++k) face[k] = index[face[k]];
+  }
+  mesh->vertices = std::move(used);
+}
+
+// Sets CGAL's default generator to a fixed seed for one scope and restores it after.
+class FixedCgalRandom {
+ public:
+  FixedCgalRandom() : saved_(CGAL::get_default_random()) {
+    CGAL::get_default_random() = CGAL::Random(0);
+  }
+  ~FixedCgalRandom() { CGAL::get_default_random() = saved_; }
+
+ private:
+  CGAL::Random saved_;
+};
 
 }  // namespace
 
@@ -163,7 +257,6 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
   }
 
   start = std::chrono::steady_clock::now();
-  using Triangulation = CGAL::Surface_mesh_default_triangulation_3;
   using Complex = CGAL::Surface_mesh_complex_2_in_triangulation_3<Triangulation>;
   using Surface = CGAL::Implicit_surface_3<Kernel, PoissonFunction>;
   const Point inner = function.get_inner_point();
@@ -175,7 +268,9 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
   CGAL::Surface_mesh_default_criteria_3<Triangulation> criteria(
       options.angle, options.radius * r.spacing, options.distance * r.spacing);
   Triangulation triangulation;
+  SeedEveryBody(function, points, r.spacing, &triangulation);
   Complex complex(triangulation);
+  const FixedCgalRandom fixed_random;
   // CGAL's own choice in poisson_surface_reconstruction_delaunay: Manifold_tag can refine
   // without end where partial scans leave the level set non-manifold (measured on a scan of a
   // floor plate), while this tag leaves boundary edges there.
@@ -194,6 +289,7 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
   r.mesh_seconds = SecondsSince(start);
   bar.Advance();
 
+  const ScanNeighbourhood near_scan(points, kScanReach * r.spacing);
   TriangleMesh mesh;
   std::vector<int> index(output.number_of_vertices() + output.number_of_removed_vertices(), -1);
   for (const auto v : output.vertices()) {
@@ -213,6 +309,7 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
     Eigen::Vector3i face(corner[0], corner[1], corner[2]);
     const Eigen::Vector3d a = mesh.vertices[face[0]], b = mesh.vertices[face[1]],
                           c = mesh.vertices[face[2]];
+    if (!near_scan.Contains((a + b + c) / 3.0)) continue;
     const Eigen::Vector3d normal = (b - a).cross(c - a);
     if (normal.norm() > 0) {
       const Eigen::Vector3d centre = (a + b + c) / 3.0,
@@ -227,6 +324,16 @@ TriangleMesh ReconstructSurface(const PointCloud& cloud, const PoissonOptions& o
   if (mesh.faces.empty()) {
     throw std::invalid_argument(what + ": Poisson reconstruction produced no surface");
   }
+  DropUnusedVertices(&mesh);
+  // The complex lists its facets in memory order: a canonical order makes the mesh repeatable.
+  for (Eigen::Vector3i& face : mesh.faces) {
+    int first;
+    face.minCoeff(&first);
+    face = Eigen::Vector3i(face[first], face[(first + 1) % 3], face[(first + 2) % 3]);
+  }
+  std::sort(mesh.faces.begin(), mesh.faces.end(), [](const auto& a, const auto& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  });
   return mesh;
 }
 

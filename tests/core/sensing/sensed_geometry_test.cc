@@ -130,6 +130,22 @@ TEST(BuildSensedEnvironment, PoissonReconstructsTheSameBodies) {
         scene.sphere_radius * Eigen::Vector3d(0.6 * std::cos(a), 0.6 * std::sin(a), 0.8);
     EXPECT_NEAR(field.Distance(p), 0.0, 0.003) << p.transpose();
   }
+  // CGAL's mesher draws its initial points at random: the same views give the same mesh.
+  const EnvironmentPart again = BuildSensedEnvironment(Views(scene, 0.0), options);
+  EXPECT_EQ(again.mesh.vertices, part.mesh.vertices);
+  EXPECT_EQ(again.mesh.faces, part.mesh.faces);
+  {
+    std::cerr << again.mesh.faces.size() << " vs " << part.mesh.faces.size() << "\n";
+    int shown = 0;
+    for (size_t i = 0; i < std::min(again.mesh.faces.size(), part.mesh.faces.size()) && shown < 6;
+         ++i)
+      if (again.mesh.faces[i] != part.mesh.faces[i]) {
+        std::cerr << "DIFF " << i << ": " << again.mesh.faces[i].transpose() << " | "
+                  << part.mesh.faces[i].transpose() << " at "
+                  << part.mesh.vertices[part.mesh.faces[i][0]].transpose() << "\n";
+        ++shown;
+      }
+  }
 }
 
 TEST(BuildSensedEnvironment, RefusesWhatItCannotFuse) {
