@@ -22,7 +22,7 @@
 #include "core/placement/discrete_search.h"
 #include "core/placement/exact_clearance.h"
 #include "core/placement/segment_clearance.h"
-#include "core/scene/grasp_motions.h"
+#include "core/placement/grasp_motions.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/sdf/cubic_grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"

@@ -50,6 +50,7 @@ struct EnumArguments {
   std::string mode = ToString(ClearanceMode::kConservative);
   std::string objective = ToString(PlacementProblemOptions{}.objective);
   std::string solver_field = ToString(SolverField::kCubic);
+  std::optional<std::string> motion;  // unset: the scene's
 };
 
 void AddSolverOptions(CLI::App* command, MethodSettings* m, EnumArguments* e) {
@@ -76,12 +77,16 @@ void AddSettingsOptions(CLI::App* command, FilterSettings* s, EnumArguments* e, 
   command->add_option("--d-safe", s->d_safe, "clearance margin in metres (overrides the scene)");
   command->add_option("--step-linear", s->step_linear, "step of every linear factor [m]");
   command->add_option("--step-angle", s->step_angle, "step of every rotation factor [rad]");
+  command->add_option("--motion", e->motion,
+                      "certify the approach, lift, place leg and retreat (checked), or only g0 "
+                      "and g_f (none); default: the scene's `motion:`");
   command->add_flag("--quiet", *quiet, "no progress bars");
 }
 
 void ApplyEnums(const EnumArguments& e, bool quiet, FilterSettings* s, MethodSettings* m) {
   s->mode = FieldValue(kClearanceModeNames, e.mode, "mode");
   s->progress = !quiet;
+  if (e.motion) s->motion = FieldValue(kMotionModeNames, *e.motion, "motion");
   m->problem.objective = FieldValue(kPlacementObjectiveNames, e.objective, "objective");
   m->field = FieldValue(kSolverFieldNames, e.solver_field, "solver_field");
 }
@@ -94,31 +99,35 @@ struct FilterArguments {
 };
 
 void PrintSummary(const FilterRun& run) {
-  long feasible = 0, pick = 0, place = 0;
-  for (const auto& d : run.filter.decisions) {
-    feasible += d.verdict == GraspVerdict::kOk;
-    pick += d.verdict == GraspVerdict::kPickCollision;
-    place += d.verdict == GraspVerdict::kNoFeasiblePlacement;
+  std::printf("%-32s %ld\n", "grasps", static_cast<long>(run.grasps.size()));
+  std::printf("%-32s %ld\n", "placements per grasp", static_cast<long>(run.placements.size()));
+  for (const auto& [verdict, name] : kGraspVerdictNames) {
+    const long count = std::count_if(run.filter.decisions.begin(), run.filter.decisions.end(),
+                                     [&](const GraspDecision& d) { return d.verdict == verdict; });
+    const bool two_pose_reason = verdict == GraspVerdict::kPickCollision ||
+                                 verdict == GraspVerdict::kNoFeasiblePlacement;
+    if (verdict == GraspVerdict::kOk) {
+      std::printf("%-32s %ld\n", "feasible (ok)", count);
+    } else if (two_pose_reason || run.motions) {
+      std::printf("%-32s %ld\n", ("rejected: " + std::string(name)).c_str(), count);
+    }
   }
-  std::printf("%-28s %ld\n", "grasps", static_cast<long>(run.grasps.size()));
-  std::printf("%-28s %ld\n", "placements per grasp", static_cast<long>(run.placements.size()));
-  std::printf("%-28s %ld\n", "feasible (ok)", feasible);
-  std::printf("%-28s %ld\n", "rejected: pick_collision", pick);
-  std::printf("%-28s %ld\n", "rejected: no placement", place);
+  std::printf("%-32s %s\n", "motions",
+              run.motions ? "approach, lift, place leg, retreat certified" : "none (g0 and g_f)");
   if (run.filter.selected >= 0) {
     const Grasp& g = run.grasps[run.filter.selected];
-    std::printf("%-28s grasp %d (quality %.3f, width %.4f m)\n", "selected", g.id, g.quality,
+    std::printf("%-32s grasp %d (quality %.3f, width %.4f m)\n", "selected", g.id, g.quality,
                 g.width);
   } else {
-    std::printf("%-28s none (no grasp is task-feasible)\n", "selected");
+    std::printf("%-32s none (no grasp is task-feasible)\n", "selected");
   }
-  std::printf("%-28s %s, d_safe %.4f m\n", "clearance", ToString(run.mode), run.d_safe);
+  std::printf("%-32s %s, d_safe %.4f m\n", "clearance", ToString(run.mode), run.d_safe);
   if (run.grid) {
     const auto& dims = run.grid->lattice().dims;
-    std::printf("%-28s %d x %d x %d at %.4f m, %.2f s\n", "sdf grid", dims.x(), dims.y(), dims.z(),
+    std::printf("%-32s %d x %d x %d at %.4f m, %.2f s\n", "sdf grid", dims.x(), dims.y(), dims.z(),
                 run.grid->lattice().voxel, run.grid_seconds);
   }
-  std::printf("%-28s %.3f s (total %.3f s)\n", "filter", run.filter.seconds, run.total_seconds);
+  std::printf("%-32s %.3f s (total %.3f s)\n", "filter", run.filter.seconds, run.total_seconds);
 }
 
 void WriteRunOutputs(const Scene& scene, const FilterRun& run, const std::string& result_path,
@@ -228,7 +237,7 @@ int RunGraspsCommand(GraspsArguments a) {
   a.request.progress = !a.quiet;
   const GraspsRun run = ProposeGrasps(a.request);
   const GraspSource& source = run.scene.grasps;
-  std::printf("%-28s %zu of %d requested (%s)\n", "grasps", run.grasps.size(), source.count,
+  std::printf("%-32s %zu of %d requested (%s)\n", "grasps", run.grasps.size(), source.count,
               source.file.empty() ? source.detector.c_str() : source.file.c_str());
   if (run.report.views.empty()) {
     for (const auto& [name, n] : run.by_source) std::printf("  %-26s %d\n", name.c_str(), n);
@@ -240,10 +249,10 @@ int RunGraspsCommand(GraspsArguments a) {
         v.name.c_str(), v.chosen, v.planar, v.examined, v.below_support, v.holds_seen_point,
         v.failed_verification);
   }
-  std::printf("%-28s", "parts");
+  std::printf("%-32s", "parts");
   for (const auto& [name, n] : run.by_part) std::printf(" %s %d", name.c_str(), n);
   const auto ok = run.by_verdict.find("ok");
-  std::printf("\n%-28s %d of %zu pass (exact mesh, friction %.2f)", "antipodal check",
+  std::printf("\n%-32s %d of %zu pass (exact mesh, friction %.2f)", "antipodal check",
               ok == run.by_verdict.end() ? 0 : ok->second, run.grasps.size(), source.friction);
   for (const auto& [name, n] : run.by_verdict) {
     if (name != "ok") std::printf(", %s %d", name.c_str(), n);

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "core/grasps/held_grasp.h"
-#include "core/scene/grasp_motions.h"
+#include "core/placement/grasp_motions.h"
 #include "sim/sentence.h"
 #include "sim/task_predicate.h"
 
@@ -27,7 +27,6 @@ constexpr double kRestTime = 0.3;         // settled: at rest this long [s]
 constexpr double kCaught = 0.5;  // caught: the object's motion within this much of the retreat's
 constexpr double kTransferHeight = 0.08;  // the transfer's rise above both ends [m]
 constexpr double kBlocked = 0.001;        // stopped this far short of x_f on the leg [m]
-constexpr double kReleaseMargin = 0.02;   // the fingers open this much wider than the grasp [m]
 
 double Angle(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle(); }
 
@@ -295,8 +294,8 @@ TrialOutcome RunTrial(const Scene& scene, PhysicsState& state, const Grasp& gras
           (stalled ? "; the wrist reached its force limit" : ""));
     }
   }
-  // Open: 2 cm wider than the grasp (within the stroke), so the fingers let go cleanly.
-  const double release = std::min(scene.gripper.max_opening, width + kReleaseMargin);
+  // Open by motion.release (within the stroke), so the fingers let go cleanly.
+  const double release = ReleaseWidth(width, scene.gripper.max_opening, motion);
   if (!trial.failure()) {
     trial.Begin(TrialStage::kOpen);
     trial.HoldUntil(state.HandPose(), kOpenTime, release, Watch{},

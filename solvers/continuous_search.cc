@@ -32,8 +32,16 @@ SearchOutcome ContinuousSearch::Search(const PickedGrasp& picked) const {
   out.placements_checked = r.iterations;
   out.sdf_queries = r.sdf_evaluations;
   if (r.feasible()) {
-    out.witness = Witness{-1, r.theta, problem.ObjectPose(r.theta), problem.GripperPose(r.theta),
-                          r.clearance};
+    Witness witness{-1, r.theta, problem.ObjectPose(r.theta), problem.GripperPose(r.theta),
+                    r.clearance};
+    // The segments are verified, not constrained: a blocked one rejects the solver's answer.
+    if (MotionsClear(picked, &witness, &out)) {
+      out.witness = witness;
+    } else {
+      out.status = SearchStatus::kRejectedByVerification;
+      out.message = std::string("the solver's placement is clear but its ") +
+                    (out.blocked_legs > 0 ? "place leg" : "retreat") + " is blocked";
+    }
   }
   return out;
 }

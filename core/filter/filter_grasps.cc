@@ -10,7 +10,8 @@ namespace placegrasp {
 namespace {
 
 GraspDecision DecideGrasp(const Grasp& grasp, const Eigen::Isometry3d& X_WO0,
-                          const ClearanceChecker& checker, const PlacementSearch& search) {
+                          const ClearanceChecker& checker, const PlacementSearch& search,
+                          const MotionChecker* motions) {
   GraspDecision decision;
   const PreparedGripper gripper = checker.Prepare(grasp.width);
   decision.pick_clearance = checker.Clearance(gripper, grasp.X_WG, &decision.pick_queries);
@@ -18,12 +19,36 @@ GraspDecision DecideGrasp(const Grasp& grasp, const Eigen::Isometry3d& X_WO0,
     decision.verdict = GraspVerdict::kPickCollision;
     return decision;
   }
+  std::optional<PreparedGripper> released;
+  if (motions) {
+    decision.approach = motions->Approach(gripper, grasp.X_WG);
+    decision.pick_queries += decision.approach->queries;
+    if (!decision.approach->clear) {
+      decision.verdict = GraspVerdict::kApproachCollision;
+      return decision;
+    }
+    decision.lift = motions->Lift(gripper, grasp.X_WG);
+    decision.pick_queries += decision.lift->queries;
+    if (!decision.lift->clear) {
+      decision.verdict = GraspVerdict::kLiftCollision;
+      return decision;
+    }
+    released = motions->Released(grasp.width);
+  }
   const auto start = std::chrono::steady_clock::now();
-  decision.search = search.Search(PickedGrasp{grasp, X_WO0, checker, gripper});
+  decision.search = search.Search(
+      PickedGrasp{grasp, X_WO0, checker, gripper, motions, released ? &*released : nullptr});
   decision.search.seconds = SecondsSince(start);
   decision.searched = true;
-  decision.verdict =
-      decision.search.feasible() ? GraspVerdict::kOk : GraspVerdict::kNoFeasiblePlacement;
+  if (decision.search.feasible()) {
+    decision.verdict = GraspVerdict::kOk;
+  } else if (decision.search.blocked_retreats > 0) {
+    decision.verdict = GraspVerdict::kRetreatCollision;
+  } else if (decision.search.blocked_legs > 0) {
+    decision.verdict = GraspVerdict::kPlaceLegCollision;
+  } else {
+    decision.verdict = GraspVerdict::kNoFeasiblePlacement;
+  }
   return decision;
 }
 
@@ -42,13 +67,13 @@ int SelectMaxQuality(const std::vector<Grasp>& grasps,
 
 FilterResult FilterGrasps(const std::vector<Grasp>& grasps, const Eigen::Isometry3d& X_WO0,
                           const ClearanceChecker& checker, const PlacementSearch& search,
-                          ProgressBar* progress) {
+                          const MotionChecker* motions, ProgressBar* progress) {
   if (!search.available()) throw std::invalid_argument(search.unavailable_reason());
   const auto start = std::chrono::steady_clock::now();
   FilterResult result;
   result.decisions.resize(grasps.size());
   const auto decide = [&](size_t i) {
-    result.decisions[i] = DecideGrasp(grasps[i], X_WO0, checker, search);
+    result.decisions[i] = DecideGrasp(grasps[i], X_WO0, checker, search, motions);
     if (progress) progress->Advance();
   };
   if (search.thread_safe()) {

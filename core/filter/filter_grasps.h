@@ -10,20 +10,36 @@
 
 namespace placegrasp {
 
-/// Why a grasp was kept or rejected (the result file's `reason`).
-enum class GraspVerdict { kOk, kPickCollision, kNoFeasiblePlacement };
+/// Why a grasp was kept or rejected (the result file's `reason`), in the order the checks run.
+/// With motion checks, a grasp none of whose placements is a witness is rejected for the
+/// furthest motion some placement clear at g_f reached: its retreat, else its place leg.
+enum class GraspVerdict {
+  kOk,
+  kPickCollision,
+  kApproachCollision,
+  kLiftCollision,
+  kNoFeasiblePlacement,
+  kPlaceLegCollision,
+  kRetreatCollision
+};
 inline constexpr EnumName<GraspVerdict> kGraspVerdictNames[] = {
     {GraspVerdict::kOk, "ok"},
     {GraspVerdict::kPickCollision, "pick_collision"},
-    {GraspVerdict::kNoFeasiblePlacement, "no_feasible_placement"}};
+    {GraspVerdict::kApproachCollision, "approach_collision"},
+    {GraspVerdict::kLiftCollision, "lift_collision"},
+    {GraspVerdict::kNoFeasiblePlacement, "no_feasible_placement"},
+    {GraspVerdict::kPlaceLegCollision, "place_leg_collision"},
+    {GraspVerdict::kRetreatCollision, "retreat_collision"}};
 inline const char* ToString(GraspVerdict verdict) { return NameOf(kGraspVerdictNames, verdict); }
 
-/// One grasp decided: the pick clearance (Eq. 1c) and, when it clears, the search's outcome.
+/// One grasp decided: the pick clearance (Eq. 1c), with motion checks the approach and the lift,
+/// and, when they clear, the search's outcome.
 struct GraspDecision {
   GraspVerdict verdict = GraspVerdict::kPickCollision;
   double pick_clearance = 0;
-  long pick_queries = 0;
-  bool searched = false;  ///< false after a pick collision: `search` is then empty
+  long pick_queries = 0;  ///< at g0, along the approach and the lift
+  std::optional<SegmentClearance> approach, lift;  ///< checked, in this order, after the pick
+  bool searched = false;  ///< false after a pick, approach or lift collision: `search` is empty
   SearchOutcome search;
   bool feasible() const { return verdict == GraspVerdict::kOk; }
   const std::optional<Witness>& witness() const { return search.witness; }
@@ -38,13 +54,15 @@ struct FilterResult {
 
 /// The paper's method (Eq. 1a–1e) with any placement search: for each grasp the pick
 /// clearance (1c); when it clears, `search` looks for x_f ∈ S_f (1e) with g_f = x_f·x0⁻¹·g0
-/// (1b) clear (1d). Then the max-quality feasible grasp is selected (1a). In parallel over
+/// (1b) clear (1d). Then the max-quality feasible grasp is selected (1a). With `motions`, a
+/// grasp also needs its approach and lift clear, and a witness its place leg and retreat
+/// (grasp_motions.h); without, the decisions are the paper's two-pose ones. In parallel over
 /// grasps (one after another for a search that is not thread_safe()); `progress` (optional) is
 /// advanced once per grasp.
 /// @throws std::invalid_argument when the search is not available (saying what to install).
 FilterResult FilterGrasps(const std::vector<Grasp>& grasps, const Eigen::Isometry3d& X_WO0,
                           const ClearanceChecker& checker, const PlacementSearch& search,
-                          ProgressBar* progress = nullptr);
+                          const MotionChecker* motions = nullptr, ProgressBar* progress = nullptr);
 
 /// Eq. 1a: the index of the feasible grasp of largest quality, ties to the lower index; −1 when
 /// none is feasible.

@@ -26,17 +26,35 @@ std::vector<double> PlacingSteps(const PlacingSet& set, const FilterSettings& se
 
 Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
                                  const std::vector<Placement>& placements,
-                                 const Eigen::Isometry3d& X_WO0, const GripperModel& gripper) {
+                                 const Eigen::Isometry3d& X_WO0, const GripperModel& gripper,
+                                 const MotionSettings* motions) {
   Eigen::AlignedBox3d reach;
   const Eigen::Vector3d centre_G = gripper.BoundingSphereCentre();
   const Eigen::Vector3d radius = Eigen::Vector3d::Constant(gripper.BoundingSphereRadius());
+  const auto add = [&](const Eigen::Isometry3d& X_WG) {
+    const Eigen::Vector3d c = X_WG * centre_G;
+    reach.extend(c - radius).extend(c + radius);
+  };
+  const auto add_segment = [&](const GripperSegment& segment) {
+    add(segment.At(0));
+    add(segment.At(1));
+  };
   for (const Grasp& grasp : grasps) {
-    const Eigen::Vector3d c0 = grasp.X_WG * centre_G;
-    reach.extend(c0 - radius).extend(c0 + radius);
+    add(grasp.X_WG);
+    if (motions) {
+      const GraspMotions pick = MotionsOf(grasp.X_WG, grasp.X_WG, *motions);
+      add_segment(pick.approach);
+      add_segment(pick.lift);
+    }
     const HeldGrasp held(X_WO0, grasp.X_WG);
     for (const Placement& placement : placements) {
-      const Eigen::Vector3d c = held.GripperAt(placement.X_WOf) * centre_G;
-      reach.extend(c - radius).extend(c + radius);
+      const Eigen::Isometry3d X_WGf = held.GripperAt(placement.X_WOf);
+      add(X_WGf);
+      if (motions) {
+        const GraspMotions place = MotionsOf(X_WGf, X_WGf, *motions);
+        add_segment(place.place_leg);
+        add_segment(place.retreat);
+      }
     }
   }
   return reach;
@@ -53,6 +71,9 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
   run.d_safe = settings.d_safe.value_or(scene.d_safe);
   run.steps = PlacingSteps(scene.placing_set, settings);
   run.placements = scene.placing_set.Sample(run.steps);
+  const bool check_motions =
+      settings.motion ? *settings.motion == MotionMode::kChecked : scene.motion.check;
+  if (check_motions) scene.motion.Validate();
 
   const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
   run.covering_radius = gripper.CoveringRadius();
@@ -62,7 +83,8 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
   near_environment.min().array() -= scene.sdf.padding;
   near_environment.max().array() += scene.sdf.padding;
   const Eigen::AlignedBox3d region =
-      GripperReach(run.grasps, run.placements, scene.object.X_WO0, gripper)
+      GripperReach(run.grasps, run.placements, scene.object.X_WO0, gripper,
+                   check_motions ? &scene.motion : nullptr)
           .intersection(near_environment);
   std::shared_ptr<const SignedDistanceField> field = environment.field();
   run.exact_field = field;
@@ -78,6 +100,7 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
 
   run.checker = std::make_shared<const ClearanceChecker>(field, environment.representative_points(),
                                                          gripper, settings.mode, run.d_safe);
+  if (check_motions) run.motions = std::make_shared<const MotionChecker>(*run.checker, scene.motion);
   run.total_seconds = SecondsSince(start);
   return run;
 }
@@ -86,7 +109,8 @@ void DecideGrasps(const Scene& scene, const PlacementSearch& search, bool progre
                   FilterRun* run) {
   ProgressBar bar("filter (grasps)", static_cast<long>(run->grasps.size()), progress);
   run->method = search.name();
-  run->filter = FilterGrasps(run->grasps, scene.object.X_WO0, *run->checker, search, &bar);
+  run->filter = FilterGrasps(run->grasps, scene.object.X_WO0, *run->checker, search,
+                             run->motions.get(), &bar);
   run->total_seconds += run->filter.seconds;
 }
 

@@ -12,12 +12,19 @@
 
 namespace placegrasp {
 
+/// Whether the filter certifies the grasps' motions (grasp_motions.h) or only g0 and g_f.
+enum class MotionMode { kChecked, kNone };
+inline constexpr EnumName<MotionMode> kMotionModeNames[] = {{MotionMode::kChecked, "checked"},
+                                                            {MotionMode::kNone, "none"}};
+inline const char* ToString(MotionMode mode) { return NameOf(kMotionModeNames, mode); }
+
 /// Overrides of a scene's settings for one filter run, whatever the placement search.
 struct FilterSettings {
   ClearanceMode mode = ClearanceMode::kConservative;
   std::optional<double> d_safe;       ///< replaces the scene's
   std::optional<double> step_linear;  ///< replaces the step of every linear factor
   std::optional<double> step_angle;   ///< replaces the step of every rotation factor
+  std::optional<MotionMode> motion;   ///< replaces the scene's: `none` for the two-pose check
   /// Progress bars on stderr for the grid build and the filter (drawn only on a terminal).
   bool progress = false;
   /// @throws InvalidField naming d_safe, step_linear or step_angle.
@@ -39,17 +46,21 @@ struct FilterRun {
   std::shared_ptr<const SignedDistanceField> exact_field;
   /// The clearance decision over the grid (or the exact field when there is no grid).
   std::shared_ptr<const ClearanceChecker> checker;
+  /// The motion checks over the same checker; null for `motion: none`.
+  std::shared_ptr<const MotionChecker> motions;
   double grid_seconds = 0, total_seconds = 0;
 };
 
 /// The steps used for each factor of the scene's placing set under the overrides.
 std::vector<double> PlacingSteps(const PlacingSet& set, const FilterSettings& settings);
 
-/// The box that every gripper sample of every grasp at g0 and at every g_f can reach: the
-/// union of the gripper's bounding spheres.
+/// The box that every gripper sample of every grasp at g0 and at every g_f can reach, and with
+/// `motions` along every motion too: the union of the gripper's bounding spheres at both ends of
+/// each (the box is convex, so it holds the spheres between).
 Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
                                  const std::vector<Placement>& placements,
-                                 const Eigen::Isometry3d& X_WO0, const GripperModel& gripper);
+                                 const Eigen::Isometry3d& X_WO0, const GripperModel& gripper,
+                                 const MotionSettings* motions = nullptr);
 
 /// Everything but the search: the sampled placements, the environment field and its grid over
 /// the gripper's reach (clipped to the environment's bounds plus the padding), and the

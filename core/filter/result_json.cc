@@ -1,13 +1,35 @@
 #include "core/filter/result_json.h"
 
+#include <iterator>
+#include <vector>
+
 #include "core/io/json_pose.h"
 
 namespace placegrasp {
 
+namespace {
+
+nlohmann::json SegmentToJson(const SegmentClearance& segment) {
+  nlohmann::json out = {{"clear", segment.clear}, {"clearance", segment.clearance}};
+  if (!segment.clear) out["blocked_at"] = segment.blocked_at;
+  return out;
+}
+
+nlohmann::json MotionsToJson(const MotionSettings& motion) {
+  return {{"approach", motion.approach},
+          {"lift", motion.lift},
+          {"place_leg", motion.place_leg},
+          {"retreat", motion.retreat},
+          {"release", motion.release},
+          {"place_direction", VectorToJson(motion.place_direction)}};
+}
+
+}  // namespace
+
 nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
   using nlohmann::json;
   json grasps = json::array();
-  long counts[3] = {0, 0, 0};
+  std::vector<long> counts(std::size(kGraspVerdictNames), 0);
   for (size_t i = 0; i < run.grasps.size(); ++i) {
     const Grasp& g = run.grasps[i];
     const GraspDecision& d = run.filter.decisions[i];
@@ -26,9 +48,18 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
     if (d.search.feasible_placements >= 0) {
       entry["feasible_placements"] = d.search.feasible_placements;
     }
+    if (d.approach || d.lift) {
+      json& motions = entry["motions"];
+      if (d.approach) motions["approach"] = SegmentToJson(*d.approach);
+      if (d.lift) motions["lift"] = SegmentToJson(*d.lift);
+    }
     if (d.searched) {
       entry["search"] = {{"status", ToString(d.search.status)},
                          {"iterations", d.search.iterations}};
+      if (run.motions) {
+        entry["search"]["blocked_place_legs"] = d.search.blocked_legs;
+        entry["search"]["blocked_retreats"] = d.search.blocked_retreats;
+      }
     }
     if (const auto& w = d.witness()) {
       entry["witness"] = {{"placement_index", w->placement_index},
@@ -36,6 +67,10 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
                           {"x_f", PoseToJson(w->X_WOf)},
                           {"g_f", PoseToJson(w->X_WGf)},
                           {"place_clearance", w->place_clearance}};
+      if (run.motions) {
+        entry["witness"]["place_leg_clearance"] = w->place_leg_clearance;
+        entry["witness"]["retreat_clearance"] = w->retreat_clearance;
+      }
     }
     grasps.push_back(entry);
   }
@@ -54,19 +89,24 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
   }
   json steps = json::array();
   for (double s : run.steps) steps.push_back(s);
+  json checks = {"pick_clearance", "place_clearance"};
+  if (run.motions) {
+    for (const char* motion : {"approach", "lift", "place_leg", "retreat"}) checks.push_back(motion);
+  }
+  json counts_json = {{"grasps", run.grasps.size()}, {"placements", run.placements.size()}};
+  for (const auto& [verdict, name] : kGraspVerdictNames) {
+    counts_json[verdict == GraspVerdict::kOk ? "feasible" : name] =
+        counts[static_cast<int>(verdict)];
+  }
   return {
       {"method", run.method},
       {"mode", ToString(run.mode)},
       {"d_safe", run.d_safe},
-      {"checks", {"pick_clearance", "place_clearance"}},
+      {"checks", checks},
+      {"motion", run.motions ? MotionsToJson(run.motions->settings()) : json("none")},
       {"scene", scene.path},
       {"selected", run.filter.selected >= 0 ? grasps[run.filter.selected] : json(nullptr)},
-      {"counts",
-       {{"grasps", run.grasps.size()},
-        {"feasible", counts[static_cast<int>(GraspVerdict::kOk)]},
-        {"pick_collision", counts[static_cast<int>(GraspVerdict::kPickCollision)]},
-        {"no_feasible_placement", counts[static_cast<int>(GraspVerdict::kNoFeasiblePlacement)]},
-        {"placements", run.placements.size()}}},
+      {"counts", counts_json},
       {"placing_set",
        {{"kind", scene.placing_set.parametrised() ? "parametrised" : "poses"}, {"steps", steps}}},
       {"sdf", sdf},

@@ -30,15 +30,19 @@ SearchOutcome DiscreteSearch::Search(const PickedGrasp& picked) const {
     ++out.placements_checked;
     const Eigen::Isometry3d X_WGf = held.GripperAt(placement.X_WOf);
     if (all_placements_) {
-      const double clearance = checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries);
-      if (clearance < checker.d_safe()) continue;
+      Witness candidate{placement.index, placement.theta, placement.X_WOf, X_WGf,
+                        checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)};
+      if (candidate.place_clearance < checker.d_safe()) continue;
+      if (!MotionsClear(picked, &candidate, &out)) continue;
       ++out.feasible_placements;
-      if (clearance <= best) continue;
-      best = clearance;
-      out.witness = Witness{placement.index, placement.theta, placement.X_WOf, X_WGf, clearance};
+      if (candidate.place_clearance <= best) continue;
+      best = candidate.place_clearance;
+      out.witness = candidate;
     } else if (checker.IsClear(picked.gripper, X_WGf, &out.sdf_queries)) {
-      out.witness = Witness{placement.index, placement.theta, placement.X_WOf, X_WGf,
-                            checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)};
+      Witness candidate{placement.index, placement.theta, placement.X_WOf, X_WGf,
+                        checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)};
+      if (!MotionsClear(picked, &candidate, &out)) continue;
+      out.witness = candidate;
       break;
     }
   }
@@ -52,6 +56,11 @@ SearchOutcome DiscreteSearch::Search(const PickedGrasp& picked) const {
   } else {
     out.status = SearchStatus::kInfeasible;
     out.message = "none of the " + std::to_string(placements_.size()) + " placements is clear";
+    if (out.blocked_legs + out.blocked_retreats > 0) {
+      out.message += std::string(" with its motions: ") + std::to_string(out.blocked_legs) +
+                     " clear at g_f have a blocked place leg, " +
+                     std::to_string(out.blocked_retreats) + " a blocked retreat";
+    }
   }
   return out;
 }

@@ -7,6 +7,7 @@
 
 #include "core/grasps/grasp.h"
 #include "core/placement/clearance.h"
+#include "core/placement/grasp_motions.h"
 #include "core/util/enum_names.h"
 
 namespace placegrasp {
@@ -35,6 +36,9 @@ struct Witness {
   Eigen::VectorXd theta;
   Eigen::Isometry3d X_WOf, X_WGf;
   double place_clearance = 0;
+  /// The least clearance bound along the place leg and the retreat (NaN: motions not checked).
+  double place_leg_clearance = std::numeric_limits<double>::quiet_NaN();
+  double retreat_clearance = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What a search tells about one grasp (Eq. 1d, 1e): the status and, when feasible, the
@@ -49,18 +53,29 @@ struct [[nodiscard]] SearchOutcome {
   long feasible_placements = -1;  ///< counted only when a search checks every sample
   int iterations = 0;
   long sdf_queries = 0;
+  /// Placements clear at g_f that are no witness: their place leg, or (leg clear) their
+  /// retreat, is blocked.
+  long blocked_legs = 0, blocked_retreats = 0;
   double seconds = 0;  ///< set by FilterGrasps
   bool feasible() const { return status == SearchStatus::kFeasible; }
 };
 
 /// A grasp that cleared the pick check (Eq. 1c), as a search sees it: g0, x0, the checker that
-/// decides clearance and the gripper it prepared at the grasp's width.
+/// decides clearance and the gripper it prepared at the grasp's width; with motion checks, the
+/// checker of the place leg and retreat and the gripper open for the retreat.
 struct PickedGrasp {
   const Grasp& grasp;
   const Eigen::Isometry3d& X_WO0;
   const ClearanceChecker& checker;
   const PreparedGripper& gripper;
+  const MotionChecker* motions = nullptr;  ///< null: the paper's two-pose check
+  const PreparedGripper* released = nullptr;
 };
+
+/// Whether a placement whose g_f cleared is a witness: its place leg and then its retreat
+/// certified clear (always, without motion checks). Counts a blocked one into `outcome` and, for
+/// a witness, fills its segment clearances.
+bool MotionsClear(const PickedGrasp& grasp, Witness* witness, SearchOutcome* outcome);
 
 /// One interface for every way of finding x_f ∈ S_f with a clear g_f (DESIGN §7): the paper's
 /// discrete search (core/placement/discrete_search.h) and the continuous backends

@@ -353,7 +353,10 @@ Scene ReadSceneFile(const YamlReader& in) {
   scene.grasps = ReadGraspSource(in, in.Required(root, "grasps", ""));
   if (root["sdf"]) scene.sdf = ReadSdf(in, root["sdf"]);
   if (root["task"]) scene.task = ReadTask(in, root["task"]);
-  if (root["motion"]) scene.motion = ReadMotion(in, root["motion"]);
+  scene.motion.place_direction = DefaultPlaceDirection(scene.placing_set);
+  if (root["motion"]) {
+    scene.motion = ReadMotion(in, root["motion"], scene.motion.place_direction);
+  }
   return scene;
 }
 

@@ -52,10 +52,15 @@ void EmitTask(YAML::Emitter& out, const TaskSpec& task) {
 }
 
 void EmitMotion(YAML::Emitter& out, const MotionSettings& motion) {
+  if (!motion.check) {
+    out << "none";  // the trials then move by the default lengths
+    return;
+  }
   out << YAML::BeginMap << YAML::Key << "approach" << YAML::Value << motion.approach << YAML::Key
       << "lift" << YAML::Value << motion.lift << YAML::Key << "place_leg" << YAML::Value
       << motion.place_leg << YAML::Key << "retreat" << YAML::Value << motion.retreat << YAML::Key
-      << "place_direction" << YAML::Value;
+      << "release" << YAML::Value << motion.release << YAML::Key << "place_direction"
+      << YAML::Value;
   EmitVector(out, motion.place_direction);
   out << YAML::EndMap;
 }

@@ -50,13 +50,24 @@ TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node) {
   return task;
 }
 
-MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node) {
-  in.ExpectMap(node, "motion", {"approach", "lift", "place_leg", "retreat", "place_direction"});
+MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node,
+                          const Eigen::Vector3d& default_direction) {
   MotionSettings motion;
+  motion.place_direction = default_direction;
+  if (node.IsScalar()) {
+    if (node.as<std::string>() != "none") {
+      in.Fail(node, "motion", "must be `none` (the two-pose check) or a map of the motions");
+    }
+    motion.check = false;
+    return motion;
+  }
+  in.ExpectMap(node, "motion",
+               {"approach", "lift", "place_leg", "retreat", "place_direction", "release"});
   const LengthFields<MotionSettings> lengths = {{"approach", &MotionSettings::approach},
                                                 {"lift", &MotionSettings::lift},
                                                 {"place_leg", &MotionSettings::place_leg},
-                                                {"retreat", &MotionSettings::retreat}};
+                                                {"retreat", &MotionSettings::retreat},
+                                                {"release", &MotionSettings::release}};
   in.ReadLengths(node, "motion", lengths, &motion);
   if (node["place_direction"]) {
     motion.place_direction = in.Direction(node["place_direction"], "motion.place_direction");

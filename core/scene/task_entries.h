@@ -13,7 +13,9 @@ namespace placegrasp {
 /// @throws std::invalid_argument "FILE:LINE: task.KEY: ..." for a missing or malformed key.
 TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node);
 
-/// Reads `motion: {approach, lift, place_leg, retreat, place_direction}`, each optional.
-MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node);
+/// Reads `motion: {approach, lift, place_leg, retreat, place_direction, release}`, each
+/// optional (place_direction defaults to `default_direction`), or `motion: none`: no checks.
+MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node,
+                          const Eigen::Vector3d& default_direction);
 
 }  // namespace placegrasp

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/placement/grasp_motions.h"  // MotionSettings, the scene's `motion:`
 #include "core/util/enum_names.h"
 
 namespace placegrasp {
@@ -30,14 +31,5 @@ inline constexpr EnumName<TaskSpec::Type> kTaskTypeNames[] = {
     {TaskSpec::Type::kPlacing, "placing"},
     {TaskSpec::Type::kInsertion, "insertion"}};
 inline const char* ToString(TaskSpec::Type type) { return NameOf(kTaskTypeNames, type); }
-
-/// The straight motions around the two poses a grasp is decided at (scene key `motion:`): the
-/// pick approach back along −z_G from g0, the lift, the placement's last leg into x_f along
-/// `place_direction` (object and gripper together) and the retreat back along −z_G after
-/// opening. Trials execute them.
-struct MotionSettings {
-  double approach = 0.1, lift = 0.05, place_leg = 0.05, retreat = 0.1;  ///< lengths [m]
-  Eigen::Vector3d place_direction = -Eigen::Vector3d::UnitZ();          ///< unit, world
-};
 
 }  // namespace placegrasp

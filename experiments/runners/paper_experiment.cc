@@ -112,7 +112,8 @@ MethodRun RunMethod(const std::string& method, const std::string& task, const Sc
   MethodSettings settings;
   settings.solver.max_seconds = max_seconds;
   const auto search = MakePlacementSearch(method, scene, prepared, settings);
-  const FilterResult result = FilterGrasps(grasps, scene.object.X_WO0, *prepared.checker, *search);
+  const FilterResult result =
+      FilterGrasps(grasps, scene.object.X_WO0, *prepared.checker, *search, prepared.motions.get());
   for (size_t i = 0; i < grasps.size(); ++i) run.feasible[i] = result.decisions[i].feasible();
   run.seconds = SecondsSince(start);
   return run;

@@ -72,7 +72,7 @@ ReferenceSearch RunReferenceSearch(const Scene& scene, const FilterRun& run, dou
   reference.placements = static_cast<long>(search.placements().size());
   ProgressBar bar("reference (grasps)", static_cast<long>(run.grasps.size()), progress);
   const FilterResult filter =
-      FilterGrasps(run.grasps, scene.object.X_WO0, *run.checker, search, &bar);
+      FilterGrasps(run.grasps, scene.object.X_WO0, *run.checker, search, run.motions.get(), &bar);
   reference.seconds = filter.seconds;
   for (const GraspDecision& d : filter.decisions) {
     reference.feasible.push_back(d.feasible());
@@ -114,7 +114,7 @@ ComparisonResult CompareMethods(const Scene& scene, const FilterRun& run,
       continue;
     }
     const FilterResult filter =
-        FilterGrasps(run.grasps, scene.object.X_WO0, *run.checker, *search, &bar);
+        FilterGrasps(run.grasps, scene.object.X_WO0, *run.checker, *search, run.motions.get(), &bar);
     summary.total_s = filter.seconds;
     std::vector<double> ms;
     long evaluations = 0;

@@ -117,7 +117,8 @@ def test_filter_decisions_obey_the_method(demo_scene, demo_run):
     d_safe = run.d_safe
     feasible = run.feasible
     reasons = run.reasons
-    assert set(reasons) <= {"ok", "pick_collision", "no_feasible_placement"}
+    assert set(reasons) <= {"ok", "pick_collision", "approach_collision", "lift_collision",
+                            "no_feasible_placement", "place_leg_collision", "retreat_collision"}
     assert (feasible == (np.array(reasons) == "ok")).all()
     assert (run.pick_clearance[feasible] >= d_safe).all()
     assert (run.place_clearance[feasible] >= d_safe).all()

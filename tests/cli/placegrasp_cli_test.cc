@@ -46,7 +46,7 @@ TEST(PlacegraspCli, DemoWritesFourFilesThatFilterReproduces) {
   for (const char* file : {"scene.yaml", "grasps.json", "result.json", "scene.ply"}) {
     EXPECT_TRUE(Exists(out + "/" + file)) << file;
   }
-  EXPECT_NE(demo.out.find("rejected: no placement"), std::string::npos) << demo.out;
+  EXPECT_NE(demo.out.find("rejected: no_feasible_placement"), std::string::npos) << demo.out;
   const auto first = nlohmann::json::parse(ReadFile(out + "/result.json"));
   const CliRun again = Cli("filter " + out + "/scene.yaml --out " + dir.File("again.json"), dir);
   ASSERT_EQ(again.exit_code, 0) << again.err;
@@ -232,7 +232,11 @@ TEST(PlacegraspCli, FilterRunsAContinuousSolver) {
   EXPECT_EQ(result["method"], "nlopt-slsqp");
   EXPECT_GT(result["counts"]["feasible"].get<int>(), 0);
   for (const auto& g : result["grasps"]) {
-    if (g["reason"] == "pick_collision") continue;
+    const std::string reason = g["reason"];
+    if (reason == "pick_collision" || reason == "approach_collision" ||
+        reason == "lift_collision") {
+      continue;
+    }
     EXPECT_TRUE(g.contains("search")) << g;
     if (g["feasible"]) {
       EXPECT_EQ(g["search"]["status"], "feasible");

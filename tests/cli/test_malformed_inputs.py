@@ -199,7 +199,7 @@ CASES = [
      "--grasp and --all exclude each other; give one"),
     # Resource limits.
     ("limit: SDF grid memory", {"s.yaml": scene({"sdf: {voxel: 0.004}": "sdf: {voxel: 0.0001}"})},
-     ["filter", "s.yaml"], "the SDF grid at voxel 0.0001 m over a region of 0.450679 x 0.263209 x 0.352277 m needs 167377 MB, more than the 2048 MB cap; use `sdf: {voxel: 0.0005}` or larger, or raise the cap (sdf.max_memory_mb)"),
+     ["filter", "s.yaml"], "the SDF grid at voxel 0.0001 m over a region of 0.486659 x 0.357778 x 0.352277 m needs 245589 MB, more than the 2048 MB cap; use `sdf: {voxel: 0.0005}` or larger, or raise the cap (sdf.max_memory_mb)"),
     ("limit: placements", {"s.yaml": scene()}, ["filter", "s.yaml", "--step-linear", "1e-9"], "a placing-set step of 1e-09 over a range of 0.04 gives 40000001 samples, more than the cap of 1000000 placements; use a larger step"),
     ("limit: grasps x placements of a full map",
      {"s.yaml": scene({"count: 20": "count: 200"})},

@@ -8,6 +8,8 @@ A decision is what a grasp was told: feasible or not, the reason, the witness (p
 and theta, x_f at 1e-9) and the clearances at 1e-9 m; for `compare`, each method's status,
 feasibility and theta per grasp. Timings and counts of work done are left out: they are not
 decisions. The CLI is PLACEGRASP_CLI; the real-mesh config is run when ../shared/data is there.
+Every command runs with `--motion none`: the baseline holds the paper's two-pose decisions, which
+the motion checks (on by default since) must leave exactly as they were when switched off.
 """
 import csv
 import json
@@ -62,6 +64,8 @@ def compare_digest(per_grasp_path):
 
 
 def run(args):
+    if args[0] != "demo":
+        args = args + ["--motion", "none"]
     done = subprocess.run([CLI] + args + ["--quiet"], capture_output=True, text=True)
     if done.returncode != 0:
         sys.exit("command failed: %s\n%s" % (" ".join(args), done.stderr))
@@ -70,8 +74,9 @@ def run(args):
 def digests(tmp):
     out = {}
     run(["demo", "--out", os.path.join(tmp, "demo")])
-    out["demo"] = filter_digest(os.path.join(tmp, "demo", "result.json"))
     scene = os.path.join(tmp, "demo", "scene.yaml")
+    run(["filter", scene, "--out", os.path.join(tmp, "demo.json")])
+    out["demo"] = filter_digest(os.path.join(tmp, "demo.json"))
     run(["filter", scene, "--all-placements", "--mode", "nominal",
          "--out", os.path.join(tmp, "all.json")])
     out["demo_all_placements_nominal"] = filter_digest(os.path.join(tmp, "all.json"))

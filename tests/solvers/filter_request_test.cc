@@ -44,14 +44,18 @@ TEST(FilterRequest, NamesTheFieldThatIsWrong) {
 }
 
 // The hybrid checks its seeds as the discrete search checks placements, so it finds every grasp
-// that the discrete search at the seeds' steps finds.
+// that the discrete search at the seeds' steps finds. Only for the two-pose check: with motion
+// checks a continuous answer whose place leg is blocked is rejected, where the discrete search
+// goes on to its next placement.
 TEST(RunFilter, HybridIsNeverWorseThanTheDiscreteSearchAtItsSeedSteps) {
   const Scene scene = DefaultTask("mug-hanging");
   const std::vector<Grasp> grasps = CandidateGrasps(scene);
   FilterRequest hybrid;
   hybrid.method = "hybrid";
+  hybrid.settings.motion = MotionMode::kNone;
   const FilterRun b = RunFilter(scene, grasps, hybrid);
   FilterRequest coarse;
+  coarse.settings.motion = MotionMode::kNone;
   for (double s : b.steps) coarse.method_settings.solver.discrete_steps.push_back(2 * s);
   const FilterRun a = RunFilter(scene, grasps, coarse);
   EXPECT_EQ(a.method, "discrete");

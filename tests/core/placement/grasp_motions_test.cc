@@ -1,4 +1,4 @@
-#include "core/scene/grasp_motions.h"
+#include "core/placement/grasp_motions.h"
 
 #include <gtest/gtest.h>
 
