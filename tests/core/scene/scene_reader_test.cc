@@ -129,6 +129,24 @@ TEST_F(SceneFile, TaskAndMotionRoundTripThroughSceneToYaml) {
   }
 }
 
+// Without place_direction the leg runs along the placing set's first linear factor (+x here);
+// `motion: none` turns the checks off and survives a round trip; release is read and written.
+TEST_F(SceneFile, MotionDefaultsNoneAndReleaseRoundTrip) {
+  const Scene plain = LoadScene(Write(kValidScene));
+  EXPECT_TRUE(plain.motion.check);
+  EXPECT_EQ(plain.motion.place_direction, Eigen::Vector3d::UnitX());
+  const Scene none = LoadScene(Write(std::string(kValidScene) + "motion: none\n"));
+  EXPECT_FALSE(none.motion.check);
+  EXPECT_FALSE(LoadScene(Write(SceneToYaml(none), "again.yaml")).motion.check);
+  const Scene released =
+      LoadScene(Write(std::string(kValidScene) + "motion: {release: 0.01, lift: 0.03}\n"));
+  EXPECT_EQ(released.motion.place_direction, Eigen::Vector3d::UnitX());
+  const Scene again = LoadScene(Write(SceneToYaml(released), "again.yaml"));
+  EXPECT_EQ(again.motion.release, 0.01);
+  EXPECT_EQ(again.motion.lift, 0.03);
+  EXPECT_TRUE(again.motion.check);
+}
+
 TEST_F(SceneFile, ReadsObjectKindMugFrameAndDetectorSettings) {
   std::string text = kValidScene;
   const std::string pose = "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}";
@@ -170,6 +188,8 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
       {"unknown pose key", "pose: {xyz: [0.0, 0.0, -0.02]}", "pose: {xyzz: [0.0, 0.0, -0.02]}",
        "environment[0].pose.xyzz: unknown key; expected one of matrix, quat_wxyz, rpy, xyz",
        "xyzz"},
+      {"motion neither none nor a map", "d_safe: 0.005", "d_safe: 0.005\nmotion: all",
+       "motion: must be `none` (the two-pose check) or a map of the motions", "motion: all"},
       {"repeated key", "d_safe: 0.005", "d_safe: 0.005\nd_safe: 0.5",
        "d_safe: is given twice; keep one", "d_safe: 0.5"},
       {"wrong type", "d_safe: 0.005", "d_safe: five", "d_safe: expected a number, got 'five'",
