@@ -21,8 +21,8 @@
 #include "core/io/atomic_file.h"
 #include "core/placement/discrete_search.h"
 #include "core/placement/exact_clearance.h"
-#include "core/placement/segment_clearance.h"
 #include "core/placement/grasp_motions.h"
+#include "core/placement/segment_clearance.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/sdf/cubic_grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
@@ -64,44 +64,53 @@ PairMap FullMap(const std::vector<Grasp>& grasps, const std::vector<Placement>& 
   return map;
 }
 
-// The motion checks (core/placement/segment_clearance.h) over the same map, which the filter
-// does not run yet (issue 19): the approach and the lift per grasp, the place leg and the
-// retreat per pair clear at g_f (the retreat with the gripper at the grasp's width).
+// The filter with and without its motion checks (core/placement/grasp_motions.h) on the same
+// grasps and placements: the full map (every placement searched) and the first-feasible filter,
+// and the share each motion removes (grasps for the approach and the lift, clear pairs for the
+// place leg and the retreat).
 nlohmann::json MotionFigures(const Scene& scene, const std::vector<Grasp>& grasps,
-                             const std::vector<Placement>& placements,
-                             const ClearanceChecker& checker, const PairMap& map) {
-  const size_t n = grasps.size();
-  std::vector<char> approach(n), lift(n);
-  std::vector<long> clear_pairs(n), leg_blocked(n), retreat_blocked(n);
-  const auto start = Clock::now();
-  tbb::parallel_for(size_t{0}, n, [&](size_t g) {
-    const PreparedGripper gripper = checker.Prepare(grasps[g].width);
-    const HeldGrasp held(scene.object.X_WO0, grasps[g].X_WG);
-    const GraspMotions pick = MotionsOf(grasps[g].X_WG, grasps[g].X_WG, scene.motion);
-    approach[g] = !CheckSegment(checker, gripper, pick.approach).clear;
-    lift[g] = !CheckSegment(checker, gripper, pick.lift).clear;
-    for (size_t p = 0; p < placements.size(); ++p) {
-      if (!map.clear[g * placements.size() + p]) continue;
-      ++clear_pairs[g];
-      const GraspMotions m =
-          MotionsOf(grasps[g].X_WG, held.GripperAt(placements[p].X_WOf), scene.motion);
-      if (!CheckSegment(checker, gripper, m.place_leg).clear) {
-        ++leg_blocked[g];
-      } else if (!CheckSegment(checker, gripper, m.retreat).clear) {
-        ++retreat_blocked[g];
-      }
-    }
-  });
-  const double seconds = SecondsSince(start);
-  const auto sum = [](const auto& v) { return std::accumulate(v.begin(), v.end(), 0L); };
-  const double pairs = std::max(1L, sum(clear_pairs));
-  return {{"seconds", seconds},
-          {"over_full_map", seconds / map.seconds},
-          {"grasps_blocked_on_approach", sum(approach) / double(n)},
-          {"grasps_blocked_on_lift", sum(lift) / double(n)},
-          {"clear_pairs", sum(clear_pairs)},
-          {"clear_pairs_blocked_on_place_leg", sum(leg_blocked) / pairs},
-          {"clear_pairs_blocked_on_retreat", sum(retreat_blocked) / pairs}};
+                             const FilterRun& run) {
+  const MotionChecker motions(*run.checker, scene.motion);
+  const auto timed = [&](bool all_placements, const MotionChecker* checks, FilterResult* result) {
+    const DiscreteSearch search(run.placements, all_placements);
+    const auto start = Clock::now();
+    *result = FilterGrasps(grasps, scene.object.X_WO0, *run.checker, search, checks);
+    return SecondsSince(start);
+  };
+  FilterResult map, map_motions, first, first_motions;
+  const double map_s = timed(true, nullptr, &map);
+  const double map_motions_s = timed(true, &motions, &map_motions);
+  const double first_s = timed(false, nullptr, &first);
+  const double first_motions_s = timed(false, &motions, &first_motions);
+  long approach = 0, lift = 0, clear_pairs = 0, legs = 0, retreats = 0, feasible = 0;
+  for (const GraspDecision& d : map_motions.decisions) {
+    approach += d.verdict == GraspVerdict::kApproachCollision;
+    lift += d.verdict == GraspVerdict::kLiftCollision;
+    feasible += d.feasible();
+    if (!d.searched) continue;
+    legs += d.search.blocked_legs;
+    retreats += d.search.blocked_retreats;
+    clear_pairs += d.search.feasible_placements + d.search.blocked_legs + d.search.blocked_retreats;
+  }
+  long feasible_two_pose = 0;
+  for (const GraspDecision& d : map.decisions) feasible_two_pose += d.feasible();
+  const double pairs = static_cast<double>(grasps.size() * run.placements.size());
+  const double n = static_cast<double>(grasps.size());
+  return {{"full_map_s", map_s},
+          {"full_map_with_motions_s", map_motions_s},
+          {"full_map_ratio", map_motions_s / map_s},
+          {"pairs_per_s", pairs / map_s},
+          {"pairs_per_s_with_motions", pairs / map_motions_s},
+          {"first_feasible_s", first_s},
+          {"first_feasible_with_motions_s", first_motions_s},
+          {"first_feasible_ratio", first_motions_s / first_s},
+          {"feasible_grasps", feasible_two_pose},
+          {"feasible_grasps_with_motions", feasible},
+          {"grasps_blocked_on_approach", approach / n},
+          {"grasps_blocked_on_lift", lift / n},
+          {"clear_pairs", clear_pairs},
+          {"clear_pairs_blocked_on_place_leg", legs / std::max(1.0, double(clear_pairs))},
+          {"clear_pairs_blocked_on_retreat", retreats / std::max(1.0, double(clear_pairs))}};
 }
 
 // Queries per second of a field at `points`, in parallel.
@@ -275,8 +284,7 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
 
   const PairMap conservative = FullMap(grasps, placements, scene.object.X_WO0, *run->checker);
   const PairMap nominal = FullMap(grasps, placements, scene.object.X_WO0, *nominal_run.checker);
-  const nlohmann::json motion =
-      MotionFigures(scene, grasps, placements, *run->checker, conservative);
+  const nlohmann::json motion = MotionFigures(scene, grasps, *run);
   const DiscreteSearch search(placements);
   auto start = Clock::now();
   (void)FilterGrasps(grasps, scene.object.X_WO0, *run->checker, search);
@@ -361,8 +369,16 @@ void PrintMapFigures(const nlohmann::json& m) {
   std::printf("%-34s %.3g /s (%.1f lookups a pair)\n", "pair checks",
               m["pair_checks_per_s"].get<double>(), m["sdf_lookups_per_pair"].get<double>());
   const nlohmann::json& motion = m["motion_checks"];
-  std::printf("%-34s %.3f s (%.2fx the full map)\n", "motion checks (not in the filter)",
-              motion["seconds"].get<double>(), motion["over_full_map"].get<double>());
+  std::printf("%-34s %.3f s against %.3f s (%.2fx)\n", "full map with motion checks",
+              motion["full_map_with_motions_s"].get<double>(), motion["full_map_s"].get<double>(),
+              motion["full_map_ratio"].get<double>());
+  std::printf("%-34s %.3f s against %.3f s (%.2fx)\n", "first-feasible with motion checks",
+              motion["first_feasible_with_motions_s"].get<double>(),
+              motion["first_feasible_s"].get<double>(),
+              motion["first_feasible_ratio"].get<double>());
+  std::printf("%-34s %d of %d two-pose feasible grasps\n", "  feasible with motions",
+              motion["feasible_grasps_with_motions"].get<int>(),
+              motion["feasible_grasps"].get<int>());
   std::printf(
       "%-34s approach %.1f%%, lift %.1f%% of grasps; place leg %.1f%%, retreat %.1f%% "
       "of clear pairs\n",

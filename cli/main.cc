@@ -104,8 +104,8 @@ void PrintSummary(const FilterRun& run) {
   for (const auto& [verdict, name] : kGraspVerdictNames) {
     const long count = std::count_if(run.filter.decisions.begin(), run.filter.decisions.end(),
                                      [&](const GraspDecision& d) { return d.verdict == verdict; });
-    const bool two_pose_reason = verdict == GraspVerdict::kPickCollision ||
-                                 verdict == GraspVerdict::kNoFeasiblePlacement;
+    const bool two_pose_reason =
+        verdict == GraspVerdict::kPickCollision || verdict == GraspVerdict::kNoFeasiblePlacement;
     if (verdict == GraspVerdict::kOk) {
       std::printf("%-32s %ld\n", "feasible (ok)", count);
     } else if (two_pose_reason || run.motions) {

@@ -590,8 +590,8 @@ PYBIND11_MODULE(placegrasp, m) {
          const std::string& mode, std::optional<double> d_safe, std::optional<double> step_linear,
          std::optional<double> step_angle, const std::optional<std::string>& motion,
          bool all_placements, const std::string& objective, double margin_cap, double buffer,
-         const std::string& solver_field, int max_iterations, double max_seconds,
-         double tolerance, int starts, const std::string& local, bool progress) {
+         const std::string& solver_field, int max_iterations, double max_seconds, double tolerance,
+         int starts, const std::string& local, bool progress) {
         FilterRequest request;
         request.method = method;
         request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, motion, progress);
@@ -628,8 +628,8 @@ PYBIND11_MODULE(placegrasp, m) {
          const std::string& mode, std::optional<double> d_safe, std::optional<double> step_linear,
          std::optional<double> step_angle, const std::optional<std::string>& motion,
          const std::string& objective, double margin_cap, double buffer,
-         const std::string& solver_field, int max_iterations, double max_seconds,
-         double tolerance, int starts, const std::string& local, bool progress) {
+         const std::string& solver_field, int max_iterations, double max_seconds, double tolerance,
+         int starts, const std::string& local, bool progress) {
         CompareRequest request;
         request.methods = methods;
         request.reference_refinement = reference_refinement;

@@ -37,7 +37,7 @@ inline const char* ToString(GraspVerdict verdict) { return NameOf(kGraspVerdictN
 struct GraspDecision {
   GraspVerdict verdict = GraspVerdict::kPickCollision;
   double pick_clearance = 0;
-  long pick_queries = 0;  ///< at g0, along the approach and the lift
+  long pick_queries = 0;                           ///< at g0, along the approach and the lift
   std::optional<SegmentClearance> approach, lift;  ///< checked, in this order, after the pick
   bool searched = false;  ///< false after a pick, approach or lift collision: `search` is empty
   SearchOutcome search;

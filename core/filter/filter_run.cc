@@ -82,10 +82,9 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
   Eigen::AlignedBox3d near_environment = environment.Bounds();
   near_environment.min().array() -= scene.sdf.padding;
   near_environment.max().array() += scene.sdf.padding;
-  const Eigen::AlignedBox3d region =
-      GripperReach(run.grasps, run.placements, scene.object.X_WO0, gripper,
-                   check_motions ? &scene.motion : nullptr)
-          .intersection(near_environment);
+  const Eigen::AlignedBox3d region = GripperReach(run.grasps, run.placements, scene.object.X_WO0,
+                                                  gripper, check_motions ? &scene.motion : nullptr)
+                                         .intersection(near_environment);
   std::shared_ptr<const SignedDistanceField> field = environment.field();
   run.exact_field = field;
   const auto grid_start = std::chrono::steady_clock::now();
@@ -100,7 +99,8 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
 
   run.checker = std::make_shared<const ClearanceChecker>(field, environment.representative_points(),
                                                          gripper, settings.mode, run.d_safe);
-  if (check_motions) run.motions = std::make_shared<const MotionChecker>(*run.checker, scene.motion);
+  if (check_motions)
+    run.motions = std::make_shared<const MotionChecker>(*run.checker, scene.motion);
   run.total_seconds = SecondsSince(start);
   return run;
 }

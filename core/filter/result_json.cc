@@ -16,12 +16,10 @@ nlohmann::json SegmentToJson(const SegmentClearance& segment) {
 }
 
 nlohmann::json MotionsToJson(const MotionSettings& motion) {
-  return {{"approach", motion.approach},
-          {"lift", motion.lift},
-          {"place_leg", motion.place_leg},
-          {"retreat", motion.retreat},
-          {"release", motion.release},
-          {"place_direction", VectorToJson(motion.place_direction)}};
+  return {
+      {"approach", motion.approach},   {"lift", motion.lift},
+      {"place_leg", motion.place_leg}, {"retreat", motion.retreat},
+      {"release", motion.release},     {"place_direction", VectorToJson(motion.place_direction)}};
 }
 
 }  // namespace
@@ -91,7 +89,8 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
   for (double s : run.steps) steps.push_back(s);
   json checks = {"pick_clearance", "place_clearance"};
   if (run.motions) {
-    for (const char* motion : {"approach", "lift", "place_leg", "retreat"}) checks.push_back(motion);
+    for (const char* motion : {"approach", "lift", "place_leg", "retreat"})
+      checks.push_back(motion);
   }
   json counts_json = {{"grasps", run.grasps.size()}, {"placements", run.placements.size()}};
   for (const auto& [verdict, name] : kGraspVerdictNames) {

@@ -75,7 +75,9 @@ ClearanceChecker::Children ClearanceChecker::OrderedChildren(const SampleTree& t
 }
 
 double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double bound,
-                                       const Eigen::Isometry3d& X_WG, long* count) const {
+                                       const Eigen::Isometry3d& X_WG, double enough,
+                                       long* count) const {
+  if (bound >= enough) return bound;
   const SampleTree::Node& node = tree.nodes()[index];
   if (node.leaf()) {
     double lowest = std::numeric_limits<double>::infinity();
@@ -89,10 +91,10 @@ double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double
   // Branch and bound, exact: a child's value is at least its bound, so once the minimum so far
   // is at most the second child's bound (or this node's), the second child cannot change
   // max(bound, min(children)).
-  const double lowest = NodeClearance(tree, c.first, c.first_bound, X_WG, count);
+  const double lowest = NodeClearance(tree, c.first, c.first_bound, X_WG, enough, count);
   if (lowest <= bound || lowest <= c.second_bound) return std::max(bound, lowest);
-  return std::max(bound,
-                  std::min(lowest, NodeClearance(tree, c.second, c.second_bound, X_WG, count)));
+  return std::max(
+      bound, std::min(lowest, NodeClearance(tree, c.second, c.second_bound, X_WG, enough, count)));
 }
 
 bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound,
@@ -128,15 +130,20 @@ double ClearanceChecker::DeepestEnvironmentPoint(const PreparedGripper& gripper,
 }
 
 double ClearanceChecker::Clearance(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
-                                   long* queries) const {
+                                   long* queries, double enough) const {
   const double sphere_bound =
       SampleValue(X_WG * gripper_.BoundingSphereCentre()) - gripper_.BoundingSphereRadius();
   long count = 1;
+  // A clear sphere holds no environment point either (as in IsClear).
+  if (sphere_bound >= enough && sphere_bound >= 0) {
+    if (queries) *queries += count;
+    return sphere_bound;
+  }
   double tree_bound = std::numeric_limits<double>::infinity();
   if (!gripper.tree.nodes().empty()) {
     ++count;
-    tree_bound =
-        NodeClearance(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count);
+    tree_bound = NodeClearance(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG,
+                               enough, &count);
   }
   if (queries) *queries += count;
   // Both are lower bounds of the clearance, so is the larger; IsClear uses the same two.

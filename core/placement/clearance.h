@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,8 +76,12 @@ class ClearanceChecker {
   /// nominal mode); when an environment point lies inside the gripper, the (negative) depth of
   /// the deepest one. IsClear(...) == (Clearance(...) ≥ d_safe). Evaluates every sample and
   /// node. `queries` (optional) is incremented by the number of field queries.
+  /// With `enough`, a node (or the whole sphere) whose bound reaches it is not refined: the
+  /// result is then a lower bound of the clearance estimate that is itself ≥ enough, and equals
+  /// the estimate when that is below enough.
   double Clearance(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
-                   long* queries = nullptr) const;
+                   long* queries = nullptr,
+                   double enough = std::numeric_limits<double>::infinity()) const;
 
   /// Clearance(...) ≥ d_safe, with early outs (sphere test; tree nodes clear as a whole; first
   /// failing sample).
@@ -97,7 +102,7 @@ class ClearanceChecker {
   Children OrderedChildren(const SampleTree& tree, const SampleTree::Node& node,
                            const Eigen::Isometry3d& X_WG, long* count) const;
   double NodeClearance(const SampleTree& tree, int node, double bound,
-                       const Eigen::Isometry3d& X_WG, long* count) const;
+                       const Eigen::Isometry3d& X_WG, double enough, long* count) const;
   bool NodeClear(const SampleTree& tree, int node, double bound, const Eigen::Isometry3d& X_WG,
                  long* count) const;
   /// Most negative distance of an environment point inside the gripper boxes, or +inf.

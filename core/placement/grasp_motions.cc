@@ -27,7 +27,8 @@ void MotionSettings::Validate() const {
                                                     {"release", release}};
   for (const auto& [name, value] : lengths) {
     if (!(value >= 0) || !std::isfinite(value)) {
-      throw InvalidField(std::string("motion.") + name, "must be a non-negative length in metres, got " + FormatNumber(value));
+      throw InvalidField(std::string("motion.") + name,
+                         "must be a non-negative length in metres, got " + FormatNumber(value));
     }
   }
   if (!place_direction.allFinite() || std::abs(place_direction.norm() - 1) > 1e-6) {
@@ -91,7 +92,8 @@ SegmentClearance MotionChecker::Retreat(const PreparedGripper& released,
 }
 
 PreparedGripper MotionChecker::Released(double width) const {
-  return checker_.Prepare(ReleaseWidth(width, checker_.gripper().geometry().max_opening, settings_));
+  return checker_.Prepare(
+      ReleaseWidth(width, checker_.gripper().geometry().max_opening, settings_));
 }
 
 }  // namespace placegrasp

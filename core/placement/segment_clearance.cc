@@ -22,10 +22,12 @@ SegmentClearance CheckSegment(const ClearanceChecker& checker, const PreparedGri
   }
   const double length = segment.displacement_W.norm();
   SegmentClearance out;
-  // m(s) of bound M, recording the least bound seen.
-  const auto margin = [&](double s) {
+  // m(s) of bound M, recording the least bound seen. A margin of `need` is all the march can
+  // use at s, so the checker stops refining there (Clearance's `enough`).
+  const auto margin = [&](double s, double need) {
     const double u = length > 0 ? s / length : 0.0;
-    const double bound = checker.Clearance(gripper, segment.At(u), &out.queries);
+    const double bound =
+        checker.Clearance(gripper, segment.At(u), &out.queries, checker.d_safe() + need);
     ++out.poses;
     out.clearance = std::min(out.clearance, bound);
     return bound - checker.d_safe();
@@ -34,12 +36,13 @@ SegmentClearance CheckSegment(const ClearanceChecker& checker, const PreparedGri
     out.blocked_at = length > 0 ? s / length : 0.0;
     return out;
   };
-  double s = 0, m = margin(0);
+  double s = 0, m = margin(0, length);
   if (m < 0) return refuse(0);
   while (s < length) {
     double gap = std::min(length - s, std::max(2 * m, resolution));
     while (true) {
-      const double m_next = margin(s + gap);
+      // Enough to certify [s, s + gap] and to reach the end from s + gap in one step.
+      const double m_next = margin(s + gap, std::max(gap - m, length - s - gap));
       if (m_next < 0) return refuse(s + gap);
       if (m + m_next >= gap) {
         s += gap, m = m_next;

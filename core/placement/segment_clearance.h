@@ -20,7 +20,9 @@ struct GripperSegment {
 struct SegmentClearance {
   bool clear = false;
   /// The least clearance bound over the poses evaluated (the checker's Clearance(); in
-  /// conservative mode ≤ the exact clearance there).
+  /// conservative mode ≤ the exact clearance there). Each pose is refined only as far as the
+  /// march needs (its `enough`: d_safe plus what is left of the segment), so a clearance of
+  /// more than d_safe + the segment's length is itself only a lower bound.
   double clearance = std::numeric_limits<double>::infinity();
   /// Where a refused check stopped, as u ∈ [0, 1] (NaN when clear): the first evaluated pose
   /// whose bound is under d_safe, or the start of a stretch too close to certify. Only

@@ -46,11 +46,11 @@ class MotionChecks : public ::testing::Test {
     const MotionChecker motion_checker(*checker_, MotionSettings{});
     std::vector<Placement> sampled;
     for (const Eigen::Vector3d& t : placements) {
-      sampled.push_back({Eigen::VectorXd(), Translation(t.x(), t.y(), t.z()),
-                         static_cast<int>(sampled.size())});
+      sampled.push_back(
+          {Eigen::VectorXd(), Translation(t.x(), t.y(), t.z()), static_cast<int>(sampled.size())});
     }
-    return FilterGrasps({grasp_}, Eigen::Isometry3d::Identity(), *checker_,
-                        DiscreteSearch(sampled), motions ? &motion_checker : nullptr);
+    return FilterGrasps({grasp_}, Eigen::Isometry3d::Identity(), *checker_, DiscreteSearch(sampled),
+                        motions ? &motion_checker : nullptr);
   }
 
   double low_ = 0, high_ = 0;  // the gripper's extent along z_G at kWidth
