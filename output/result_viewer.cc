@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "core/grasps/gripper.h"
 #include "core/io/json_pose.h"
+#include "core/placement/grasp_motions.h"
 #include "output/viewer_assets.h"
 #include "output/viewer_page.h"
 
@@ -55,6 +57,63 @@ std::string Summary(const json& result, const json& grasps, int selected) {
   return text + line;
 }
 
+// The motions the result was checked with (its `motion` entry), or none: `"none"`, or a result
+// written before motion checks existed.
+std::optional<MotionSettings> CheckedMotions(const json& result) {
+  if (!result.contains("motion") || !result["motion"].is_object()) return std::nullopt;
+  const json& m = result["motion"];
+  const std::string where = "the result's motion";
+  MotionSettings motion;
+  motion.approach = Number(m, "approach", where);
+  motion.lift = Number(m, "lift", where);
+  motion.place_leg = Number(m, "place_leg", where);
+  motion.retreat = Number(m, "retreat", where);
+  motion.release = Number(m, "release", where);
+  const json& direction = Field(m, "place_direction", where);
+  if (!direction.is_array() || direction.size() != 3) {
+    throw std::invalid_argument(where + ": 'place_direction' must be 3 numbers");
+  }
+  for (int k = 0; k < 3; ++k) motion.place_direction[k] = direction[k].get<double>();
+  try {
+    motion.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
+  return motion;
+}
+
+json BoxesJson(const GripperModel& gripper, double width) {
+  json boxes = json::array();
+  for (const GripperBox& box : gripper.Boxes(width)) {
+    boxes.push_back(
+        {{"size", {box.size.x(), box.size.y(), box.size.z()}}, {"pose", ColumnMajor(box.X_GB)}});
+  }
+  return boxes;
+}
+
+// The selected grasp's four motions as ghosts: kGhosts poses along each, from its start to its
+// end, with the gripper at the width it moves at.
+json MotionGhosts(const GripperModel& gripper, const MotionSettings& motion,
+                  const Eigen::Isometry3d& g0, const Eigen::Isometry3d& g_f, double width) {
+  constexpr int kGhosts = 6;
+  const GraspMotions m = MotionsOf(g0, g_f, motion);
+  const double released = ReleaseWidth(width, gripper.geometry().max_opening, motion);
+  const std::pair<const char*, const GripperSegment*> segments[] = {{"approach", &m.approach},
+                                                                    {"lift", &m.lift},
+                                                                    {"place_leg", &m.place_leg},
+                                                                    {"retreat", &m.retreat}};
+  json out = json::array();
+  for (const auto& [name, segment] : segments) {
+    json poses = json::array();
+    for (int k = 0; k < kGhosts; ++k)
+      poses.push_back(ColumnMajor(segment->At(k / (kGhosts - 1.0))));
+    out.push_back({{"name", name},
+                   {"poses", poses},
+                   {"boxes", BoxesJson(gripper, segment == &m.retreat ? released : width)}});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string ResultViewerPage(const Scene& scene, const json& result, const std::string& title) {
@@ -76,16 +135,15 @@ std::string ResultViewerPage(const Scene& scene, const json& result, const std::
     const json& feasible = Field(g, "feasible", where);
     if (!feasible.is_boolean())
       throw std::invalid_argument(where + ": 'feasible' must be a boolean");
-    json boxes = json::array();
-    for (const GripperBox& box : gripper.Boxes(width)) {
-      boxes.push_back(
-          {{"size", {box.size.x(), box.size.y(), box.size.z()}}, {"pose", ColumnMajor(box.X_GB)}});
-    }
+    const std::string reason = g.contains("reason") && g["reason"].is_string()
+                                   ? g["reason"].get<std::string>()
+                                   : (feasible.get<bool>() ? "ok" : "infeasible");
     json entry = {{"id", Number(g, "id", where)},
                   {"quality", Number(g, "quality", where)},
                   {"feasible", feasible},
+                  {"reason", reason},
                   {"g0", ColumnMajor(PoseFromJson(Field(g, "pose", where), where + " pose"))},
-                  {"boxes", boxes}};
+                  {"boxes", BoxesJson(gripper, width)}};
     if (g.contains("witness") && !g["witness"].is_null()) {
       const json& w = g["witness"];
       entry["witness"] = {
@@ -112,6 +170,16 @@ std::string ResultViewerPage(const Scene& scene, const json& result, const std::
     frames.push_back(ColumnMajor(placements[i].X_WOf));
   }
 
+  json motions = json::array();
+  const std::optional<MotionSettings> motion = CheckedMotions(result);
+  if (motion && selected >= 0 && grasps_in[selected].contains("witness")) {
+    const json& g = grasps_in[selected];
+    const std::string where = "the result's selected grasp";
+    motions = MotionGhosts(gripper, *motion, PoseFromJson(Field(g, "pose", where), where),
+                           PoseFromJson(Field(g["witness"], "g_f", where), where + " g_f"),
+                           Number(g, "width", where));
+  }
+
   TriangleMesh environment;
   for (const EnvironmentPart& part : scene.environment) environment.Append(part.WorldMesh());
   const Eigen::AlignedBox3d object_box = scene.object.mesh_O.Bounds();
@@ -121,6 +189,7 @@ std::string ResultViewerPage(const Scene& scene, const json& result, const std::
                      {"x0", ColumnMajor(scene.object.X_WO0)},
                      {"grasps", grasps},
                      {"selected", selected},
+                     {"motions", motions},
                      {"placements", frames},
                      {"placements_total", placements.size()},
                      {"frame_size", 0.25 * object_box.sizes().maxCoeff()}};

@@ -11,10 +11,21 @@ const colours = {
   object: 0x3f73e6,
   placedObject: 0x8cbfff,
   feasible: 0x1abf33,
-  infeasible: 0xd91a1a,
   selected: 0xffd900,
   placingSet: 0x7a4fd6,
 };
+
+// Infeasible grasps by the result's reason, in the order the checks run.
+const reasons = [
+  ['pick_collision', 0x7a1010, 'pick collision (at g0)'],
+  ['approach_collision', 0xff8c00, 'approach collision'],
+  ['lift_collision', 0xb8860b, 'lift collision'],
+  ['no_feasible_placement', 0xd91a1a, 'no feasible placement'],
+  ['place_leg_collision', 0xe0409f, 'place leg collision'],
+  ['retreat_collision', 0x8e44ad, 'retreat collision'],
+  ['infeasible', 0xd91a1a, 'infeasible'],  // a result written before reasons had names
+];
+const reasonOf = (grasp) => (reasons.some(([name]) => name === grasp.reason) ? grasp.reason : 'infeasible');
 
 function material(colour, options = {}) {
   return new THREE.MeshStandardMaterial({ color: colour, roughness: 0.7, metalness: 0.0, ...options });
@@ -67,18 +78,20 @@ layer('object').add(placed(new THREE.Mesh(objectGeometry, material(colours.objec
 
 // Every grasp at g0; each one counts itself as drawn the first time the renderer draws it.
 const drawn = new Set();
-const feasibleMaterial = material(colours.feasible);
-const infeasibleMaterial = material(colours.infeasible);
+const materials = { feasible: material(colours.feasible) };
 const selectedMaterial = material(colours.selected, { emissive: 0x665500 });
 layer('feasible');
-layer('infeasible');
+for (const [name, colour] of reasons) {
+  layer(name);
+  materials[name] = material(colour);
+}
 layer('selected');
+const layerOf = (grasp, index) => (index === data.selected ? 'selected' : grasp.feasible ? 'feasible' : reasonOf(grasp));
 data.grasps.forEach((grasp, index) => {
-  const isSelected = index === data.selected;
-  const chosen = isSelected ? selectedMaterial : grasp.feasible ? feasibleMaterial : infeasibleMaterial;
-  const g = gripper(grasp.boxes, grasp.g0, chosen);
+  const name = layerOf(grasp, index);
+  const g = gripper(grasp.boxes, grasp.g0, name === 'selected' ? selectedMaterial : materials[name]);
   g.children[0].onAfterRender = () => drawn.add(index);
-  layers[isSelected ? 'selected' : grasp.feasible ? 'feasible' : 'infeasible'].add(g);
+  layers[name].add(g);
 });
 
 // The selected grasp at its witness g_f, holding the object at x_f.
@@ -87,6 +100,19 @@ if (data.selected >= 0 && data.grasps[data.selected].witness) {
   const chosen = data.grasps[data.selected];
   witness.add(gripper(chosen.boxes, chosen.witness.g_f, selectedMaterial));
   witness.add(placed(new THREE.Mesh(objectGeometry, material(colours.placedObject)), chosen.witness.x_f));
+}
+
+// The selected grasp's certified motions, as translucent ghosts along each segment and the
+// path of its TCP.
+const motions = layer('motions');
+const ghostMaterial = material(colours.selected, { transparent: true, opacity: 0.18, depthWrite: false });
+const pathMaterial = new THREE.LineBasicMaterial({ color: 0x806c00 });
+for (const motion of data.motions) {
+  for (const pose of motion.poses) motions.add(gripper(motion.boxes, pose, ghostMaterial));
+  const first = motion.poses[0], last = motion.poses[motion.poses.length - 1];
+  const path = new THREE.BufferGeometry().setFromPoints([
+    new THREE.Vector3(first[12], first[13], first[14]), new THREE.Vector3(last[12], last[13], last[14])]);
+  motions.add(new THREE.Line(path, pathMaterial));
 }
 
 // The sampled placing set: a small frame at every x_f (object origin and axes).
@@ -115,7 +141,7 @@ scene.add(sun);
 // The camera frames the object and the grippers (the environment may be a whole room).
 scene.updateMatrixWorld(true);
 const bounds = new THREE.Box3();
-for (const name of ['object', 'feasible', 'infeasible', 'selected', 'witness']) {
+for (const name of ['object', 'feasible', 'selected', 'witness', ...reasons.map(([name]) => name)]) {
   bounds.expandByObject(layers[name]);
 }
 if (bounds.isEmpty()) bounds.setFromObject(scene);
@@ -141,15 +167,16 @@ window.addEventListener('resize', () => {
 });
 
 // Legend: one checkbox per layer, with its colour and count.
-const counts = { feasible: 0, infeasible: 0 };
-data.grasps.forEach((g, i) => { if (i !== data.selected) counts[g.feasible ? 'feasible' : 'infeasible']++; });
+const counts = {};
+data.grasps.forEach((g, i) => { counts[layerOf(g, i)] = (counts[layerOf(g, i)] || 0) + 1; });
 const entries = [
   ['environment', colours.environment, 'environment'],
   ['object', colours.object, 'object at x0'],
-  ['feasible', colours.feasible, `feasible grasps (${counts.feasible})`],
-  ['infeasible', colours.infeasible, `infeasible grasps (${counts.infeasible})`],
+  ['feasible', colours.feasible, `feasible grasps (${counts.feasible || 0})`],
+  ...reasons.filter(([name]) => counts[name]).map(([name, colour, label]) => [name, colour, `${label} (${counts[name]})`]),
   ['selected', colours.selected, data.selected >= 0 ? `selected grasp ${data.grasps[data.selected].id}` : 'no grasp selected'],
   ['witness', colours.placedObject, 'selected grasp at g_f, object at x_f'],
+  ...(data.motions.length ? [['motions', colours.selected, 'selected grasp\'s motions: approach, lift, place leg, retreat']] : []),
   ['placingSet', colours.placingSet, `placing set: x_f origins, axes x red y green z blue (${data.placements.length} of ${data.placements_total})`],
 ];
 const legend = document.getElementById('legend');

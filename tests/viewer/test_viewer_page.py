@@ -59,9 +59,18 @@ def test_the_browser_draws_every_gripper(demo, tmp_path):
     assert status, dom[-2000:]
     attributes = dict(re.findall(r'data-([a-z-]+)="([^"]*)"', status.group(1)))
     assert "error" not in attributes, attributes
-    expected = len(json.loads((demo / "result.json").read_text())["grasps"])
+    result = json.loads((demo / "result.json").read_text())
+    expected = len(result["grasps"])
     assert attributes["grippers-total"] == str(expected)
     assert attributes["grippers-drawn"] == str(expected), status.group(2)
+    # Infeasible grasps are counted by reason, and the selected grasp's motions have a layer.
+    for reason, count in result["counts"].items():
+        if reason in ("grasps", "feasible", "placements") or count == 0:
+            continue
+        selected = result["selected"] is not None and result["selected"]["reason"] == reason
+        label = reason.replace("_", " ") + ("" if reason != "pick_collision" else " (at g0)")
+        assert f"{label} ({count - selected})" in dom, (reason, count)
+    assert ("motions: approach, lift, place leg, retreat" in dom) == isinstance(result["motion"], dict)
 
 
 def test_the_screenshot_shows_the_scene(demo, tmp_path):
