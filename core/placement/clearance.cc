@@ -55,6 +55,16 @@ double ClearanceChecker::NodeBound(const SampleTree::Node& node,
   return SampleValue(X_WG * node.centre) - node.radius - covering_radius_;
 }
 
+double ClearanceChecker::SampleBound(const Eigen::Vector3d& p_G,
+                                     const Eigen::Isometry3d& X_WG) const {
+  return SampleValue(X_WG * p_G) - covering_radius_;
+}
+
+bool ClearanceChecker::EnvironmentInside(const PreparedGripper& gripper,
+                                         const Eigen::Isometry3d& X_WG) const {
+  return DeepestEnvironmentPoint(gripper, X_WG) < std::numeric_limits<double>::infinity();
+}
+
 // A node's children with their bounds, the lower bound first: where a collision is likeliest.
 struct ClearanceChecker::Children {
   int first, second;
@@ -75,9 +85,7 @@ ClearanceChecker::Children ClearanceChecker::OrderedChildren(const SampleTree& t
 }
 
 double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double bound,
-                                       const Eigen::Isometry3d& X_WG, double enough,
-                                       long* count) const {
-  if (bound >= enough) return bound;
+                                       const Eigen::Isometry3d& X_WG, long* count) const {
   const SampleTree::Node& node = tree.nodes()[index];
   if (node.leaf()) {
     double lowest = std::numeric_limits<double>::infinity();
@@ -91,10 +99,10 @@ double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double
   // Branch and bound, exact: a child's value is at least its bound, so once the minimum so far
   // is at most the second child's bound (or this node's), the second child cannot change
   // max(bound, min(children)).
-  const double lowest = NodeClearance(tree, c.first, c.first_bound, X_WG, enough, count);
+  const double lowest = NodeClearance(tree, c.first, c.first_bound, X_WG, count);
   if (lowest <= bound || lowest <= c.second_bound) return std::max(bound, lowest);
-  return std::max(
-      bound, std::min(lowest, NodeClearance(tree, c.second, c.second_bound, X_WG, enough, count)));
+  return std::max(bound,
+                  std::min(lowest, NodeClearance(tree, c.second, c.second_bound, X_WG, count)));
 }
 
 bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound,
@@ -130,20 +138,15 @@ double ClearanceChecker::DeepestEnvironmentPoint(const PreparedGripper& gripper,
 }
 
 double ClearanceChecker::Clearance(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
-                                   long* queries, double enough) const {
+                                   long* queries) const {
   const double sphere_bound =
       SampleValue(X_WG * gripper_.BoundingSphereCentre()) - gripper_.BoundingSphereRadius();
   long count = 1;
-  // A clear sphere holds no environment point either (as in IsClear).
-  if (sphere_bound >= enough && sphere_bound >= 0) {
-    if (queries) *queries += count;
-    return sphere_bound;
-  }
   double tree_bound = std::numeric_limits<double>::infinity();
   if (!gripper.tree.nodes().empty()) {
     ++count;
-    tree_bound = NodeClearance(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG,
-                               enough, &count);
+    tree_bound =
+        NodeClearance(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count);
   }
   if (queries) *queries += count;
   // Both are lower bounds of the clearance, so is the larger; IsClear uses the same two.

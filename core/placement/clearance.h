@@ -1,6 +1,5 @@
 #pragma once
 
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,17 +75,23 @@ class ClearanceChecker {
   /// nominal mode); when an environment point lies inside the gripper, the (negative) depth of
   /// the deepest one. IsClear(...) == (Clearance(...) ≥ d_safe). Evaluates every sample and
   /// node. `queries` (optional) is incremented by the number of field queries.
-  /// With `enough`, a node (or the whole sphere) whose bound reaches it is not refined: the
-  /// result is then a lower bound of the clearance estimate that is itself ≥ enough, and equals
-  /// the estimate when that is below enough.
   double Clearance(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
-                   long* queries = nullptr,
-                   double enough = std::numeric_limits<double>::infinity()) const;
+                   long* queries = nullptr) const;
 
   /// Clearance(...) ≥ d_safe, with early outs (sphere test; tree nodes clear as a whole; first
   /// failing sample).
   bool IsClear(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
                long* queries = nullptr) const;
+
+  /// L(node) of bound H at the gripper pose: a lower bound of the clearance of every surface
+  /// point the node covers.
+  double NodeBound(const SampleTree::Node& node, const Eigen::Isometry3d& X_WG) const;
+  /// The same for the points one sample covers: f(p_W) − ErrorBound(p_W) − r_c (raw in
+  /// nominal mode).
+  double SampleBound(const Eigen::Vector3d& p_G, const Eigen::Isometry3d& X_WG) const;
+  /// Part (b) of bound C: whether some environment piece's representative point lies inside the
+  /// gripper boxes at X_WG.
+  bool EnvironmentInside(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG) const;
 
   ClearanceMode mode() const { return mode_; }
   double d_safe() const { return d_safe_; }
@@ -96,13 +101,11 @@ class ClearanceChecker {
 
  private:
   double SampleValue(const Eigen::Vector3d& p_W) const;
-  /// L(node) of bound H at the gripper pose.
-  double NodeBound(const SampleTree::Node& node, const Eigen::Isometry3d& X_WG) const;
   struct Children;
   Children OrderedChildren(const SampleTree& tree, const SampleTree::Node& node,
                            const Eigen::Isometry3d& X_WG, long* count) const;
   double NodeClearance(const SampleTree& tree, int node, double bound,
-                       const Eigen::Isometry3d& X_WG, double enough, long* count) const;
+                       const Eigen::Isometry3d& X_WG, long* count) const;
   bool NodeClear(const SampleTree& tree, int node, double bound, const Eigen::Isometry3d& X_WG,
                  long* count) const;
   /// Most negative distance of an environment point inside the gripper boxes, or +inf.

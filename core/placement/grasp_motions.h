@@ -43,7 +43,7 @@ GraspMotions MotionsOf(const Eigen::Isometry3d& g0, const Eigen::Isometry3d& g_f
 /// gripper's opening.
 double ReleaseWidth(double grasp_width, double max_opening, const MotionSettings& motion);
 
-/// The filter's motion checks: each segment certified by CheckSegment (bound M) against the
+/// The filter's motion checks: each segment certified by CheckSegment (bound S) against the
 /// checker's environment, with the gripper at the grasp's width except on the retreat, where it
 /// is open to ReleaseWidth. A segment of length 0 is its one pose.
 class MotionChecker {

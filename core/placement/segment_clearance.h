@@ -19,34 +19,34 @@ struct GripperSegment {
 
 struct SegmentClearance {
   bool clear = false;
-  /// The least clearance bound over the poses evaluated (the checker's Clearance(); in
-  /// conservative mode ≤ the exact clearance there). Each pose is refined only as far as the
-  /// march needs (its `enough`: d_safe plus what is left of the segment), so a clearance of
-  /// more than d_safe + the segment's length is itself only a lower bound.
+  /// A lower bound of the clearance along the whole segment when clear (the least of the
+  /// certificates below, each ≥ d_safe); when refused, the bound that refused it.
   double clearance = std::numeric_limits<double>::infinity();
-  /// Where a refused check stopped, as u ∈ [0, 1] (NaN when clear): the first evaluated pose
-  /// whose bound is under d_safe, or the start of a stretch too close to certify. Only
-  /// [0, blocked_at] is certified; an unevaluated pose beyond it may be closer still.
+  /// Where a refused check stopped, as u ∈ [0, 1] (NaN when clear): a pose whose bound is under
+  /// d_safe, or the start of a stretch too close to certify at `resolution`. The check stops
+  /// there, so other stretches may be blocked too.
   double blocked_at = std::numeric_limits<double>::quiet_NaN();
-  int poses = 0;     ///< poses evaluated
   long queries = 0;  ///< field queries
 };
 
-/// Whether the whole segment clears d_safe, certified from finitely many poses.
+/// Whether the whole segment clears d_safe, certified by finitely many field queries.
 ///
-/// Bound M. A pure translation by t moves every gripper point by |t|, and the exact distance d*
-/// to the environment is 1-Lipschitz, so the exact clearance φ along the segment satisfies
-/// φ(s') ≥ φ(s) − |s' − s| (s the arc length). With B(s) ≤ φ(s) the checker's bound (conservative
-/// mode; Bound C of clearance.h) and m(s) = B(s) − d_safe, every pose within m(s) of s clears
-/// d_safe. Two evaluated poses s_a < s_b with m(s_a), m(s_b) ≥ 0 and m(s_a) + m(s_b) ≥ s_b − s_a
-/// therefore certify [s_a, s_b]. The march starts at s = 0, tries the next pose
-/// max(2·m(s), resolution) farther (large steps far from the environment), halves a gap its
-/// ends cannot cover, and refuses the segment at a pose with m < 0 or at a gap of `resolution`
-/// or less still uncovered (then some pose passes within d_safe + resolution/2 by the bound).
-/// So "clear" implies φ ≥ d_safe at every pose of the segment (an environment piece cannot
-/// enter the gripper's inside on the way without crossing its surface, which stays clear);
-/// the converse holds up to resolution/2 and the bound's own slack. Nominal mode uses its raw
-/// values: fast, without the guarantee.
+/// Bound S (swept). A pure translation moves every gripper point by the distance travelled, so
+/// over the stretch u ∈ [u0, u1] of a segment of length ℓ each point stays within
+/// h = (u1 − u0)·ℓ/2 of where it is at the stretch's middle pose X_m, and the exact distance d*
+/// is 1-Lipschitz: for a node of the gripper's sample tree, L(node, X_m) − h (L of bound H,
+/// clearance.h) is a lower bound of the clearance of every point the node covers at every pose
+/// of the stretch; likewise min over a leaf's samples of (f − ErrorBound) − r_c − h. The check
+/// certifies the root over [0, 1] and, where a pair's bound falls short of d_safe, splits the
+/// coarser of the two (the node into its children when its radius is at least h, else the
+/// stretch into halves), so only the nodes near the environment are refined, and only along
+/// the stretches where they are near it. It refuses at a leaf whose samples at the middle pose
+/// are under d_safe (that pose is not clear), or whose stretch is down to `resolution` and still
+/// short of d_safe (then some pose passes within d_safe + resolution/2 by the bound). At the
+/// start it checks part (b) of bound C: no environment piece inside the gripper; a gripper
+/// surface that stays clear lets no piece in on the way. So "clear" implies φ ≥ d_safe at every
+/// pose of the segment in conservative mode; the converse holds up to resolution/2 and the
+/// bound's own slack. Nominal mode uses its raw values: fast, without the guarantee.
 /// @throws std::invalid_argument when resolution is not positive and finite, or the segment's
 /// pose or displacement is not finite.
 SegmentClearance CheckSegment(const ClearanceChecker& checker, const PreparedGripper& gripper,

@@ -21,7 +21,7 @@ struct SegmentStats {
   int segments = 0, clear = 0, refused = 0, violations = 0;
 };
 
-// Bound M of segment_clearance.h against exact geometry: every segment the check calls clear
+// Bound S of segment_clearance.h against exact geometry: every segment the check calls clear
 // is traced with FCL's exact distance (the next pose as far on as the exact distance beyond
 // d_safe allows, at least 0.2 mm), and no traced pose may come closer than d_safe.
 SegmentStats Certify(const std::vector<EnvironmentPart>& parts, const Eigen::AlignedBox3d& focus,
@@ -127,7 +127,8 @@ TEST(SegmentClearance, RefusesAMotionThroughAWallWhereItMeetsIt) {
   const SegmentClearance clear = CheckSegment(checker, prepared, short_of);
   EXPECT_TRUE(clear.clear);
   EXPECT_GE(clear.clearance, kDSafe);
-  EXPECT_LT(clear.poses, 40) << "far from the wall the steps should be large";
+  // Far from the wall the whole gripper is certified over long stretches at once.
+  EXPECT_LT(clear.queries, 2000) << "far from the wall the stretches should be long";
   EXPECT_THROW(CheckSegment(checker, prepared, through, 0.0), std::invalid_argument);
 }
 
