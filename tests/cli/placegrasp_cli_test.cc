@@ -67,9 +67,24 @@ TEST(PlacegraspCli, DemoWritesFourFilesThatFilterReproduces) {
                           "witness", "placements_checked", "sdf_queries"}) {
     EXPECT_TRUE(g.contains(key)) << key;
   }
-  for (const char* key : {"theta", "x_f", "g_f", "place_clearance", "placement_index"}) {
+  for (const char* key : {"theta", "x_f", "g_f", "place_clearance", "placement_index",
+                          "place_leg_clearance", "retreat_clearance"}) {
     EXPECT_TRUE(g["witness"].contains(key)) << key;
   }
+  // The motions are checked by default and say so; --motion none is the two-pose check.
+  EXPECT_EQ(first["checks"].size(), 6u) << first["checks"];
+  EXPECT_TRUE(first["motion"].is_object());
+  EXPECT_TRUE(g["motions"]["approach"]["clear"].get<bool>());
+  EXPECT_GE(g["motions"]["lift"]["clearance"].get<double>(), first["d_safe"].get<double>());
+  EXPECT_GE(g["witness"]["retreat_clearance"].get<double>(), first["d_safe"].get<double>());
+  const CliRun two_pose =
+      Cli("filter " + out + "/scene.yaml --motion none --out " + dir.File("two_pose.json"), dir);
+  ASSERT_EQ(two_pose.exit_code, 0) << two_pose.err;
+  const auto none = nlohmann::json::parse(ReadFile(dir.File("two_pose.json")));
+  EXPECT_EQ(none["motion"], "none");
+  EXPECT_EQ(none["checks"].size(), 2u);
+  EXPECT_FALSE(none["selected"].contains("motions"));
+  EXPECT_FALSE(none["selected"]["witness"].contains("place_leg_clearance"));
 }
 
 // The data block of a viewer page, parsed back.
