@@ -99,8 +99,9 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
 
   run.checker = std::make_shared<const ClearanceChecker>(field, environment.representative_points(),
                                                          gripper, settings.mode, run.d_safe);
-  if (check_motions)
+  if (check_motions) {
     run.motions = std::make_shared<const MotionChecker>(*run.checker, scene.motion);
+  }
   run.total_seconds = SecondsSince(start);
   return run;
 }
