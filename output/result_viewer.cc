@@ -172,7 +172,8 @@ std::string ResultViewerPage(const Scene& scene, const json& result, const std::
 
   json motions = json::array();
   const std::optional<MotionSettings> motion = CheckedMotions(result);
-  if (motion && selected >= 0 && grasps_in[selected].contains("witness")) {
+  if (motion && selected >= 0 && grasps_in[selected].contains("witness") &&
+      !grasps_in[selected]["witness"].is_null()) {
     const json& g = grasps_in[selected];
     const std::string where = "the result's selected grasp";
     motions = MotionGhosts(gripper, *motion, PoseFromJson(Field(g, "pose", where), where),

@@ -48,6 +48,7 @@ double ReleaseWidth(double grasp_width, double max_opening, const MotionSettings
 /// is open to ReleaseWidth. A segment of length 0 is its one pose.
 class MotionChecker {
  public:
+  /// `checker` must outlive this (FilterRun holds both).
   /// @throws InvalidField for invalid settings or resolution.
   MotionChecker(const ClearanceChecker& checker, const MotionSettings& settings,
                 double resolution = 0.001);

@@ -47,7 +47,8 @@ class SweptCheck {
       if (half <= 0.5 * resolution_) return Refuse(u0, lowest - half);  // too close to certify
       return Clear(node, u0, u) && Clear(node, u, u1);
     }
-    if (n.radius >= half) {  // the node is the coarser of the two: split it
+    // Split the coarser of the two; a stretch down to the resolution is not split further.
+    if (n.radius >= half || half <= 0.5 * resolution_) {
       const SampleTree::Node& left = tree_.nodes()[n.left];
       const SampleTree::Node& right = tree_.nodes()[n.right];
       out_->queries += 2;
@@ -88,7 +89,7 @@ SegmentClearance CheckSegment(const ClearanceChecker& checker, const PreparedGri
   // Part (b) of bound C at the start; a surface clear all along lets no piece in on the way.
   if (checker.EnvironmentInside(gripper, segment.X_WG)) {
     out.blocked_at = 0;
-    out.clearance = -std::numeric_limits<double>::infinity();
+    out.clearance = checker.Clearance(gripper, segment.X_WG, &out.queries);  // the depth inside
     return out;
   }
   out.clear = gripper.tree.nodes().empty() ||

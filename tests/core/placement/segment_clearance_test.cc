@@ -99,7 +99,7 @@ TEST(SegmentClearance, CertifiedClearSegmentsAreExactlyClearOnTheNdfRack) {
   EXPECT_GT(s.clear, 300);
 }
 
-// A gripper moving straight through a wall is refused where it first comes within d_safe; the
+// A gripper moving straight through a wall is refused near where it comes within d_safe; the
 // same motion stopped short of the wall is clear, with few poses far from it.
 TEST(SegmentClearance, RefusesAMotionThroughAWallWhereItMeetsIt) {
   EnvironmentPart wall;
