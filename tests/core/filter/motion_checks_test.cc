@@ -23,7 +23,8 @@ class MotionChecks : public ::testing::Test {
     const Environment empty({BoxPart("far", {0.01, 0.01, 0.01}, Translation(9, 9, 9))});
     const ClearanceChecker checker(empty.field(), {}, GripperModel(GripperGeometry{}, 0.004),
                                    ClearanceMode::kConservative, kDSafe);
-    for (const Eigen::Vector3d& p : checker.Prepare(kWidth).tree.samples()) {
+    const PreparedGripper gripper = checker.Prepare(kWidth);
+    for (const Eigen::Vector3d& p : gripper.tree.samples()) {
       low_ = std::min(low_, p.z());
       high_ = std::max(high_, p.z());
     }
