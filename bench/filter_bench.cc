@@ -22,7 +22,6 @@
 #include "core/placement/discrete_search.h"
 #include "core/placement/exact_clearance.h"
 #include "core/placement/grasp_motions.h"
-#include "core/placement/segment_clearance.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/sdf/cubic_grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
@@ -82,18 +81,18 @@ nlohmann::json MotionFigures(const Scene& scene, const std::vector<Grasp>& grasp
   const double map_motions_s = timed(true, &motions, &map_motions);
   const double first_s = timed(false, nullptr, &first);
   const double first_motions_s = timed(false, &motions, &first_motions);
-  long approach = 0, lift = 0, clear_pairs = 0, legs = 0, retreats = 0, feasible = 0;
+  const std::vector<long> counts = map_motions.VerdictCounts();
+  const long approach = counts[static_cast<int>(GraspVerdict::kApproachCollision)];
+  const long lift = counts[static_cast<int>(GraspVerdict::kLiftCollision)];
+  const long feasible = counts[static_cast<int>(GraspVerdict::kOk)];
+  long clear_pairs = 0, legs = 0, retreats = 0;
   for (const GraspDecision& d : map_motions.decisions) {
-    approach += d.verdict == GraspVerdict::kApproachCollision;
-    lift += d.verdict == GraspVerdict::kLiftCollision;
-    feasible += d.feasible();
     if (!d.searched) continue;
     legs += d.search.blocked_legs;
     retreats += d.search.blocked_retreats;
     clear_pairs += d.search.feasible_placements + d.search.blocked_legs + d.search.blocked_retreats;
   }
-  long feasible_two_pose = 0;
-  for (const GraspDecision& d : map.decisions) feasible_two_pose += d.feasible();
+  const long feasible_two_pose = map.VerdictCounts()[static_cast<int>(GraspVerdict::kOk)];
   const double pairs = static_cast<double>(grasps.size() * run.placements.size());
   const double n = static_cast<double>(grasps.size());
   return {{"full_map_s", map_s},

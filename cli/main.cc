@@ -101,9 +101,9 @@ struct FilterArguments {
 void PrintSummary(const FilterRun& run) {
   std::printf("%-32s %ld\n", "grasps", static_cast<long>(run.grasps.size()));
   std::printf("%-32s %ld\n", "placements per grasp", static_cast<long>(run.placements.size()));
+  const std::vector<long> counts = run.filter.VerdictCounts();
   for (const auto& [verdict, name] : kGraspVerdictNames) {
-    const long count = std::count_if(run.filter.decisions.begin(), run.filter.decisions.end(),
-                                     [&](const GraspDecision& d) { return d.verdict == verdict; });
+    const long count = counts[static_cast<int>(verdict)];
     const bool two_pose_reason =
         verdict == GraspVerdict::kPickCollision || verdict == GraspVerdict::kNoFeasiblePlacement;
     if (verdict == GraspVerdict::kOk) {

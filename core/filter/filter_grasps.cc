@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <iterator>
 #include <stdexcept>
 
 #include "core/util/wall_clock.h"
@@ -53,6 +54,12 @@ GraspDecision DecideGrasp(const Grasp& grasp, const Eigen::Isometry3d& X_WO0,
 }
 
 }  // namespace
+
+std::vector<long> FilterResult::VerdictCounts() const {
+  std::vector<long> counts(std::size(kGraspVerdictNames), 0);
+  for (const GraspDecision& d : decisions) ++counts[static_cast<int>(d.verdict)];
+  return counts;
+}
 
 int SelectMaxQuality(const std::vector<Grasp>& grasps,
                      const std::vector<GraspDecision>& decisions) {

@@ -50,6 +50,8 @@ struct FilterResult {
   std::vector<GraspDecision> decisions;  ///< one per grasp, in input order
   int selected = -1;                     ///< index of the max-quality feasible grasp, or −1
   double seconds = 0;
+  /// How many decisions have each verdict, indexed by the verdict's value.
+  std::vector<long> VerdictCounts() const;
 };
 
 /// The paper's method (Eq. 1a–1e) with any placement search: for each grasp the pick

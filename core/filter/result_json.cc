@@ -1,6 +1,5 @@
 #include "core/filter/result_json.h"
 
-#include <iterator>
 #include <vector>
 
 #include "core/io/json_pose.h"
@@ -27,11 +26,9 @@ nlohmann::json MotionsToJson(const MotionSettings& motion) {
 nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
   using nlohmann::json;
   json grasps = json::array();
-  std::vector<long> counts(std::size(kGraspVerdictNames), 0);
   for (size_t i = 0; i < run.grasps.size(); ++i) {
     const Grasp& g = run.grasps[i];
     const GraspDecision& d = run.filter.decisions[i];
-    ++counts[static_cast<int>(d.verdict)];
     json entry = {{"id", g.id},
                   {"quality", g.quality},
                   {"width", g.width},
@@ -92,6 +89,7 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
     for (const char* motion : {"approach", "lift", "place_leg", "retreat"})
       checks.push_back(motion);
   }
+  const std::vector<long> counts = run.filter.VerdictCounts();
   json counts_json = {{"grasps", run.grasps.size()}, {"placements", run.placements.size()}};
   for (const auto& [verdict, name] : kGraspVerdictNames) {
     counts_json[verdict == GraspVerdict::kOk ? "feasible" : name] =

@@ -63,7 +63,6 @@ class MotionChecker {
   PreparedGripper Released(double width) const;
 
   const MotionSettings& settings() const { return settings_; }
-  double resolution() const { return resolution_; }
 
  private:
   SegmentClearance Check(const PreparedGripper& gripper, const GripperSegment& segment) const;
