@@ -50,7 +50,8 @@ struct EnumArguments {
   std::string mode = ToString(ClearanceMode::kConservative);
   std::string objective = ToString(PlacementProblemOptions{}.objective);
   std::string solver_field = ToString(SolverField::kCubic);
-  std::optional<std::string> motion;  // unset: the scene's
+  std::optional<std::string> motion;            // unset: the scene's
+  std::optional<std::string> object_clearance;  // unset: the scene's
 };
 
 void AddSolverOptions(CLI::App* command, MethodSettings* m, EnumArguments* e) {
@@ -80,6 +81,12 @@ void AddSettingsOptions(CLI::App* command, FilterSettings* s, EnumArguments* e, 
   command->add_option("--motion", e->motion,
                       "certify the approach, lift, place leg and retreat (checked), or only g0 "
                       "and g_f (none); default: the scene's `motion:`");
+  command->add_option("--object-clearance", e->object_clearance,
+                      "check the placed object against the environment but its support, at x_f "
+                      "and along the place leg (on | off); default: the scene's "
+                      "`object_clearance:`");
+  command->add_option("--object-margin", s->object_margin,
+                      "clearance the placed object keeps [m]; turns the check on");
   command->add_flag("--quiet", *quiet, "no progress bars");
 }
 
@@ -87,6 +94,9 @@ void ApplyEnums(const EnumArguments& e, bool quiet, FilterSettings* s, MethodSet
   s->mode = FieldValue(kClearanceModeNames, e.mode, "mode");
   s->progress = !quiet;
   if (e.motion) s->motion = FieldValue(kMotionModeNames, *e.motion, "motion");
+  if (e.object_clearance) {
+    s->object_clearance = FieldValue(kSwitchNames, *e.object_clearance, "object_clearance");
+  }
   m->problem.objective = FieldValue(kPlacementObjectiveNames, e.objective, "objective");
   m->field = FieldValue(kSolverFieldNames, e.solver_field, "solver_field");
 }
@@ -114,6 +124,12 @@ void PrintSummary(const FilterRun& run) {
   }
   std::printf("%-32s %s\n", "motions",
               run.motions ? "approach, lift, place leg, retreat certified" : "none (g0 and g_f)");
+  if (run.object) {
+    long blocked = 0;
+    for (const ObjectClearance& o : run.object_at_placements) blocked += !o.clear;
+    std::printf("%-32s margin %.4f m, blocks %ld of %ld placements\n", "object clearance",
+                run.object->settings().margin, blocked, static_cast<long>(run.placements.size()));
+  }
   if (run.filter.selected >= 0) {
     const Grasp& g = run.grasps[run.filter.selected];
     std::printf("%-32s grasp %d (quality %.3f, width %.4f m)\n", "selected", g.id, g.quality,

@@ -184,13 +184,19 @@ py::array_t<double> WitnessPoses(const SceneRun& r, Eigen::Isometry3d Witness::*
 // method's settings, each keyword a request field of the same name.
 FilterSettings MakeSettings(const std::string& mode, std::optional<double> d_safe,
                             std::optional<double> step_linear, std::optional<double> step_angle,
-                            const std::optional<std::string>& motion, bool progress) {
+                            const std::optional<std::string>& motion,
+                            const std::optional<std::string>& object_clearance,
+                            std::optional<double> object_margin, bool progress) {
   FilterSettings settings;
   settings.mode = FieldValue(kClearanceModeNames, mode, "mode");
   settings.d_safe = d_safe;
   settings.step_linear = step_linear;
   settings.step_angle = step_angle;
   if (motion) settings.motion = FieldValue(kMotionModeNames, *motion, "motion");
+  if (object_clearance) {
+    settings.object_clearance = FieldValue(kSwitchNames, *object_clearance, "object_clearance");
+  }
+  settings.object_margin = object_margin;
   settings.progress = progress;
   return settings;
 }
@@ -589,12 +595,14 @@ PYBIND11_MODULE(placegrasp, m) {
       [](const Scene& scene, const std::optional<Grasps>& grasps, const std::string& method,
          const std::string& mode, std::optional<double> d_safe, std::optional<double> step_linear,
          std::optional<double> step_angle, const std::optional<std::string>& motion,
+         const std::optional<std::string>& object_clearance, std::optional<double> object_margin,
          bool all_placements, const std::string& objective, double margin_cap, double buffer,
          const std::string& solver_field, int max_iterations, double max_seconds, double tolerance,
          int starts, const std::string& local, bool progress) {
         FilterRequest request;
         request.method = method;
-        request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, motion, progress);
+        request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, motion,
+                                        object_clearance, object_margin, progress);
         request.method_settings =
             MakeMethodSettings(all_placements, objective, margin_cap, buffer, solver_field,
                                max_iterations, max_seconds, tolerance, starts, local);
@@ -606,7 +614,8 @@ PYBIND11_MODULE(placegrasp, m) {
       py::arg("scene"), py::arg("grasps") = py::none(), py::arg("method") = kDiscreteMethod,
       py::arg("mode") = ToString(settings.mode), py::arg("d_safe") = py::none(),
       py::arg("step_linear") = py::none(), py::arg("step_angle") = py::none(),
-      py::arg("motion") = py::none(), py::arg("all_placements") = method.all_placements,
+      py::arg("motion") = py::none(), py::arg("object_clearance") = py::none(),
+      py::arg("object_margin") = py::none(), py::arg("all_placements") = method.all_placements,
       py::arg("objective") = ToString(method.problem.objective),
       py::arg("margin_cap") = method.problem.margin_cap, py::arg("buffer") = method.problem.buffer,
       py::arg("solver_field") = ToString(method.field),
@@ -627,13 +636,15 @@ PYBIND11_MODULE(placegrasp, m) {
       [](const Scene& scene, const std::vector<std::string>& methods, double reference_refinement,
          const std::string& mode, std::optional<double> d_safe, std::optional<double> step_linear,
          std::optional<double> step_angle, const std::optional<std::string>& motion,
+         const std::optional<std::string>& object_clearance, std::optional<double> object_margin,
          const std::string& objective, double margin_cap, double buffer,
          const std::string& solver_field, int max_iterations, double max_seconds, double tolerance,
          int starts, const std::string& local, bool progress) {
         CompareRequest request;
         request.methods = methods;
         request.reference_refinement = reference_refinement;
-        request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, motion, progress);
+        request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, motion,
+                                        object_clearance, object_margin, progress);
         request.method_settings =
             MakeMethodSettings(false, objective, margin_cap, buffer, solver_field, max_iterations,
                                max_seconds, tolerance, starts, local);
@@ -657,7 +668,9 @@ PYBIND11_MODULE(placegrasp, m) {
       py::arg("scene"), py::arg("methods"), py::arg("reference_refinement") = 10.0,
       py::arg("mode") = ToString(settings.mode), py::arg("d_safe") = py::none(),
       py::arg("step_linear") = py::none(), py::arg("step_angle") = py::none(),
-      py::arg("motion") = py::none(), py::arg("objective") = ToString(method.problem.objective),
+      py::arg("motion") = py::none(), py::arg("object_clearance") = py::none(),
+      py::arg("object_margin") = py::none(),
+      py::arg("objective") = ToString(method.problem.objective),
       py::arg("margin_cap") = method.problem.margin_cap, py::arg("buffer") = method.problem.buffer,
       py::arg("solver_field") = ToString(method.field),
       py::arg("max_iterations") = method.solver.max_iterations,

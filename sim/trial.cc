@@ -184,9 +184,9 @@ TrialOutcome RunTrial(const Scene& scene, PhysicsState& state, const Grasp& gras
   const Eigen::Isometry3d& g0 = grasp.X_WG;
   const Eigen::Isometry3d gf = GripperAtPlacement(X_WOf, scene.object.X_WO0, g0);
   const GraspMotions motions = MotionsOf(g0, gf, motion);  // the filter's own segments
-  const Eigen::Isometry3d pregrasp = motions.approach.X_WG;
+  const Eigen::Isometry3d pregrasp = motions.approach.start;
   const Eigen::Isometry3d lifted = motions.lift.At(1);
-  const Eigen::Isometry3d preplace = motions.place_leg.X_WG;
+  const Eigen::Isometry3d preplace = motions.place_leg.start;
   const double top =
       std::max(lifted.translation().z(), preplace.translation().z()) + kTransferHeight;
   const Eigen::Isometry3d raised = Shifted(lifted, (top - lifted.translation().z()) * up);

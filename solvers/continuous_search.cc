@@ -21,7 +21,8 @@ ContinuousSearch::ContinuousSearch(std::unique_ptr<PlacementSolver> solver, cons
 
 SearchOutcome ContinuousSearch::Search(const PickedGrasp& picked) const {
   const PlacementProblem problem(set_, picked.X_WO0, picked.grasp.X_WG, picked.checker,
-                                 picked.gripper, field_, problem_);
+                                 picked.gripper, field_, problem_,
+                                 {picked.motions, picked.released});
   const SolverResult r = solver_->Solve(problem);
   SearchOutcome out;
   out.status = r.status;
@@ -32,16 +33,24 @@ SearchOutcome ContinuousSearch::Search(const PickedGrasp& picked) const {
   out.placements_checked = r.iterations;
   out.sdf_queries = r.sdf_evaluations;
   if (r.feasible()) {
+    // Verified with its motions and the object (PlacementProblem::VerificationFailure); these
+    // checks again only report the clearances.
     Witness witness{-1, r.theta, problem.ObjectPose(r.theta), problem.GripperPose(r.theta),
                     r.clearance};
-    // The segments are verified, not constrained: a blocked one rejects the solver's answer.
-    if (MotionsClear(picked, &witness, &out)) {
-      out.witness = witness;
-    } else {
-      out.status = SearchStatus::kRejectedByVerification;
-      out.message = std::string("the solver's placement is clear but its ") +
-                    (out.blocked_legs > 0 ? "place leg" : "retreat") + " is blocked";
+    if (problem_.object) {
+      const ObjectClearance object = problem_.object->Check(witness.X_WOf);
+      witness.object_clearance = object.at_place;
+      witness.object_leg_clearance = object.along_leg;
     }
+    if (!MotionsClear(picked, &witness, &out)) {
+      throw std::logic_error("a verified placement's motions are blocked");
+    }
+    out.witness = witness;
+  } else if (r.status == SearchStatus::kRejectedByVerification && picked.motions &&
+             r.clearance >= picked.checker.d_safe()) {
+    // g_f clears: count which motion blocked the answer, as the discrete search does.
+    Witness at{-1, r.theta, problem.ObjectPose(r.theta), problem.GripperPose(r.theta), r.clearance};
+    MotionsClear(picked, &at, &out);
   }
   return out;
 }

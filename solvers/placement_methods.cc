@@ -164,13 +164,21 @@ std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method, 
     std::vector<Placement> placements = solver.discrete_steps.empty()
                                             ? run.placements
                                             : scene.placing_set.Sample(solver.discrete_steps);
-    return std::make_unique<DiscreteSearch>(std::move(placements), settings.all_placements);
+    std::vector<ObjectClearance> object;
+    if (run.object) {
+      object = solver.discrete_steps.empty() ? run.object_at_placements
+                                             : run.object->CheckAll(placements);
+    }
+    return std::make_unique<DiscreteSearch>(std::move(placements), settings.all_placements,
+                                            std::move(object));
   }
   if (solver.discrete_steps.empty()) {
     for (double s : run.steps) solver.discrete_steps.push_back(2 * s);  // the hybrid's seeds
   }
+  PlacementProblemOptions problem = settings.problem;
+  problem.object = run.object.get();
   return std::make_unique<ContinuousSearch>(m.make(m.name, solver), scene.placing_set,
-                                            SolverFieldFor(run, settings.field), settings.problem);
+                                            SolverFieldFor(run, settings.field), problem);
 }
 
 }  // namespace placegrasp

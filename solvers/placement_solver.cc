@@ -87,7 +87,8 @@ SolverResult PlacementSolver::Solve(const PlacementProblem& problem,
   result.clearance = std::numeric_limits<double>::quiet_NaN();
   if (result.theta.size() == problem.num_parameters() && result.theta.allFinite()) {
     result.clearance = problem.VerifiedClearance(result.theta);
-    const bool verified = problem.VerifiedFeasible(result.theta);
+    const std::string refusal = problem.VerificationFailure(result.theta);
+    const bool verified = refusal.empty();
     if (!result.feasible() && verified) {
       // The backend stopped short of its own constraints (which ask for a buffer beyond the
       // check), yet the check accepts its point: the check decides.
@@ -97,8 +98,9 @@ SolverResult PlacementSolver::Solve(const PlacementProblem& problem,
       std::ostringstream m;
       m.precision(17);
       m << name() << " ended at θ = " << FormatTheta(result.theta)
-        << ", which meets its constraints, but the verifying check gives clearance "
-        << result.clearance << " m against d_safe " << problem.d_safe() << " m";
+        << ", which meets its constraints, but the verifying check refuses it: " << refusal
+        << " (clearance at g_f " << result.clearance << " m against d_safe " << problem.d_safe()
+        << " m)";
       result.status = SearchStatus::kRejectedByVerification;
       result.message = m.str();
     }

@@ -1,9 +1,12 @@
 #include "core/filter/filter_run.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "core/grasps/held_grasp.h"
 #include "core/sdf/environment.h"
+#include "core/util/invalid_field.h"
 #include "core/util/wall_clock.h"
 
 namespace placegrasp {
@@ -12,6 +15,23 @@ void FilterSettings::Validate() const {
   if (d_safe) CheckDSafe(*d_safe);
   if (step_linear) CheckStep(*step_linear, "step_linear");
   if (step_angle) CheckStep(*step_angle, "step_angle");
+  if (object_margin && (!(*object_margin >= 0) || !std::isfinite(*object_margin))) {
+    throw InvalidField("object_margin", "must be a non-negative length in metres, got " +
+                                            FormatNumber(*object_margin));
+  }
+}
+
+ObjectClearanceSettings ObjectClearanceFor(const Scene& scene, const FilterSettings& settings) {
+  ObjectClearanceSettings object = scene.object_clearance;
+  if (settings.object_clearance) object.check = *settings.object_clearance;
+  if (settings.object_margin) {
+    object.check = true;
+    object.margin = *settings.object_margin;
+  }
+  if (!object.except) {
+    object.except = scene.task ? scene.task->support : std::vector<std::string>();
+  }
+  return object;
 }
 
 std::vector<double> PlacingSteps(const PlacingSet& set, const FilterSettings& settings) {
@@ -60,6 +80,80 @@ Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
   return reach;
 }
 
+namespace {
+
+// The environment parts the object is checked against: all but the excepted.
+std::vector<EnvironmentPart> PartsBesides(const std::vector<EnvironmentPart>& parts,
+                                          const std::vector<std::string>& except) {
+  std::vector<EnvironmentPart> kept;
+  for (const std::string& name : except) {
+    const bool known = std::any_of(parts.begin(), parts.end(),
+                                   [&](const EnvironmentPart& p) { return p.name == name; });
+    if (!known) {
+      throw InvalidField("object_clearance.except", "no environment part is named '" + name + "'");
+    }
+  }
+  for (const EnvironmentPart& part : parts) {
+    if (std::find(except.begin(), except.end(), part.name) == except.end()) kept.push_back(part);
+  }
+  if (kept.empty()) {
+    throw InvalidField("object_clearance.except",
+                       "leaves no environment part to check the object against; except fewer "
+                       "parts or turn object_clearance off");
+  }
+  return kept;
+}
+
+// The box the object reaches at every placement and along its leg into it.
+Eigen::AlignedBox3d ObjectReach(const TriangleMesh& mesh_O,
+                                const std::vector<Placement>& placements,
+                                const Eigen::Vector3d& leg_W) {
+  const Eigen::AlignedBox3d bounds = mesh_O.Bounds();
+  const Eigen::Vector3d centre = bounds.center();
+  const Eigen::Vector3d radius = Eigen::Vector3d::Constant(0.5 * bounds.diagonal().norm());
+  Eigen::AlignedBox3d reach;
+  for (const Placement& placement : placements) {
+    const Eigen::Vector3d c = placement.X_WOf * centre;
+    reach.extend(c - radius).extend(c + radius);
+    reach.extend(c - leg_W - radius).extend(c - leg_W + radius);
+  }
+  return reach;
+}
+
+// The grid of `field` over `reach` clipped to the field's bounds plus the padding; null when
+// they do not meet.
+std::shared_ptr<const GridSdf> GridOver(std::shared_ptr<const SignedDistanceField> field,
+                                        const Eigen::AlignedBox3d& reach, const SdfOptions& sdf,
+                                        const char* label, bool progress) {
+  Eigen::AlignedBox3d near = field->Bounds();
+  near.min().array() -= sdf.padding;
+  near.max().array() += sdf.padding;
+  const Eigen::AlignedBox3d region = reach.intersection(near);
+  if (region.isEmpty()) return nullptr;
+  ProgressBar bar(label, 0, progress);
+  return GridSdf::Build(field, region, sdf.voxel, static_cast<size_t>(sdf.max_memory_mb * 1e6),
+                        kDefaultExactBand, bar.Callback());
+}
+
+void PrepareObjectClearance(const Scene& scene, const ObjectClearanceSettings& settings,
+                            bool check_motions, bool progress, FilterRun* run) {
+  settings.Validate();
+  const Environment environment(PartsBesides(scene.environment, *settings.except));
+  const Eigen::Vector3d leg_W =
+      check_motions ? Eigen::Vector3d(scene.motion.place_leg * scene.motion.place_direction)
+                    : Eigen::Vector3d::Zero();
+  run->object_grid =
+      GridOver(environment.field(), ObjectReach(scene.object.mesh_O, run->placements, leg_W),
+               scene.sdf, "object sdf grid (nodes)", progress);
+  std::shared_ptr<const SignedDistanceField> field = environment.field();
+  if (run->object_grid) field = run->object_grid;
+  run->object = std::make_shared<const ObjectClearanceChecker>(
+      field, environment.representative_points(), scene.object.mesh_O, settings, run->mode, leg_W);
+  run->object_at_placements = run->object->CheckAll(run->placements);
+}
+
+}  // namespace
+
 FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
                         const FilterSettings& settings) {
   settings.Validate();
@@ -79,22 +173,14 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
   run.covering_radius = gripper.CoveringRadius();
   const Environment environment(scene.environment);
 
-  Eigen::AlignedBox3d near_environment = environment.Bounds();
-  near_environment.min().array() -= scene.sdf.padding;
-  near_environment.max().array() += scene.sdf.padding;
-  const Eigen::AlignedBox3d region = GripperReach(run.grasps, run.placements, scene.object.X_WO0,
-                                                  gripper, check_motions ? &scene.motion : nullptr)
-                                         .intersection(near_environment);
   std::shared_ptr<const SignedDistanceField> field = environment.field();
   run.exact_field = field;
   const auto grid_start = std::chrono::steady_clock::now();
-  if (!region.isEmpty()) {
-    ProgressBar bar("sdf grid (nodes)", 0, settings.progress);
-    run.grid = GridSdf::Build(field, region, scene.sdf.voxel,
-                              static_cast<size_t>(scene.sdf.max_memory_mb * 1e6), kDefaultExactBand,
-                              bar.Callback());
-    field = run.grid;
-  }
+  run.grid = GridOver(field,
+                      GripperReach(run.grasps, run.placements, scene.object.X_WO0, gripper,
+                                   check_motions ? &scene.motion : nullptr),
+                      scene.sdf, "sdf grid (nodes)", settings.progress);
+  if (run.grid) field = run.grid;
   run.grid_seconds = SecondsSince(grid_start);
 
   run.checker = std::make_shared<const ClearanceChecker>(field, environment.representative_points(),
@@ -102,6 +188,8 @@ FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
   if (check_motions) {
     run.motions = std::make_shared<const MotionChecker>(*run.checker, scene.motion);
   }
+  const ObjectClearanceSettings object = ObjectClearanceFor(scene, settings);
+  if (object.check) PrepareObjectClearance(scene, object, check_motions, settings.progress, &run);
   run.total_seconds = SecondsSince(start);
   return run;
 }

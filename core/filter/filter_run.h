@@ -18,6 +18,9 @@ inline constexpr EnumName<MotionMode> kMotionModeNames[] = {{MotionMode::kChecke
                                                             {MotionMode::kNone, "none"}};
 inline const char* ToString(MotionMode mode) { return NameOf(kMotionModeNames, mode); }
 
+/// The words of an on/off switch (`--object-clearance`, Python's object_clearance=).
+inline constexpr EnumName<bool> kSwitchNames[] = {{true, "on"}, {false, "off"}};
+
 /// Overrides of a scene's settings for one filter run, whatever the placement search.
 struct FilterSettings {
   ClearanceMode mode = ClearanceMode::kConservative;
@@ -25,9 +28,12 @@ struct FilterSettings {
   std::optional<double> step_linear;  ///< replaces the step of every linear factor
   std::optional<double> step_angle;   ///< replaces the step of every rotation factor
   std::optional<MotionMode> motion;   ///< replaces the scene's: `none` for the two-pose check
+  /// Turns the scene's object–environment clearance on or off; a margin turns it on.
+  std::optional<bool> object_clearance;
+  std::optional<double> object_margin;
   /// Progress bars on stderr for the grid build and the filter (drawn only on a terminal).
   bool progress = false;
-  /// @throws InvalidField naming d_safe, step_linear or step_angle.
+  /// @throws InvalidField naming d_safe, step_linear, step_angle or object_margin.
   void Validate() const;
 };
 
@@ -48,6 +54,12 @@ struct FilterRun {
   std::shared_ptr<const ClearanceChecker> checker;
   /// The motion checks over the same checker; null for `motion: none`.
   std::shared_ptr<const MotionChecker> motions;
+  /// The object's clearance at x_f and along the place leg over its own grid (the environment
+  /// without the excepted parts); null when off. `object_at_placements` is its verdict on each
+  /// of `placements`; the discrete search skips the blocked ones.
+  std::shared_ptr<const ObjectClearanceChecker> object;
+  std::shared_ptr<const GridSdf> object_grid;
+  std::vector<ObjectClearance> object_at_placements;
   double grid_seconds = 0, total_seconds = 0;
 };
 
@@ -62,10 +74,17 @@ Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
                                  const Eigen::Isometry3d& X_WO0, const GripperModel& gripper,
                                  const MotionSettings* motions = nullptr);
 
+/// The object–environment clearance the settings ask for: the scene's, turned on or off by
+/// `object_clearance`, with `object_margin` (which turns it on) replacing the margin, and
+/// `except` resolved (unset: the task's support parts).
+ObjectClearanceSettings ObjectClearanceFor(const Scene& scene, const FilterSettings& settings);
+
 /// Everything but the search: the sampled placements, the environment field and its grid over
-/// the gripper's reach (clipped to the environment's bounds plus the padding), and the
-/// checker. `run.filter` is left empty for FilterGrasps to fill.
-/// @throws std::invalid_argument for invalid settings or a grid over the memory cap.
+/// the gripper's reach (clipped to the environment's bounds plus the padding), the checker,
+/// and with object clearance on, the object's checker and its verdict on every placement.
+/// `run.filter` is left empty for FilterGrasps to fill.
+/// @throws std::invalid_argument for invalid settings, a grid over the memory cap, or an
+/// `object_clearance.except` that names no part or every part.
 FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
                         const FilterSettings& settings);
 

@@ -21,6 +21,19 @@ nlohmann::json MotionsToJson(const MotionSettings& motion) {
       {"release", motion.release},     {"place_direction", VectorToJson(motion.place_direction)}};
 }
 
+nlohmann::json ObjectClearanceToJson(const FilterRun& run) {
+  if (!run.object) return "off";
+  const ObjectClearanceSettings& settings = run.object->settings();
+  long blocked = 0;
+  for (const ObjectClearance& o : run.object_at_placements) blocked += !o.clear;
+  return {{"margin", settings.margin},
+          {"spacing", settings.spacing},
+          {"covering_radius", run.object->sample_covering_radius()},
+          {"samples", run.object->samples_O().size()},
+          {"except", settings.except.value_or(std::vector<std::string>())},
+          {"blocked_placements", blocked}};
+}
+
 }  // namespace
 
 nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
@@ -66,6 +79,10 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
         entry["witness"]["place_leg_clearance"] = w->place_leg_clearance;
         entry["witness"]["retreat_clearance"] = w->retreat_clearance;
       }
+      if (run.object) {
+        entry["witness"]["object_clearance"] = w->object_clearance;
+        entry["witness"]["object_leg_clearance"] = w->object_leg_clearance;
+      }
     }
     grasps.push_back(entry);
   }
@@ -89,6 +106,10 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
     for (const char* motion : {"approach", "lift", "place_leg", "retreat"})
       checks.push_back(motion);
   }
+  if (run.object) {
+    checks.push_back("object_clearance");
+    if (run.motions) checks.push_back("object_place_leg");
+  }
   const std::vector<long> counts = run.filter.VerdictCounts();
   json counts_json = {{"grasps", run.grasps.size()}, {"placements", run.placements.size()}};
   for (const auto& [verdict, name] : kGraspVerdictNames) {
@@ -101,6 +122,7 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
       {"d_safe", run.d_safe},
       {"checks", checks},
       {"motion", run.motions ? MotionsToJson(run.motions->settings()) : json("none")},
+      {"object_clearance", ObjectClearanceToJson(run)},
       {"scene", scene.path},
       {"selected", run.filter.selected >= 0 ? grasps[run.filter.selected] : json(nullptr)},
       {"counts", counts_json},

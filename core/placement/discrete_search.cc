@@ -1,6 +1,7 @@
 #include "core/placement/discrete_search.h"
 
 #include <limits>
+#include <stdexcept>
 
 #include "core/grasps/held_grasp.h"
 #include "core/util/invalid_field.h"
@@ -20,18 +21,38 @@ void CheckFullMapSize(size_t grasps, size_t placements) {
   }
 }
 
+DiscreteSearch::DiscreteSearch(std::vector<Placement> placements, bool all_placements,
+                               std::vector<ObjectClearance> object)
+    : placements_(std::move(placements)),
+      all_placements_(all_placements),
+      object_(std::move(object)) {
+  if (!object_.empty() && object_.size() != placements_.size()) {
+    throw std::invalid_argument("the object's verdicts must be one per placement");
+  }
+  for (const ObjectClearance& o : object_) object_blocked_ += !o.clear;
+}
+
 SearchOutcome DiscreteSearch::Search(const PickedGrasp& picked) const {
   const ClearanceChecker& checker = picked.checker;
   const HeldGrasp held(picked.X_WO0, picked.grasp.X_WG);
   SearchOutcome out;
   double best = -std::numeric_limits<double>::infinity();
   if (all_placements_) out.feasible_placements = 0;
-  for (const Placement& placement : placements_) {
+  for (size_t k = 0; k < placements_.size(); ++k) {
+    const Placement& placement = placements_[k];
+    if (!object_.empty() && !object_[k].clear) continue;
     ++out.placements_checked;
     const Eigen::Isometry3d X_WGf = held.GripperAt(placement.X_WOf);
+    const auto with_object = [&](Witness w) {
+      if (!object_.empty()) {
+        w.object_clearance = object_[k].at_place;
+        w.object_leg_clearance = object_[k].along_leg;
+      }
+      return w;
+    };
     if (all_placements_) {
-      Witness candidate{placement.index, placement.theta, placement.X_WOf, X_WGf,
-                        checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)};
+      Witness candidate = with_object({placement.index, placement.theta, placement.X_WOf, X_WGf,
+                                       checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)});
       if (candidate.place_clearance < checker.d_safe()) continue;
       if (!MotionsClear(picked, &candidate, &out)) continue;
       ++out.feasible_placements;
@@ -39,8 +60,8 @@ SearchOutcome DiscreteSearch::Search(const PickedGrasp& picked) const {
       best = candidate.place_clearance;
       out.witness = candidate;
     } else if (checker.IsClear(picked.gripper, X_WGf, &out.sdf_queries)) {
-      Witness candidate{placement.index, placement.theta, placement.X_WOf, X_WGf,
-                        checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)};
+      Witness candidate = with_object({placement.index, placement.theta, placement.X_WOf, X_WGf,
+                                       checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)});
       if (!MotionsClear(picked, &candidate, &out)) continue;
       out.witness = candidate;
       break;
@@ -56,6 +77,9 @@ SearchOutcome DiscreteSearch::Search(const PickedGrasp& picked) const {
   } else {
     out.status = SearchStatus::kInfeasible;
     out.message = "none of the " + std::to_string(placements_.size()) + " placements is clear";
+    if (object_blocked_ > 0) {
+      out.message += " (the object is blocked at " + std::to_string(object_blocked_) + " of them)";
+    }
     if (out.blocked_legs + out.blocked_retreats > 0) {
       out.message += std::string(" with its motions: ") + std::to_string(out.blocked_legs) +
                      " clear at g_f have a blocked place leg, " +

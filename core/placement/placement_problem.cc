@@ -32,9 +32,9 @@ void PlacementProblemOptions::Validate() const {
   }
   RequireNonNegative(prune_beyond, "prune_beyond", true);
   RequireNonNegative(buffer, "buffer", false);
-  RequireNonNegative(object_margin, "object_margin", false);
-  for (const Eigen::Vector3d& p : object_samples_O) {
-    if (!p.allFinite()) throw InvalidField("object_samples", "has a point that is not finite");
+  if (!(motion_spacing > 0) || !std::isfinite(motion_spacing)) {
+    throw InvalidField("motion_spacing",
+                       "must be a positive length in metres, got " + FormatNumber(motion_spacing));
   }
 }
 
@@ -52,13 +52,14 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
                                    const Eigen::Isometry3d& X_WG0, const ClearanceChecker& checker,
                                    const PreparedGripper& gripper,
                                    std::shared_ptr<const SignedDistanceField> field,
-                                   PlacementProblemOptions options)
+                                   PlacementProblemOptions options, PlacementMotions motions)
     : set_(set),
       held_(X_WO0, X_WG0),
       checker_(checker),
       gripper_(gripper),
       field_(std::move(field)),
-      options_(std::move(options)) {
+      options_(std::move(options)),
+      motions_(motions) {
   if (!set_.parametrised()) {
     throw std::invalid_argument(
         "continuous placement solvers need a parametrised placing set (factors with ranges); "
@@ -66,13 +67,42 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
   }
   options_.Validate(set_.dimension());
   if (!field_) throw std::invalid_argument("a placement problem needs a signed distance field");
-  if (options_.preferred.size() == 0) options_.preferred = CentreTheta();
-  std::vector<Eigen::Vector3d> points;
-  for (const Eigen::Vector3d& p_G : checker_.gripper().SurfaceSamples(gripper_.width)) {
-    points.push_back(held_.X_OG() * p_G);
+  if (motions_.checker && !motions_.released) {
+    throw std::invalid_argument("a placement problem with motions needs the released gripper");
   }
-  const size_t gripper_count = points.size();
-  points.insert(points.end(), options_.object_samples_O.begin(), options_.object_samples_O.end());
+  if (options_.preferred.size() == 0) options_.preferred = CentreTheta();
+
+  std::vector<Point> points;
+  const auto add_gripper = [&](double width, const Eigen::Vector3d& shift_G,
+                               const Eigen::Vector3d& offset_W, double slack) {
+    for (const Eigen::Vector3d& p_G : checker_.gripper().SurfaceSamples(width)) {
+      points.push_back({held_.X_OG() * (p_G + shift_G), offset_W, false, slack});
+    }
+  };
+  const auto add_object = [&](const Eigen::Vector3d& offset_W, double slack) {
+    if (!options_.object) return;
+    for (const Eigen::Vector3d& p_O : options_.object->samples_O()) {
+      points.push_back({p_O, offset_W, true, slack});
+    }
+  };
+  add_gripper(gripper_.width, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0);
+  add_object(Eigen::Vector3d::Zero(), 0);
+  if (motions_.checker) {
+    // Samples every h back along each motion: every pose is within h/2 of one (bound S).
+    const MotionSettings& m = motions_.checker->settings();
+    const auto along = [&](double length, const auto& add) {
+      const int n = static_cast<int>(std::ceil(length / options_.motion_spacing));
+      for (int k = 1; k <= n; ++k) add(length * k / n, 0.5 * length / n);
+    };
+    along(m.place_leg, [&](double s, double slack) {
+      add_gripper(gripper_.width, Eigen::Vector3d::Zero(), -s * m.place_direction, slack);
+      add_object(-s * m.place_direction, slack);
+    });
+    along(m.retreat, [&](double s, double slack) {
+      add_gripper(motions_.released->width, -s * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero(),
+                  slack);
+    });
+  }
   total_points_ = static_cast<int>(points.size());
   // Pruning (class comment): keep a point unless it clears by more than `keep` everywhere.
   const double keep = options_.prune_beyond + (epigraph() ? options_.margin_cap : 0.0);
@@ -80,24 +110,21 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
       std::isfinite(keep) ? MotionBounds(points) : std::vector<double>();
   const Eigen::Isometry3d X_WOc = set_.Pose(CentreTheta());
   for (size_t j = 0; j < points.size(); ++j) {
-    const bool object_point = j >= gripper_count;
     if (std::isfinite(keep)) {
-      const Eigen::Vector3d q = X_WOc * points[j];
-      if (field_->Distance(q) - Threshold(object_point, q) - motion[j] > keep) continue;
+      const Eigen::Vector3d q = X_WOc * points[j].p_O + points[j].offset_W;
+      if (FieldOf(points[j]).Distance(q) - Threshold(points[j], q) - motion[j] > keep) continue;
     }
-    points_O_.push_back(points[j]);
-    gripper_points_ += !object_point;
+    points_.push_back(points[j]);
   }
   evaluations_ = 0;  // pruning is set-up, not search
 }
 
-std::vector<double> PlacementProblem::MotionBounds(
-    const std::vector<Eigen::Vector3d>& points_O) const {
+std::vector<double> PlacementProblem::MotionBounds(const std::vector<Point>& points) const {
   const Eigen::VectorXd centre = CentreTheta();
   const Eigen::VectorXd half = 0.5 * (set_.UpperBounds() - set_.LowerBounds());
   std::vector<double> bounds;
-  for (const Eigen::Vector3d& p_O : points_O) {
-    Eigen::Vector3d y = set_.nominal() * p_O;  // y_0 = N p_O, at the centre from here on
+  for (const Point& point : points) {
+    Eigen::Vector3d y = set_.nominal() * point.p_O;  // y_0 = N p_O, at the centre from here on
     double D = 0;
     for (int l = 0; l < set_.dimension(); ++l) {
       const PlacingFactor& f = set_.factors()[l];
@@ -109,7 +136,7 @@ std::vector<double> PlacementProblem::MotionBounds(
       D += half[l] * speed;
       y = f.Motion(centre[l]) * y;
     }
-    bounds.push_back(D);
+    bounds.push_back(D);  // a constant offset moves with the point: the same bound
   }
   return bounds;
 }
@@ -157,9 +184,19 @@ double PlacementProblem::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gr
   return 0;
 }
 
-double PlacementProblem::Threshold(bool object_point, const Eigen::Vector3d& q_W) const {
-  if (object_point) return options_.object_margin + options_.buffer;
-  double threshold = checker_.d_safe() + checker_.covering_radius() + options_.buffer;
+const SignedDistanceField& PlacementProblem::FieldOf(const Point& point) const {
+  return point.object ? options_.object->field() : *field_;
+}
+
+double PlacementProblem::Threshold(const Point& point, const Eigen::Vector3d& q_W) const {
+  double threshold = options_.buffer + point.slack;
+  if (point.object) {
+    const ObjectClearanceChecker& object = *options_.object;
+    threshold += object.settings().margin + object.covering_radius();
+    if (object.mode() == ClearanceMode::kConservative) threshold += object.field().ErrorBound(q_W);
+    return threshold;
+  }
+  threshold += checker_.d_safe() + checker_.covering_radius();
   if (checker_.mode() == ClearanceMode::kConservative)
     threshold += checker_.field().ErrorBound(q_W);
   return threshold;
@@ -179,11 +216,13 @@ void PlacementProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* va
   const double t = epigraph() ? x[n] : 0.0;
   Eigen::Vector3d g;
   for (int j = 0; j < m; ++j) {
-    const Eigen::Vector3d q = X_WOf * points_O_[j];
-    const double f = jacobian ? field_->DistanceAndGradient(q, &g) : field_->Distance(q);
-    (*values)[j] = f - Threshold(j >= gripper_points_, q) - t;
+    const Point& point = points_[j];
+    const Eigen::Vector3d y = X_WOf * point.p_O, q = y + point.offset_W;
+    const SignedDistanceField& field = FieldOf(point);
+    const double f = jacobian ? field.DistanceAndGradient(q, &g) : field.Distance(q);
+    (*values)[j] = f - Threshold(point, q) - t;
     if (!jacobian) continue;
-    const Eigen::Vector3d q_cross_g = q.cross(g);
+    const Eigen::Vector3d q_cross_g = y.cross(g);
     for (int i = 0; i < n; ++i) {
       (*jacobian)(j, i) = q_cross_g.dot(twists.col(i).head<3>()) + g.dot(twists.col(i).tail<3>());
     }
@@ -195,9 +234,9 @@ void PlacementProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* va
 double PlacementProblem::SmallestConstraint(const Eigen::VectorXd& theta) const {
   const Eigen::Isometry3d X_WOf = set_.Pose(theta);
   double smallest = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < num_constraints(); ++j) {
-    const Eigen::Vector3d q = X_WOf * points_O_[j];
-    smallest = std::min(smallest, field_->Distance(q) - Threshold(j >= gripper_points_, q));
+  for (const Point& point : points_) {
+    const Eigen::Vector3d q = X_WOf * point.p_O + point.offset_W;
+    smallest = std::min(smallest, FieldOf(point).Distance(q) - Threshold(point, q));
   }
   evaluations_ += num_constraints();
   return smallest;
@@ -207,28 +246,26 @@ double PlacementProblem::VerifiedClearance(const Eigen::VectorXd& theta) const {
   return checker_.Clearance(gripper_, GripperPose(theta), &evaluations_);
 }
 
-double PlacementProblem::VerifiedObjectMargin(const Eigen::VectorXd& theta) const {
-  const Eigen::Isometry3d X_WOf = set_.Pose(theta);
-  const SignedDistanceField& field = checker_.field();
-  double margin = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p_O : options_.object_samples_O) {
-    const Eigen::Vector3d q = X_WOf * p_O;
-    const double bound =
-        checker_.mode() == ClearanceMode::kConservative ? field.ErrorBound(q) : 0.0;
-    margin = std::min(margin, field.Distance(q) - bound - options_.object_margin);
-  }
-  evaluations_ += static_cast<long>(options_.object_samples_O.size());
-  return margin;
-}
-
-bool PlacementProblem::VerifiedFeasible(const Eigen::VectorXd& theta) const {
-  if (theta.size() != num_parameters() || !theta.allFinite()) return false;
+std::string PlacementProblem::VerificationFailure(const Eigen::VectorXd& theta) const {
+  if (theta.size() != num_parameters() || !theta.allFinite()) return "θ is not a finite point";
   if ((theta.array() < set_.LowerBounds().array()).any() ||
       (theta.array() > set_.UpperBounds().array()).any()) {
-    return false;
+    return "θ is outside the ranges";
   }
-  return checker_.IsClear(gripper_, GripperPose(theta), &evaluations_) &&
-         VerifiedObjectMargin(theta) >= 0;
+  const Eigen::Isometry3d X_WGf = GripperPose(theta);
+  if (!checker_.IsClear(gripper_, X_WGf, &evaluations_)) return "g_f is not clear";
+  if (options_.object && !options_.object->Check(ObjectPose(theta)).clear) {
+    return "the object is blocked at x_f or along its place leg";
+  }
+  if (motions_.checker) {
+    const SegmentClearance leg = motions_.checker->PlaceLeg(gripper_, X_WGf);
+    evaluations_ += leg.queries;
+    if (!leg.clear) return "the place leg is blocked";
+    const SegmentClearance retreat = motions_.checker->Retreat(*motions_.released, X_WGf);
+    evaluations_ += retreat.queries;
+    if (!retreat.clear) return "the retreat is blocked";
+  }
+  return {};
 }
 
 }  // namespace placegrasp

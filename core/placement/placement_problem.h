@@ -7,6 +7,8 @@
 
 #include "core/grasps/held_grasp.h"
 #include "core/placement/clearance.h"
+#include "core/placement/grasp_motions.h"
+#include "core/placement/object_clearance.h"
 #include "core/placement/placing_set.h"
 
 namespace placegrasp {
@@ -44,14 +46,25 @@ struct PlacementProblemOptions {
   double prune_beyond = 0.01;
   /// θ* for kClosestToPreferred; empty means the centre of every range.
   Eigen::VectorXd preferred;
-  /// Optional object–environment clearance at x_f (DESIGN §1, off by default): points on the
-  /// object's surface in frame O that must keep `object_margin` from the environment.
-  std::vector<Eigen::Vector3d> object_samples_O;
-  double object_margin = 0;
+  /// Optional object–environment clearance (DESIGN §1, off by default; object_clearance.h):
+  /// its surface samples become constraints over its own field, and its certified check at x_f
+  /// and along the place leg is part of the verification. Must outlive the problem.
+  const ObjectClearanceChecker* object = nullptr;
+  /// With motions (PlacementMotions), the place leg and the retreat are sampled every
+  /// `motion_spacing` [m] and each sample asks half of it more (bound S's h/2 at the samples).
+  double motion_spacing = 0.005;
   /// @throws InvalidField naming the field that is wrong.
   void Validate() const;
   /// Validate(), and `preferred` against a set of `dimension` parameters.
   void Validate(int dimension) const;
+};
+
+/// The motions a placement must clear besides g_f (grasp_motions.h): with a checker, the place
+/// leg and the retreat become constraints and part of the verification. Both must outlive the
+/// problem; `released` is the gripper open for the retreat (MotionChecker::Released).
+struct PlacementMotions {
+  const MotionChecker* checker = nullptr;
+  const PreparedGripper* released = nullptr;
 };
 
 /// One grasp's placement problem (Eq. 1b, 1d, 1e) over a parametrised placing set, as a smooth
@@ -64,14 +77,18 @@ struct PlacementProblemOptions {
 /// X_O0G = X_WO0⁻¹ · X_WG0 (non-slippage, Eq. 1b), and optionally object surface samples.
 /// For gripper points threshold_j = d_safe + r_c + e(q_j) + buffer with r_c and e the
 /// verifying checker's covering radius and field error bound (both 0 in nominal mode), so
-/// c_j ≥ 0 at every sample is the sample form of the checker's bound C with a buffer; for
-/// object points it is object_margin + buffer. f is `field` (normally the C1 CubicGridSdf:
+/// c_j ≥ 0 at every sample is the sample form of the checker's bound C with a buffer; object
+/// points read the object checker's field with its margin, r_o and error bound instead.
+/// Motions add copies of points moved by a constant world offset o_j: the gripper and object
+/// points at every motion_spacing h back along the place leg (o_j = −s·place_direction), and
+/// the released gripper's points back along its −z_G (fixed in G, so carried like the gripper's
+/// own), each with h/2 more threshold. f is `field` (normally the C1 CubicGridSdf:
 /// continuous gradients) and may differ from the checker's field by its interpolation error, which
 /// is why every answer is verified by `VerifiedClearance` before it is called feasible.
 ///
-/// Gradients are exact: a point q = X_WOf(θ)·p_O moves by dq/dθ_i = ω_i × q + v_i for the
-/// world twist [ω_i; v_i] = J.col(i) of the set (placing_set.h), so
-/// ∂c_j/∂θ_i = ∇f(q)ᵀ(ω_i × q + v_i) = (q × ∇f(q))ᵀ ω_i + ∇f(q)ᵀ v_i.
+/// Gradients are exact: a point y = X_WOf(θ)·p_O moves by dy/dθ_i = ω_i × y + v_i for the
+/// world twist [ω_i; v_i] = J.col(i) of the set (placing_set.h), and q = y + o_j with it, so
+/// ∂c_j/∂θ_i = ∇f(q)ᵀ(ω_i × y + v_i) = (y × ∇f(q))ᵀ ω_i + ∇f(q)ᵀ v_i.
 ///
 /// Pruning. Over the ranges, a point moves at most D from where it is at the centre θ_c:
 /// with y_l = M_l ⋯ M_1 N p_O, factor l moves it at speed |ω_l × y_l + v_l|, which is 1 for
@@ -89,12 +106,12 @@ class PlacementProblem {
   PlacementProblem(const PlacingSet& set, const Eigen::Isometry3d& X_WO0,
                    const Eigen::Isometry3d& X_WG0, const ClearanceChecker& checker,
                    const PreparedGripper& gripper, std::shared_ptr<const SignedDistanceField> field,
-                   PlacementProblemOptions options = {});
+                   PlacementProblemOptions options = {}, PlacementMotions motions = {});
 
   int num_parameters() const { return set_.dimension(); }
   int num_variables() const { return num_parameters() + (epigraph() ? 1 : 0); }
-  int num_constraints() const { return static_cast<int>(points_O_.size()); }
-  /// Gripper and object sample points before pruning.
+  int num_constraints() const { return static_cast<int>(points_.size()); }
+  /// Gripper, object and motion sample points before pruning.
   int num_points() const { return total_points_; }
   bool epigraph() const { return options_.objective == PlacementObjective::kMaxMargin; }
   const PlacementProblemOptions& options() const { return options_; }
@@ -127,23 +144,32 @@ class PlacementProblem {
   }
 
   /// The verifying checker's clearance at g_f(θ) (Clearance in clearance.h, conservative in
-  /// conservative mode); θ is feasible when this is ≥ d_safe and VerifiedObjectMargin ≥ 0.
+  /// conservative mode).
   double VerifiedClearance(const Eigen::VectorXd& theta) const;
-  /// min_j over object samples of the checker field's value − its error bound (conservative
-  /// mode) − object_margin; +∞ when there are none. Sample-wise: not certified between samples.
-  double VerifiedObjectMargin(const Eigen::VectorXd& theta) const;
-  /// θ within the ranges, the checker's IsClear at g_f(θ) (== VerifiedClearance ≥ d_safe, with
-  /// its early outs) and VerifiedObjectMargin ≥ 0.
-  bool VerifiedFeasible(const Eigen::VectorXd& theta) const;
+  /// Empty when θ is verified feasible, else what refused it: θ outside the ranges, g_f not
+  /// clear (the checker's IsClear, == VerifiedClearance ≥ d_safe), the object blocked at x_f
+  /// or along its leg, or a blocked place leg or retreat.
+  std::string VerificationFailure(const Eigen::VectorXd& theta) const;
+  bool VerifiedFeasible(const Eigen::VectorXd& theta) const {
+    return VerificationFailure(theta).empty();
+  }
   double d_safe() const { return checker_.d_safe(); }
 
   /// Field queries so far (constraints and verification).
   long sdf_evaluations() const { return evaluations_; }
 
  private:
-  double Threshold(bool object_point, const Eigen::Vector3d& q_W) const;
+  // A constraint's point: p_O carried to world, then moved by offset_W; `slack` is the
+  // threshold added for the motion samples' spacing.
+  struct Point {
+    Eigen::Vector3d p_O, offset_W;
+    bool object;
+    double slack;
+  };
+  double Threshold(const Point& point, const Eigen::Vector3d& q_W) const;
+  const SignedDistanceField& FieldOf(const Point& point) const;
   /// How far each point can move from its place at the centre of the ranges (D above).
-  std::vector<double> MotionBounds(const std::vector<Eigen::Vector3d>& points_O) const;
+  std::vector<double> MotionBounds(const std::vector<Point>& points) const;
 
   PlacingSet set_;
   HeldGrasp held_;  // Eq. 1b
@@ -151,8 +177,9 @@ class PlacementProblem {
   const PreparedGripper& gripper_;
   std::shared_ptr<const SignedDistanceField> field_;
   PlacementProblemOptions options_;
-  std::vector<Eigen::Vector3d> points_O_;  // gripper samples first, then object samples
-  int gripper_points_ = 0, total_points_ = 0;
+  PlacementMotions motions_;
+  std::vector<Point> points_;
+  int total_points_ = 0;
   mutable long evaluations_ = 0;
 };
 

@@ -39,6 +39,9 @@ struct Witness {
   /// The least clearance bound along the place leg and the retreat (NaN: motions not checked).
   double place_leg_clearance = std::numeric_limits<double>::quiet_NaN();
   double retreat_clearance = std::numeric_limits<double>::quiet_NaN();
+  /// The object's clearance bounds at x_f and along the place leg (NaN: not checked).
+  double object_clearance = std::numeric_limits<double>::quiet_NaN();
+  double object_leg_clearance = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What a search tells about one grasp (Eq. 1d, 1e): the status and, when feasible, the

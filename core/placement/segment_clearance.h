@@ -1,33 +1,15 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <limits>
 
 #include "core/placement/clearance.h"
+#include "core/placement/swept_bound.h"
 
 namespace placegrasp {
 
-/// A straight motion of the gripper: it starts at X_WG and translates by `displacement_W`
-/// (world frame) without turning, as the pick approach, the lift, the place leg and the
-/// retreat do (DESIGN §9; README "Guarantees: conservative and nominal mode").
-struct GripperSegment {
-  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d displacement_W = Eigen::Vector3d::Zero();
-  /// The pose at u ∈ [0, 1] along the segment.
-  Eigen::Isometry3d At(double u) const;
-};
-
-struct SegmentClearance {
-  bool clear = false;
-  /// A lower bound of the clearance along the whole segment when clear (the least of the
-  /// certificates below, each ≥ d_safe); when refused, the bound that refused it.
-  double clearance = std::numeric_limits<double>::infinity();
-  /// Where a refused check stopped, as u ∈ [0, 1] (NaN when clear): a pose whose bound is under
-  /// d_safe, or the start of a stretch too close to certify at `resolution`. The check stops
-  /// there, so other stretches may be blocked too.
-  double blocked_at = std::numeric_limits<double>::quiet_NaN();
-  long queries = 0;  ///< field queries
-};
+/// A straight motion of the gripper (DESIGN §9; README "Guarantees: conservative and nominal
+/// mode").
+using GripperSegment = StraightMotion;
 
 /// Whether the whole segment clears d_safe, certified by finitely many field queries.
 ///

@@ -11,6 +11,7 @@
 #include "core/geometry/triangle_mesh.h"
 #include "core/grasps/gripper.h"
 #include "core/grasps/part_labels.h"
+#include "core/placement/object_clearance.h"
 #include "core/placement/placing_set.h"
 #include "core/scene/task_spec.h"
 #include "core/sdf/environment_part.h"
@@ -82,6 +83,7 @@ struct Scene {
   SensingOptions sensing;
   std::optional<TaskSpec> task;  ///< `task:`, what a physics trial judges; none when unstated
   MotionSettings motion;         ///< `motion:`
+  ObjectClearanceSettings object_clearance;  ///< `object_clearance:` (off by default)
   /// The environment's `points:` and `depth:` entries; BuildSensedParts makes them one part.
   SensorData environment_sensors;
   /// What building the sensed environment and object did, when the scene has sensor entries.

@@ -317,7 +317,7 @@ Scene ReadSceneFile(const YamlReader& in) {
   }
   in.ExpectMap(root, "",
                {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf",
-                "sensing", "task", "motion"});
+                "sensing", "task", "motion", "object_clearance"});
   Scene scene;
   scene.path = path;
   if (root["sensing"]) scene.sensing = ReadSensing(in, root["sensing"]);
@@ -356,6 +356,11 @@ Scene ReadSceneFile(const YamlReader& in) {
   scene.motion.place_direction = DefaultPlaceDirection(scene.placing_set);
   if (root["motion"]) {
     scene.motion = ReadMotion(in, root["motion"], scene.motion.place_direction);
+  }
+  if (root["object_clearance"]) {
+    std::vector<std::string> parts;
+    for (const EnvironmentPart& part : scene.environment) parts.push_back(part.name);
+    scene.object_clearance = ReadObjectClearance(in, root["object_clearance"], parts);
   }
   return scene;
 }

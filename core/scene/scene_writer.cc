@@ -65,6 +65,18 @@ void EmitMotion(YAML::Emitter& out, const MotionSettings& motion) {
   out << YAML::EndMap;
 }
 
+void EmitObjectClearance(YAML::Emitter& out, const ObjectClearanceSettings& settings) {
+  if (!settings.check) {
+    out << "off";
+    return;
+  }
+  out << YAML::BeginMap << YAML::Key << "margin" << YAML::Value << settings.margin << YAML::Key
+      << "spacing" << YAML::Value << settings.spacing;
+  if (settings.except)
+    out << YAML::Key << "except" << YAML::Value << YAML::Flow << *settings.except;
+  out << YAML::EndMap;
+}
+
 template <typename T>
 void EmitLengths(YAML::Emitter& out, const LengthFields<T>& fields, const T& source) {
   for (const auto& [name, member] : fields)
@@ -207,6 +219,8 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
   }
   out << YAML::Key << "motion" << YAML::Value;
   EmitMotion(out, scene.motion);
+  out << YAML::Key << "object_clearance" << YAML::Value;
+  EmitObjectClearance(out, scene.object_clearance);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

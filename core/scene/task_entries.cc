@@ -1,5 +1,7 @@
 #include "core/scene/task_entries.h"
 
+#include <algorithm>
+
 namespace placegrasp {
 TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node) {
   in.ExpectMap(node, "task", {"type", "support", "region", "entry", "axis", "depth", "tolerance"});
@@ -73,6 +75,37 @@ MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node,
     motion.place_direction = in.Direction(node["place_direction"], "motion.place_direction");
   }
   return motion;
+}
+
+ObjectClearanceSettings ReadObjectClearance(const YamlReader& in, const YAML::Node& node,
+                                            const std::vector<std::string>& part_names) {
+  ObjectClearanceSettings settings;
+  if (node.IsScalar()) {
+    if (node.as<std::string>() != "off") {
+      in.Fail(node, "object_clearance", "must be `off` or a map {margin, spacing, except}");
+    }
+    return settings;
+  }
+  in.ExpectMap(node, "object_clearance", {"margin", "spacing", "except"});
+  settings.check = true;
+  if (node["margin"]) settings.margin = in.NonNegative(node["margin"], "object_clearance.margin");
+  if (node["spacing"]) settings.spacing = in.Positive(node["spacing"], "object_clearance.spacing");
+  const YAML::Node except = node["except"];
+  if (!except) return settings;
+  {
+    settings.except = except.IsScalar()
+                          ? std::vector<std::string>{in.String(except, "object_clearance.except")}
+                          : in.StringList(except, "object_clearance.except");
+  }
+  for (const std::string& name : *settings.except) {
+    if (std::find(part_names.begin(), part_names.end(), name) == part_names.end()) {
+      std::string known;
+      for (const std::string& part : part_names) known += (known.empty() ? "" : ", ") + part;
+      in.Fail(except, "object_clearance.except",
+              "no environment part is named '" + name + "'; the parts are: " + known);
+    }
+  }
+  return settings;
 }
 
 }  // namespace placegrasp

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/io/yaml_reader.h"
+#include "core/placement/object_clearance.h"
 #include "core/scene/task_spec.h"
 
 namespace placegrasp {
@@ -17,5 +18,10 @@ TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node);
 /// optional (place_direction defaults to `default_direction`), or `motion: none`: no checks.
 MotionSettings ReadMotion(const YamlReader& in, const YAML::Node& node,
                           const Eigen::Vector3d& default_direction);
+
+/// Reads `object_clearance: {margin, spacing, except}` (each optional; `except` one part name or
+/// a list, each one of `part_names`) or `object_clearance: off`.
+ObjectClearanceSettings ReadObjectClearance(const YamlReader& in, const YAML::Node& node,
+                                            const std::vector<std::string>& part_names);
 
 }  // namespace placegrasp

@@ -68,7 +68,10 @@ ReferenceSearch RunReferenceSearch(const Scene& scene, const FilterRun& run, dou
   CheckRefinement(refinement);
   ReferenceSearch reference;
   for (double s : run.steps) reference.steps.push_back(s / refinement);
-  const DiscreteSearch search(scene.placing_set.Sample(reference.steps));
+  std::vector<Placement> placements = scene.placing_set.Sample(reference.steps);
+  std::vector<ObjectClearance> object;  // the object's blocked placements are none either
+  if (run.object) object = run.object->CheckAll(placements);
+  const DiscreteSearch search(std::move(placements), false, std::move(object));
   reference.placements = static_cast<long>(search.placements().size());
   ProgressBar bar("reference (grasps)", static_cast<long>(run.grasps.size()), progress);
   const FilterResult filter =

@@ -38,7 +38,8 @@ TEST(PlacementSolver, AClaimThatFailsVerificationIsRejected) {
   const SolverResult wrong = Overconfident(0.0).Solve(problem);
   EXPECT_EQ(wrong.status, SearchStatus::kRejectedByVerification);
   EXPECT_FALSE(wrong.feasible());
-  EXPECT_NE(wrong.message.find("verifying check gives clearance"), std::string::npos);
+  EXPECT_NE(wrong.message.find("the verifying check refuses it: g_f is not clear"),
+            std::string::npos);
   EXPECT_LT(wrong.clearance, 0.0);
   const SolverResult right = Overconfident(0.05).Solve(problem);
   EXPECT_TRUE(right.feasible()) << right.message;

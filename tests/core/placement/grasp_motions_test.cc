@@ -30,7 +30,7 @@ TEST(GraspMotions, StartAndEndWhereTheTaskSays) {
   EXPECT_TRUE(near(m.retreat.At(0), g_f));
   EXPECT_TRUE(m.retreat.displacement_W.isApprox(-0.09 * zf));  // back along −z_G
   for (const GripperSegment* s : {&m.approach, &m.lift, &m.place_leg, &m.retreat}) {
-    EXPECT_TRUE(s->At(0.5).linear().isApprox(s->X_WG.linear()));  // translations only
+    EXPECT_TRUE(s->At(0.5).linear().isApprox(s->start.linear()));  // translations only
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "core/geometry/procedural_meshes.h"
 #include "core/sdf/environment.h"
 #include "test_utilities/gradient_checker.h"
 #include "test_utilities/reference_problems.h"
@@ -84,17 +85,29 @@ Eigen::VectorXd ThetaAt(const PlacingSet& set, double fraction) {
 
 TEST(PlacementProblem, ConstraintJacobianMatchesFiniteDifferencesForEveryObjective) {
   Fixture f;
+  const ObjectClearanceChecker object(f.environment.field(), f.environment.representative_points(),
+                                      SphereMesh(0.01, 8), {true, 0.001, 0.02, {}},
+                                      ClearanceMode::kConservative, {0, 0, -0.01});
+  MotionSettings settings;
+  settings.place_leg = 0.009, settings.retreat = 0.01;
+  const MotionChecker motions(f.checker, settings);
+  const PreparedGripper released = motions.Released(f.gripper.width);
   for (const auto& factors : FactorLists()) {
     const PlacingSet set = PlacingSet::Parametrised(Translation(0, 0, 0.01), factors);
     for (auto objective : {PlacementObjective::kFeasibility, PlacementObjective::kMaxMargin,
                            PlacementObjective::kClosestToPreferred}) {
       PlacementProblemOptions options;
       options.objective = objective;
-      options.object_samples_O = {{0.01, 0.0, 0.0}, {-0.02, 0.01, 0.03}};
+      options.object = &object;
       options.prune_beyond = std::numeric_limits<double>::infinity();
+      // Every kind of point: gripper, object, and both moved along the leg and the retreat.
       const PlacementProblem problem(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
-                                     f.environment.field(), options);
-      ASSERT_EQ(problem.num_constraints(), static_cast<int>(f.gripper.tree.samples().size()) + 2);
+                                     f.environment.field(), options, {&motions, &released});
+      const int gripper = static_cast<int>(f.gripper.tree.samples().size());
+      const int open = static_cast<int>(released.tree.samples().size());
+      const int samples = static_cast<int>(object.samples_O().size());
+      ASSERT_EQ(problem.num_constraints(), gripper + samples + 2 * (gripper + samples) + 2 * open)
+          << "a 9 mm leg and a 1 cm retreat at 5 mm spacing give two copies each";
       // Range ends included: the Jacobian holds at the bounds too.
       for (double fraction : {0.0, 0.37, 1.0}) {
         Eigen::VectorXd x = problem.InitialPoint(ThetaAt(set, fraction));

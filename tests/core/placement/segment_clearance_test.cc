@@ -36,7 +36,7 @@ SegmentStats Certify(const std::vector<EnvironmentPart>& parts, const Eigen::Ali
   SegmentStats stats;
   for (int i = 0; i < segments; ++i) {
     GripperSegment segment;
-    segment.X_WG = test::RandomPose(rng, focus);
+    segment.start = test::RandomPose(rng, focus);
     Eigen::Vector3d direction(unit(rng), unit(rng), unit(rng));
     if (direction.norm() < 1e-3) direction = Eigen::Vector3d::UnitZ();
     segment.displacement_W = length(rng) * direction.normalized();
@@ -57,7 +57,7 @@ SegmentStats Certify(const std::vector<EnvironmentPart>& parts, const Eigen::Ali
       if (d < kDSafe) {
         ++stats.violations;
         ADD_FAILURE() << "segment called clear, exact distance " << d << " at u = " << s / total
-                      << " from X_WG = " << FormatPose(segment.X_WG) << " by "
+                      << " from X_WG = " << FormatPose(segment.start) << " by "
                       << segment.displacement_W.transpose() << " at width " << w;
         break;
       }

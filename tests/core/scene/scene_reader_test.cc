@@ -147,6 +147,28 @@ TEST_F(SceneFile, MotionDefaultsNoneAndReleaseRoundTrip) {
   EXPECT_TRUE(again.motion.check);
 }
 
+// `object_clearance:` is off by default; a map turns it on, `except` stays unset unless stated
+// (the filter then excepts the task's support), and both survive a round trip.
+TEST_F(SceneFile, ObjectClearanceOffByDefaultAndRoundTrips) {
+  EXPECT_FALSE(LoadScene(Write(kValidScene)).object_clearance.check);
+  const Scene plain =
+      LoadScene(Write(std::string(kValidScene) + "object_clearance: {margin: 0}\n"));
+  EXPECT_TRUE(plain.object_clearance.check);
+  EXPECT_EQ(plain.object_clearance.margin, 0);
+  EXPECT_FALSE(plain.object_clearance.except.has_value());
+  EXPECT_FALSE(LoadScene(Write(SceneToYaml(plain), "again.yaml")).object_clearance.except);
+  const Scene stated =
+      LoadScene(Write(std::string(kValidScene) +
+                      "object_clearance: {margin: 0.002, spacing: 0.003, except: table}\n"));
+  const Scene again = LoadScene(Write(SceneToYaml(stated), "again.yaml"));
+  EXPECT_TRUE(again.object_clearance.check);
+  EXPECT_EQ(again.object_clearance.margin, 0.002);
+  EXPECT_EQ(again.object_clearance.spacing, 0.003);
+  EXPECT_EQ(again.object_clearance.except, std::vector<std::string>{"table"});
+  const Scene off = LoadScene(Write(std::string(kValidScene) + "object_clearance: off\n"));
+  EXPECT_FALSE(LoadScene(Write(SceneToYaml(off), "again.yaml")).object_clearance.check);
+}
+
 TEST_F(SceneFile, ReadsObjectKindMugFrameAndDetectorSettings) {
   std::string text = kValidScene;
   const std::string pose = "pose: {xyz: [0.0, -0.1, 0.0], rpy: [0.0, 0.0, 0.5]}";
@@ -183,13 +205,23 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
   const Malformed cases[] = {
       {"unknown top-level key", "d_safe: 0.005", "d_saf: 0.005",
        "d_saf: unknown key; expected one of d_safe, environment, grasps, gripper, motion, "
-       "object, placing_set, sdf",
+       "object, object_clearance, placing_set, sdf",
        "d_saf"},
       {"unknown pose key", "pose: {xyz: [0.0, 0.0, -0.02]}", "pose: {xyzz: [0.0, 0.0, -0.02]}",
        "environment[0].pose.xyzz: unknown key; expected one of matrix, quat_wxyz, rpy, xyz",
        "xyzz"},
       {"motion neither none nor a map", "d_safe: 0.005", "d_safe: 0.005\nmotion: all",
        "motion: must be `none` (the two-pose check) or a map of the motions", "motion: all"},
+      {"object_clearance neither off nor a map", "d_safe: 0.005",
+       "d_safe: 0.005\nobject_clearance: yes",
+       "object_clearance: must be `off` or a map {margin, spacing, except}", "object_clearance"},
+      {"object_clearance excepting an unknown part", "d_safe: 0.005",
+       "d_safe: 0.005\nobject_clearance: {except: [table, peg]}",
+       "object_clearance.except: no environment part is named 'peg'; the parts are: table, "
+       "environment[1], environment[2]",
+       "object_clearance"},
+      {"negative object margin", "d_safe: 0.005", "d_safe: 0.005\nobject_clearance: {margin: -1}",
+       "object_clearance.margin: must be", "object_clearance"},
       {"repeated key", "d_safe: 0.005", "d_safe: 0.005\nd_safe: 0.5",
        "d_safe: is given twice; keep one", "d_safe: 0.5"},
       {"wrong type", "d_safe: 0.005", "d_safe: five", "d_safe: expected a number, got 'five'",

@@ -1,0 +1,107 @@
+#include "core/placement/object_clearance.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+#include "core/geometry/surface_samples.h"
+#include "core/util/invalid_field.h"
+
+namespace placegrasp {
+namespace {
+constexpr int kLeafSize = 8;  // as the gripper's trees (clearance.cc)
+}  // namespace
+
+void ObjectClearanceSettings::Validate() const {
+  if (!(margin >= 0) || !std::isfinite(margin)) {
+    throw InvalidField("object_clearance.margin",
+                       "must be a non-negative length in metres, got " + FormatNumber(margin));
+  }
+  RequirePositive(spacing, "object_clearance.spacing");
+}
+
+ObjectClearanceChecker::ObjectClearanceChecker(std::shared_ptr<const SignedDistanceField> field,
+                                               std::vector<Eigen::Vector3d> environment_points,
+                                               const TriangleMesh& mesh_O,
+                                               const ObjectClearanceSettings& settings,
+                                               ClearanceMode mode, const Eigen::Vector3d& leg_W,
+                                               double resolution)
+    : field_(std::move(field)),
+      environment_points_(std::move(environment_points)),
+      settings_(settings),
+      mode_(mode),
+      leg_W_(leg_W),
+      resolution_(resolution) {
+  settings_.Validate();
+  RequirePositive(resolution, "object_clearance resolution");
+  if (!field_) throw std::invalid_argument("the object clearance check needs a field");
+  SurfaceSamples samples = SampleSurface(mesh_O, settings_.spacing);
+  sample_covering_radius_ = samples.covering_radius;
+  covering_radius_ = mode == ClearanceMode::kConservative ? samples.covering_radius : 0.0;
+  tree_ = SampleTree(std::move(samples.points), kLeafSize);
+  solid_O_ = std::make_unique<MeshSdf>(mesh_O, "the object mesh");
+}
+
+ObjectClearanceChecker::~ObjectClearanceChecker() = default;
+
+double ObjectClearanceChecker::SampleValue(const Eigen::Vector3d& p_W) const {
+  const double f = field_->Distance(p_W);
+  return mode_ == ClearanceMode::kConservative ? f - field_->ErrorBound(p_W) : f;
+}
+
+double ObjectClearanceChecker::NodeBound(const SampleTree::Node& node,
+                                         const Eigen::Isometry3d& X_WO) const {
+  return SampleValue(X_WO * node.centre) - node.radius - covering_radius_;
+}
+
+double ObjectClearanceChecker::SampleBound(const Eigen::Vector3d& p_O,
+                                           const Eigen::Isometry3d& X_WO) const {
+  return SampleValue(X_WO * p_O) - covering_radius_;
+}
+
+bool ObjectClearanceChecker::EnvironmentInside(const Eigen::Isometry3d& X_WO) const {
+  const Eigen::Isometry3d X_OW = X_WO.inverse();
+  for (const Eigen::Vector3d& p_W : environment_points_) {
+    if (solid_O_->Distance(X_OW * p_W) < 0) return true;
+  }
+  return false;
+}
+
+SegmentClearance ObjectClearanceChecker::Sweep(const StraightMotion& motion) const {
+  SegmentClearance out;
+  out.clear = SweptBound<ObjectClearanceChecker>(*this, motion, resolution_, &out).Clear();
+  if (out.clear) out.blocked_at = std::numeric_limits<double>::quiet_NaN();
+  return out;
+}
+
+ObjectClearance ObjectClearanceChecker::Check(const Eigen::Isometry3d& X_WOf) const {
+  if (!X_WOf.matrix().allFinite()) throw std::invalid_argument("a placement pose is not finite");
+  StraightMotion leg{X_WOf, leg_W_};
+  leg.start.translation() -= leg_W_;
+  ObjectClearance out;
+  if (EnvironmentInside(X_WOf) || EnvironmentInside(leg.start)) {
+    out.at_place = out.along_leg = -std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const SegmentClearance place = Sweep({X_WOf, Eigen::Vector3d::Zero()});
+  out.at_place = place.clearance;
+  if (!place.clear) return out;
+  if (leg_W_.isZero()) {
+    out.clear = true;
+    return out;
+  }
+  const SegmentClearance along = Sweep(leg);
+  out.along_leg = along.clearance;
+  out.clear = along.clear;
+  return out;
+}
+
+std::vector<ObjectClearance> ObjectClearanceChecker::CheckAll(
+    const std::vector<Placement>& placements) const {
+  std::vector<ObjectClearance> out(placements.size());
+  tbb::parallel_for(size_t{0}, placements.size(),
+                    [&](size_t i) { out[i] = Check(placements[i].X_WOf); });
+  return out;
+}
+
+}  // namespace placegrasp
