@@ -20,22 +20,33 @@ ContinuousSearch::ContinuousSearch(std::unique_ptr<PlacementSolver> solver, cons
 }
 
 SearchOutcome ContinuousSearch::Search(const PickedGrasp& picked) const {
-  const PlacementProblem problem(set_, picked.X_WO0, picked.grasp.X_WG, picked.checker,
-                                 picked.gripper, field_, problem_,
-                                 {picked.motions, picked.released});
-  const SolverResult r = solver_->Solve(problem);
+  // The exchange method over the motions' poses: solve; where the verification finds the answer's
+  // leg or retreat blocked, constrain the poses there too and solve again.
+  PlacementMotions motions{picked.motions, picked.released, {}, {}};
   SearchOutcome out;
+  SolverResult r;
+  std::unique_ptr<PlacementProblem> problem;
+  for (int round = 0;; ++round) {
+    problem =
+        std::make_unique<PlacementProblem>(set_, picked.X_WO0, picked.grasp.X_WG, picked.checker,
+                                           picked.gripper, field_, problem_, motions);
+    r = solver_->Solve(*problem);
+    out.iterations += r.iterations;
+    out.sdf_queries += r.sdf_evaluations;
+    if (r.status != SearchStatus::kRejectedByVerification || round + 1 == kMotionRounds ||
+        !ConstrainMotions(*problem, r.theta, &motions)) {
+      break;
+    }
+  }
   out.status = r.status;
   out.message = r.message;
   out.theta = r.theta;
   out.clearance = r.clearance;
-  out.iterations = r.iterations;
-  out.placements_checked = r.iterations;
-  out.sdf_queries = r.sdf_evaluations;
+  out.placements_checked = out.iterations;
   if (r.feasible()) {
     // Verified with its motions and the object (PlacementProblem::VerificationFailure); these
     // checks again only report the clearances.
-    Witness witness{-1, r.theta, problem.ObjectPose(r.theta), problem.GripperPose(r.theta),
+    Witness witness{-1, r.theta, problem->ObjectPose(r.theta), problem->GripperPose(r.theta),
                     r.clearance};
     if (problem_.object) {
       const ObjectClearance object = problem_.object->Check(witness.X_WOf);
@@ -49,7 +60,8 @@ SearchOutcome ContinuousSearch::Search(const PickedGrasp& picked) const {
   } else if (r.status == SearchStatus::kRejectedByVerification && picked.motions &&
              r.clearance >= picked.checker.d_safe()) {
     // g_f clears: count which motion blocked the answer, as the discrete search does.
-    Witness at{-1, r.theta, problem.ObjectPose(r.theta), problem.GripperPose(r.theta), r.clearance};
+    Witness at{-1, r.theta, problem->ObjectPose(r.theta), problem->GripperPose(r.theta),
+               r.clearance};
     MotionsClear(picked, &at, &out);
   }
   return out;

@@ -7,9 +7,16 @@
 
 namespace placegrasp {
 
+/// How often a continuous search solves one grasp's problem: once, and with motion checks again
+/// each time the verification finds the answer's motion blocked where no pose is constrained yet.
+inline constexpr int kMotionRounds = 4;
+
 /// A continuous backend as a PlacementSearch: for each grasp it builds the PlacementProblem
 /// (Eq. 1b, 1d, 1e) over the parametrised set with the constraints read from `field`, and lets
-/// the solver search θ; the witness is the solver's verified θ (placement_index −1).
+/// the solver search θ; the witness is the solver's verified θ (placement_index −1). With motion
+/// checks, a verified answer whose place leg or retreat is blocked gets the poses around the
+/// blocked one as constraints (ConstrainMotions) and is solved again from there, up to
+/// kMotionRounds solves.
 class ContinuousSearch final : public PlacementSearch {
  public:
   /// @throws std::invalid_argument when the set is not parametrised or the problem options are

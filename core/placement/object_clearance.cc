@@ -92,6 +92,7 @@ ObjectClearance ObjectClearanceChecker::Check(const Eigen::Isometry3d& X_WOf) co
   }
   const SegmentClearance along = Sweep(leg);
   out.along_leg = along.clearance;
+  out.leg_blocked_at = along.blocked_at;
   out.clear = along.clear;
   return out;
 }

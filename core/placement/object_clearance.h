@@ -36,6 +36,8 @@ struct ObjectClearance {
   bool clear = false;
   double at_place = std::numeric_limits<double>::quiet_NaN();
   double along_leg = std::numeric_limits<double>::quiet_NaN();  ///< NaN without a place leg
+  /// Where a blocked leg was found blocked, u ∈ [0, 1] from its start (NaN otherwise).
+  double leg_blocked_at = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Decides whether the object at x_f, and on its way along the place leg, clears the environment

@@ -88,20 +88,16 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
   add_gripper(gripper_.width, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0);
   add_object(Eigen::Vector3d::Zero(), 0);
   if (motions_.checker) {
-    // Samples every h back along each motion: every pose is within h/2 of one (bound S).
     const MotionSettings& m = motions_.checker->settings();
-    const auto along = [&](double length, const auto& add) {
-      const int n = static_cast<int>(std::ceil(length / options_.motion_spacing));
-      for (int k = 1; k <= n; ++k) add(length * k / n, 0.5 * length / n);
-    };
-    along(m.place_leg, [&](double s, double slack) {
+    const double slack = 0.5 * options_.motion_spacing;
+    for (double s : motions_.leg_offsets) {
       add_gripper(gripper_.width, Eigen::Vector3d::Zero(), -s * m.place_direction, slack);
       add_object(-s * m.place_direction, slack);
-    });
-    along(m.retreat, [&](double s, double slack) {
+    }
+    for (double s : motions_.retreat_offsets) {
       add_gripper(motions_.released->width, -s * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero(),
                   slack);
-    });
+    }
   }
   total_points_ = static_cast<int>(points.size());
   // Pruning (class comment): keep a point unless it clears by more than `keep` everywhere.
@@ -266,6 +262,50 @@ std::string PlacementProblem::VerificationFailure(const Eigen::VectorXd& theta) 
     if (!retreat.clear) return "the retreat is blocked";
   }
   return {};
+}
+
+namespace {
+
+// Adds s − h, s and s + h, within (0, length], to `offsets`; true when one was new.
+bool AddAround(double s, double h, double length, std::vector<double>* offsets) {
+  bool added = false;
+  for (double t : {s - h, s, s + h}) {
+    t = std::clamp(t, std::min(h, length), length);
+    const bool known = std::any_of(offsets->begin(), offsets->end(),
+                                   [&](double o) { return std::abs(o - t) < 0.25 * h; });
+    if (known) continue;
+    offsets->push_back(t);
+    added = true;
+  }
+  return added;
+}
+
+}  // namespace
+
+bool ConstrainMotions(const PlacementProblem& problem, const Eigen::VectorXd& theta,
+                      PlacementMotions* motions) {
+  if (!motions->checker || theta.size() != problem.num_parameters() || !theta.allFinite()) {
+    return false;
+  }
+  const MotionSettings& m = motions->checker->settings();
+  const double h = problem.options().motion_spacing;
+  const Eigen::Isometry3d g_f = problem.GripperPose(theta);
+  // A pose at u along the leg is s = (1 − u)·place_leg back from g_f; along the retreat, u·retreat.
+  const SegmentClearance leg = motions->checker->PlaceLeg(problem.prepared_gripper(), g_f);
+  if (!leg.clear) {
+    return AddAround((1 - leg.blocked_at) * m.place_leg, h, m.place_leg, &motions->leg_offsets);
+  }
+  const SegmentClearance retreat = motions->checker->Retreat(*motions->released, g_f);
+  if (!retreat.clear) {
+    return AddAround(retreat.blocked_at * m.retreat, h, m.retreat, &motions->retreat_offsets);
+  }
+  if (const ObjectClearanceChecker* object = problem.options().object) {
+    const ObjectClearance o = object->Check(problem.ObjectPose(theta));
+    if (!o.clear && std::isfinite(o.leg_blocked_at)) {
+      return AddAround((1 - o.leg_blocked_at) * m.place_leg, h, m.place_leg, &motions->leg_offsets);
+    }
+  }
+  return false;
 }
 
 }  // namespace placegrasp

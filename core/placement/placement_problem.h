@@ -50,8 +50,8 @@ struct PlacementProblemOptions {
   /// its surface samples become constraints over its own field, and its certified check at x_f
   /// and along the place leg is part of the verification. Must outlive the problem.
   const ObjectClearanceChecker* object = nullptr;
-  /// With motions (PlacementMotions), the place leg and the retreat are sampled every
-  /// `motion_spacing` [m] and each sample asks half of it more (bound S's h/2 at the samples).
+  /// The motions' constrained poses (PlacementMotions) are added this far apart [m] around a
+  /// blocked one, and each asks half of it more (bound S's h/2 at the samples).
   double motion_spacing = 0.005;
   /// @throws InvalidField naming the field that is wrong.
   void Validate() const;
@@ -60,11 +60,16 @@ struct PlacementProblemOptions {
 };
 
 /// The motions a placement must clear besides g_f (grasp_motions.h): with a checker, the place
-/// leg and the retreat become constraints and part of the verification. Both must outlive the
-/// problem; `released` is the gripper open for the retreat (MotionChecker::Released).
+/// leg and the retreat are part of the verification, and the poses at `leg_offsets` s back
+/// along the leg (the gripper and, with object clearance, the object moved by −s·place_direction)
+/// and at `retreat_offsets` s along the retreat (the released gripper moved by −s·z_G) are
+/// constraints. ConstrainMotions adds the offsets where a verification found a motion blocked
+/// (the exchange method for the motions' continuum of poses). `checker` and `released` (the
+/// gripper open for the retreat, MotionChecker::Released) must outlive the problem.
 struct PlacementMotions {
   const MotionChecker* checker = nullptr;
   const PreparedGripper* released = nullptr;
+  std::vector<double> leg_offsets, retreat_offsets;  ///< [m], in (0, length]
 };
 
 /// One grasp's placement problem (Eq. 1b, 1d, 1e) over a parametrised placing set, as a smooth
@@ -80,11 +85,12 @@ struct PlacementMotions {
 /// c_j ≥ 0 at every sample is the sample form of the checker's bound C with a buffer; object
 /// points read the object checker's field with its margin, r_o and error bound instead.
 /// Motions add copies of points moved by a constant world offset o_j: the gripper and object
-/// points at every motion_spacing h back along the place leg (o_j = −s·place_direction), and
-/// the released gripper's points back along its −z_G (fixed in G, so carried like the gripper's
-/// own), each with h/2 more threshold. f is `field` (normally the C1 CubicGridSdf:
-/// continuous gradients) and may differ from the checker's field by its interpolation error, which
-/// is why every answer is verified by `VerifiedClearance` before it is called feasible.
+/// points at the leg offsets s back along the place leg (o_j = −s·place_direction), and the
+/// released gripper's points at the retreat offsets back along its −z_G (fixed in G, so carried
+/// like the gripper's own), each with motion_spacing/2 more threshold. f is `field` (normally the
+/// C1 CubicGridSdf: continuous gradients) and may differ from the checker's field by its
+/// interpolation error, which is why every answer is verified by `VerifiedClearance` before it is
+/// called feasible.
 ///
 /// Gradients are exact: a point y = X_WOf(θ)·p_O moves by dy/dθ_i = ω_i × y + v_i for the
 /// world twist [ω_i; v_i] = J.col(i) of the set (placing_set.h), and q = y + o_j with it, so
@@ -154,6 +160,8 @@ class PlacementProblem {
     return VerificationFailure(theta).empty();
   }
   double d_safe() const { return checker_.d_safe(); }
+  const PlacementMotions& motions() const { return motions_; }
+  const PreparedGripper& prepared_gripper() const { return gripper_; }
 
   /// Field queries so far (constraints and verification).
   long sdf_evaluations() const { return evaluations_; }
@@ -182,5 +190,12 @@ class PlacementProblem {
   int total_points_ = 0;
   mutable long evaluations_ = 0;
 };
+
+/// After `problem` refused θ: adds to `motions` the offsets around where the place leg (or else
+/// the retreat, or the object's leg) of θ's placement is blocked, the blocked pose and its
+/// neighbours motion_spacing before and after it. False when nothing new can be added (θ's g_f
+/// or object at x_f is what is blocked, or those offsets are in already).
+bool ConstrainMotions(const PlacementProblem& problem, const Eigen::VectorXd& theta,
+                      PlacementMotions* motions);
 
 }  // namespace placegrasp

@@ -151,6 +151,26 @@ def test_python_and_cli_decide_the_same(tmp_path, cli):
     assert json.loads(run.to_json())["counts"] == result["counts"]
 
 
+def test_object_clearance_keywords_are_the_flags(tmp_path, cli):
+    out = tmp_path / "demo"
+    assert cli("demo", "--out", str(out), "--quiet").returncode == 0
+    scene_path = str(out / "scene.yaml")
+    completed = cli("filter", scene_path, "--out", str(tmp_path / "r.json"), "--quiet",
+                    "--object-clearance", "on", "--object-margin", "0.002")
+    assert completed.returncode == 0, completed.stderr
+    result = json.loads((tmp_path / "r.json").read_text())
+    assert result["object_clearance"]["margin"] == 0.002
+    assert result["object_clearance"]["except"] == ["rack_peg"]  # the task's support
+    run = placegrasp.filter(placegrasp.Scene.load(scene_path), object_clearance="on",
+                            object_margin=0.002)
+    from_python = json.loads(run.to_json())
+    assert from_python["object_clearance"] == result["object_clearance"]
+    assert from_python["counts"] == result["counts"]
+    off = json.loads(placegrasp.filter(placegrasp.Scene.load(scene_path),
+                                       object_clearance="off").to_json())
+    assert off["object_clearance"] == "off"
+
+
 def test_errors_carry_the_cli_sentences_with_the_keyword_for_the_flag(tmp_path, cli):
     scene_path = write_box_scene(str(tmp_path))
     cases = [
@@ -158,6 +178,8 @@ def test_errors_carry_the_cli_sentences_with_the_keyword_for_the_flag(tmp_path, 
         (["--mode", "optimistic"], dict(mode="optimistic")),
         (["--d-safe", "-0.1"], dict(d_safe=-0.1)),
         (["--step-angle", "0"], dict(step_angle=0.0)),
+        (["--object-margin", "-0.001"], dict(object_margin=-0.001)),
+        (["--object-clearance", "maybe"], dict(object_clearance="maybe")),
     ]
     for args, kwargs in cases:
         out = tmp_path / "r.json"

@@ -71,7 +71,14 @@ CASES = [
      "s.yaml:2: not valid YAML: end of sequence flow not found"),
     ("scene: unknown key", {"s.yaml": scene(append="colour: red\n")}, ["filter", "s.yaml"],
      "s.yaml:16: colour: unknown key; expected one of d_safe, environment, grasps, gripper, "
-     "motion, object, placing_set, sdf, sensing, task"),
+     "motion, object, object_clearance, placing_set, sdf, sensing, task"),
+    ("scene: object_clearance excepts a part that is not there",
+     {"s.yaml": scene(append="object_clearance: {except: peg}\n")}, ["filter", "s.yaml"],
+     "s.yaml:16: object_clearance.except: no environment part is named 'peg'; the parts are: "
+     "table, post"),
+    ("filter: negative --object-margin", {"s.yaml": scene()},
+     ["filter", "s.yaml", "--object-margin", "-0.002"],
+     "--object-margin must be a non-negative length in metres, got -0.002"),
     ("scene: NaN d_safe", {"s.yaml": scene({"d_safe: 0.005": "d_safe: .nan"})}, ["filter", "s.yaml"],
      "s.yaml:13: d_safe: must be a finite number, got .nan"),
     ("scene: negative d_safe", {"s.yaml": scene({"d_safe: 0.005": "d_safe: -0.01"})},

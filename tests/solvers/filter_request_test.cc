@@ -47,22 +47,30 @@ TEST(FilterRequest, NamesTheFieldThatIsWrong) {
 // that the discrete search at the seeds' steps finds. Only for the two-pose check: with motion
 // checks a continuous answer whose place leg is blocked is rejected, where the discrete search
 // goes on to its next placement.
+// The hybrid verifies its seeds as the discrete search decides placements (g_f, the motions and
+// the object), so it is never worse at the seeds' steps: two-pose, and with every check on.
 TEST(RunFilter, HybridIsNeverWorseThanTheDiscreteSearchAtItsSeedSteps) {
   const Scene scene = DefaultTask("mug-hanging");
   const std::vector<Grasp> grasps = CandidateGrasps(scene);
-  FilterRequest hybrid;
-  hybrid.method = "hybrid";
-  hybrid.settings.motion = MotionMode::kNone;
-  const FilterRun b = RunFilter(scene, grasps, hybrid);
-  FilterRequest coarse;
-  coarse.settings.motion = MotionMode::kNone;
-  for (double s : b.steps) coarse.method_settings.solver.discrete_steps.push_back(2 * s);
-  const FilterRun a = RunFilter(scene, grasps, coarse);
-  EXPECT_EQ(a.method, "discrete");
-  EXPECT_EQ(b.method, "hybrid");
-  for (size_t i = 0; i < grasps.size(); ++i) {
-    if (a.filter.decisions[i].feasible()) {
-      EXPECT_TRUE(b.filter.decisions[i].feasible()) << "grasp " << i;
+  for (const bool every_check : {false, true}) {
+    FilterSettings settings;
+    settings.motion = every_check ? MotionMode::kChecked : MotionMode::kNone;
+    settings.object_clearance = every_check;
+    FilterRequest hybrid;
+    hybrid.method = "hybrid";
+    hybrid.settings = settings;
+    const FilterRun b = RunFilter(scene, grasps, hybrid);
+    FilterRequest coarse;
+    coarse.settings = settings;
+    for (double s : b.steps) coarse.method_settings.solver.discrete_steps.push_back(2 * s);
+    const FilterRun a = RunFilter(scene, grasps, coarse);
+    EXPECT_EQ(a.method, "discrete");
+    EXPECT_EQ(b.method, "hybrid");
+    for (size_t i = 0; i < grasps.size(); ++i) {
+      if (a.filter.decisions[i].feasible()) {
+        EXPECT_TRUE(b.filter.decisions[i].feasible())
+            << "grasp " << i << ", checks " << every_check;
+      }
     }
   }
 }

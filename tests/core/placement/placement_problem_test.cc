@@ -102,12 +102,13 @@ TEST(PlacementProblem, ConstraintJacobianMatchesFiniteDifferencesForEveryObjecti
       options.prune_beyond = std::numeric_limits<double>::infinity();
       // Every kind of point: gripper, object, and both moved along the leg and the retreat.
       const PlacementProblem problem(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
-                                     f.environment.field(), options, {&motions, &released});
+                                     f.environment.field(), options,
+                                     {&motions, &released, {0.0045, 0.009}, {0.005, 0.01}});
       const int gripper = static_cast<int>(f.gripper.tree.samples().size());
       const int open = static_cast<int>(released.tree.samples().size());
       const int samples = static_cast<int>(object.samples_O().size());
       ASSERT_EQ(problem.num_constraints(), gripper + samples + 2 * (gripper + samples) + 2 * open)
-          << "a 9 mm leg and a 1 cm retreat at 5 mm spacing give two copies each";
+          << "two leg offsets and two retreat offsets give two copies each";
       // Range ends included: the Jacobian holds at the bounds too.
       for (double fraction : {0.0, 0.37, 1.0}) {
         Eigen::VectorXd x = problem.InitialPoint(ThetaAt(set, fraction));
