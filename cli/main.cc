@@ -125,10 +125,10 @@ void PrintSummary(const FilterRun& run) {
   std::printf("%-32s %s\n", "motions",
               run.motions ? "approach, lift, place leg, retreat certified" : "none (g0 and g_f)");
   if (run.object) {
-    long blocked = 0;
-    for (const ObjectClearance& o : run.object_at_placements) blocked += !o.clear;
     std::printf("%-32s margin %.4f m, blocks %ld of %ld placements\n", "object clearance",
-                run.object->settings().margin, blocked, static_cast<long>(run.placements.size()));
+                run.object->settings().margin,
+                ObjectClearanceChecker::CountBlocked(run.object_at_placements),
+                static_cast<long>(run.placements.size()));
   }
   if (run.filter.selected >= 0) {
     const Grasp& g = run.grasps[run.filter.selected];

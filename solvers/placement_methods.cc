@@ -101,10 +101,20 @@ void CheckLocalRefiner(const std::string& local) {
 
 }  // namespace
 
+namespace {
+
+std::shared_ptr<const SignedDistanceField> FieldOver(
+    const std::shared_ptr<const GridSdf>& grid,
+    const std::shared_ptr<const SignedDistanceField>& exact, SolverField field) {
+  if (!grid || field == SolverField::kExact) return exact;
+  if (field == SolverField::kTrilinear) return grid;
+  return std::make_shared<CubicGridSdf>(grid);
+}
+
+}  // namespace
+
 std::shared_ptr<const SignedDistanceField> SolverFieldFor(const FilterRun& run, SolverField field) {
-  if (!run.grid || field == SolverField::kExact) return run.exact_field;
-  if (field == SolverField::kTrilinear) return run.grid;
-  return std::make_shared<CubicGridSdf>(run.grid);
+  return FieldOver(run.grid, run.exact_field, field);
 }
 
 std::vector<std::string> PlacementMethodNames() {
@@ -177,6 +187,8 @@ std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method, 
   }
   PlacementProblemOptions problem = settings.problem;
   problem.object = run.object.get();
+  if (run.object)
+    problem.object_field = FieldOver(run.object_grid, run.object_exact_field, settings.field);
   return std::make_unique<ContinuousSearch>(m.make(m.name, solver), scene.placing_set,
                                             SolverFieldFor(run, settings.field), problem);
 }

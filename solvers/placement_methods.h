@@ -14,7 +14,8 @@ namespace placegrasp {
 
 /// The field a continuous solver's constraints read: the C1 cubic interpolant of the run's grid
 /// (default), the trilinear grid itself (gradients jump at cell faces), or the exact
-/// environment field (slow for meshes). Without a grid, all three are the exact field.
+/// environment field (slow for meshes). Without a grid, all three are the exact field. The
+/// object's constraints (object clearance) read the same kind over the object's grid.
 enum class SolverField { kCubic, kTrilinear, kExact };
 inline constexpr EnumName<SolverField> kSolverFieldNames[] = {
     {SolverField::kCubic, "cubic"},

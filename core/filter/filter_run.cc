@@ -19,6 +19,11 @@ void FilterSettings::Validate() const {
     throw InvalidField("object_margin", "must be a non-negative length in metres, got " +
                                             FormatNumber(*object_margin));
   }
+  if (object_margin && object_clearance == false) {
+    throw InvalidField(
+        "object_margin",
+        "turns object clearance on, so it cannot go with object clearance off; drop one");
+  }
 }
 
 ObjectClearanceSettings ObjectClearanceFor(const Scene& scene, const FilterSettings& settings) {
@@ -28,9 +33,7 @@ ObjectClearanceSettings ObjectClearanceFor(const Scene& scene, const FilterSetti
     object.check = true;
     object.margin = *settings.object_margin;
   }
-  if (!object.except) {
-    object.except = scene.task ? scene.task->support : std::vector<std::string>();
-  }
+  if (!object.except && scene.task) object.except = scene.task->support;
   return object;
 }
 
@@ -138,13 +141,31 @@ std::shared_ptr<const GridSdf> GridOver(std::shared_ptr<const SignedDistanceFiel
 void PrepareObjectClearance(const Scene& scene, const ObjectClearanceSettings& settings,
                             bool check_motions, bool progress, FilterRun* run) {
   settings.Validate();
+  for (const EnvironmentPart& part : scene.environment) {
+    if (part.sensed) {
+      throw InvalidField("object_clearance",
+                         "cannot except the object's support from a sensed environment (one "
+                         "field for every body it saw); turn object_clearance off");
+    }
+  }
+  if (!settings.except) {
+    throw InvalidField("object_clearance.except",
+                       "names no support, and this scene's task states none; name the parts the "
+                       "object rests on or goes into (or `except: []` to check against all)");
+  }
   const Environment environment(PartsBesides(scene.environment, *settings.except));
   const Eigen::Vector3d leg_W =
       check_motions ? Eigen::Vector3d(scene.motion.place_leg * scene.motion.place_direction)
                     : Eigen::Vector3d::Zero();
+  // The two grids share the memory cap.
+  SdfOptions sdf = scene.sdf;
+  if (run->grid) sdf.max_memory_mb -= static_cast<double>(run->grid->MemoryBytes()) / 1e6;
+  const auto grid_start = std::chrono::steady_clock::now();
   run->object_grid =
-      GridOver(environment.field(), ObjectReach(scene.object.mesh_O, run->placements, leg_W),
-               scene.sdf, "object sdf grid (nodes)", progress);
+      GridOver(environment.field(), ObjectReach(scene.object.mesh_O, run->placements, leg_W), sdf,
+               "object sdf grid (nodes)", progress);
+  run->grid_seconds += SecondsSince(grid_start);
+  run->object_exact_field = environment.field();
   std::shared_ptr<const SignedDistanceField> field = environment.field();
   if (run->object_grid) field = run->object_grid;
   run->object = std::make_shared<const ObjectClearanceChecker>(

@@ -58,9 +58,10 @@ struct FilterRun {
   /// without the excepted parts); null when off. `object_at_placements` is its verdict on each
   /// of `placements`; the discrete search skips the blocked ones.
   std::shared_ptr<const ObjectClearanceChecker> object;
-  std::shared_ptr<const GridSdf> object_grid;
+  std::shared_ptr<const GridSdf> object_grid;  ///< null when no placement meets the parts
+  std::shared_ptr<const SignedDistanceField> object_exact_field;  ///< the object grid's source
   std::vector<ObjectClearance> object_at_placements;
-  double grid_seconds = 0, total_seconds = 0;
+  double grid_seconds = 0, total_seconds = 0;  ///< grid: both grids' build
 };
 
 /// The steps used for each factor of the scene's placing set under the overrides.
@@ -76,7 +77,7 @@ Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
 
 /// The object–environment clearance the settings ask for: the scene's, turned on or off by
 /// `object_clearance`, with `object_margin` (which turns it on) replacing the margin, and
-/// `except` resolved (unset: the task's support parts).
+/// `except` unset resolved to the task's support parts (left unset without a task).
 ObjectClearanceSettings ObjectClearanceFor(const Scene& scene, const FilterSettings& settings);
 
 /// Everything but the search: the sampled placements, the environment field and its grid over

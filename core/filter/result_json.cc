@@ -24,14 +24,12 @@ nlohmann::json MotionsToJson(const MotionSettings& motion) {
 nlohmann::json ObjectClearanceToJson(const FilterRun& run) {
   if (!run.object) return "off";
   const ObjectClearanceSettings& settings = run.object->settings();
-  long blocked = 0;
-  for (const ObjectClearance& o : run.object_at_placements) blocked += !o.clear;
   return {{"margin", settings.margin},
           {"spacing", settings.spacing},
           {"covering_radius", run.object->sample_covering_radius()},
           {"samples", run.object->samples_O().size()},
           {"except", settings.except.value_or(std::vector<std::string>())},
-          {"blocked_placements", blocked}};
+          {"blocked_placements", ObjectClearanceChecker::CountBlocked(run.object_at_placements)}};
 }
 
 }  // namespace

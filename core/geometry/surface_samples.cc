@@ -40,6 +40,10 @@ SurfaceSamples SampleSurface(const TriangleMesh& mesh, double spacing) {
       const Eigen::Vector3d p = a + lambda * (c - a), q = b + lambda * (c - b);
       const int m = Divisions((1 - lambda) * base, spacing);
       if (k < rows) widest = std::max(widest, (1 - lambda) * base / m);
+      if (k == rows) {
+        out.points.push_back(c);  // the apex, once
+        break;
+      }
       for (int i = 0; i <= m; ++i) out.points.push_back(p + (static_cast<double>(i) / m) * (q - p));
     }
     const double t = height / rows;

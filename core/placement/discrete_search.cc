@@ -29,7 +29,7 @@ DiscreteSearch::DiscreteSearch(std::vector<Placement> placements, bool all_place
   if (!object_.empty() && object_.size() != placements_.size()) {
     throw std::invalid_argument("the object's verdicts must be one per placement");
   }
-  for (const ObjectClearance& o : object_) object_blocked_ += !o.clear;
+  object_blocked_ = ObjectClearanceChecker::CountBlocked(object_);
 }
 
 SearchOutcome DiscreteSearch::Search(const PickedGrasp& picked) const {

@@ -2,9 +2,12 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/geometry/pose.h"
 #include "core/geometry/surface_samples.h"
+#include "core/sdf/mesh_sdf.h"
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {
@@ -35,6 +38,7 @@ ObjectClearanceChecker::ObjectClearanceChecker(std::shared_ptr<const SignedDista
   settings_.Validate();
   RequirePositive(resolution, "object_clearance resolution");
   if (!field_) throw std::invalid_argument("the object clearance check needs a field");
+  if (!leg_W_.allFinite()) throw std::invalid_argument("the object's place leg is not finite");
   SurfaceSamples samples = SampleSurface(mesh_O, settings_.spacing);
   sample_covering_radius_ = samples.covering_radius;
   covering_radius_ = mode == ClearanceMode::kConservative ? samples.covering_radius : 0.0;
@@ -75,19 +79,26 @@ SegmentClearance ObjectClearanceChecker::Sweep(const StraightMotion& motion) con
 }
 
 ObjectClearance ObjectClearanceChecker::Check(const Eigen::Isometry3d& X_WOf) const {
-  if (!X_WOf.matrix().allFinite()) throw std::invalid_argument("a placement pose is not finite");
-  StraightMotion leg{X_WOf, leg_W_};
-  leg.start.translation() -= leg_W_;
+  if (!X_WOf.matrix().allFinite()) {
+    throw std::invalid_argument("a placement pose is not finite: " + FormatPose(X_WOf));
+  }
+  constexpr double kInside = -std::numeric_limits<double>::infinity();
   ObjectClearance out;
-  if (EnvironmentInside(X_WOf) || EnvironmentInside(leg.start)) {
-    out.at_place = out.along_leg = -std::numeric_limits<double>::infinity();
+  if (EnvironmentInside(X_WOf)) {
+    out.at_place = kInside;
     return out;
   }
   const SegmentClearance place = Sweep({X_WOf, Eigen::Vector3d::Zero()});
   out.at_place = place.clearance;
-  if (!place.clear) return out;
-  if (leg_W_.isZero()) {
-    out.clear = true;
+  if (!place.clear || leg_W_.isZero()) {
+    out.clear = place.clear;
+    return out;
+  }
+  StraightMotion leg{X_WOf, leg_W_};
+  leg.start.translation() -= leg_W_;
+  if (EnvironmentInside(leg.start)) {  // part (b) at the leg's start, as CheckSegment does
+    out.along_leg = kInside;
+    out.leg_blocked_at = 0;
     return out;
   }
   const SegmentClearance along = Sweep(leg);
@@ -95,6 +106,11 @@ ObjectClearance ObjectClearanceChecker::Check(const Eigen::Isometry3d& X_WOf) co
   out.leg_blocked_at = along.blocked_at;
   out.clear = along.clear;
   return out;
+}
+
+long ObjectClearanceChecker::CountBlocked(const std::vector<ObjectClearance>& verdicts) {
+  return std::count_if(verdicts.begin(), verdicts.end(),
+                       [](const ObjectClearance& o) { return !o.clear; });
 }
 
 std::vector<ObjectClearance> ObjectClearanceChecker::CheckAll(

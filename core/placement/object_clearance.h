@@ -12,9 +12,11 @@
 #include "core/placement/clearance.h"
 #include "core/placement/placing_set.h"
 #include "core/placement/swept_bound.h"
-#include "core/sdf/mesh_sdf.h"
+#include "core/sdf/signed_distance_field.h"
 
 namespace placegrasp {
+
+class MeshSdf;
 
 /// The object–environment clearance at x_f and along the place leg (scene key
 /// `object_clearance:`, DESIGN §1; off by default, as in the paper): the placed object must
@@ -22,7 +24,7 @@ namespace placegrasp {
 /// rests on or hangs from.
 struct ObjectClearanceSettings {
   bool check = false;
-  double margin = 0.001;   ///< [m]
+  double margin = 0;       ///< [m]; 0: the object may touch, not enter (DESIGN §1)
   double spacing = 0.002;  ///< between the object's surface samples (surface_samples.h) [m]
   /// Unset: the task's `support:` parts (none without a hanging task).
   std::optional<std::vector<std::string>> except;
@@ -31,11 +33,12 @@ struct ObjectClearanceSettings {
 };
 
 /// One placement's verdict. The clearances are certified lower bounds (the least certificate
-/// of bound S), or the bound that refused.
+/// of bound S), or the bound that refused; −∞ when an environment piece lies inside the object.
 struct ObjectClearance {
   bool clear = false;
   double at_place = std::numeric_limits<double>::quiet_NaN();
-  double along_leg = std::numeric_limits<double>::quiet_NaN();  ///< NaN without a place leg
+  /// NaN without a place leg, or when x_f was refused and the leg not checked.
+  double along_leg = std::numeric_limits<double>::quiet_NaN();
   /// Where a blocked leg was found blocked, u ∈ [0, 1] from its start (NaN otherwise).
   double leg_blocked_at = std::numeric_limits<double>::quiet_NaN();
 };
@@ -55,7 +58,8 @@ class ObjectClearanceChecker {
  public:
   /// `field` is the environment without the excepted parts, `environment_points` one point per
   /// piece of those parts; `leg_W` the place leg's displacement into x_f (zero: x_f alone).
-  /// @throws InvalidField for invalid settings; std::invalid_argument for an empty mesh.
+  /// @throws InvalidField for invalid settings; std::invalid_argument for an empty mesh or a leg
+  /// that is not finite.
   ObjectClearanceChecker(std::shared_ptr<const SignedDistanceField> field,
                          std::vector<Eigen::Vector3d> environment_points,
                          const TriangleMesh& mesh_O, const ObjectClearanceSettings& settings,
@@ -67,6 +71,9 @@ class ObjectClearanceChecker {
   ObjectClearance Check(const Eigen::Isometry3d& X_WOf) const;
   /// Check for every placement, in parallel; the result is in the placements' order.
   std::vector<ObjectClearance> CheckAll(const std::vector<Placement>& placements) const;
+
+  /// How many of `verdicts` are blocked.
+  static long CountBlocked(const std::vector<ObjectClearance>& verdicts);
 
   const ObjectClearanceSettings& settings() const { return settings_; }
   /// The object's surface samples in frame O and their covering radius r_o.

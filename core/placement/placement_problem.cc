@@ -181,7 +181,8 @@ double PlacementProblem::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gr
 }
 
 const SignedDistanceField& PlacementProblem::FieldOf(const Point& point) const {
-  return point.object ? options_.object->field() : *field_;
+  if (!point.object) return *field_;
+  return options_.object_field ? *options_.object_field : options_.object->field();
 }
 
 double PlacementProblem::Threshold(const Point& point, const Eigen::Vector3d& q_W) const {
@@ -289,6 +290,12 @@ bool ConstrainMotions(const PlacementProblem& problem, const Eigen::VectorXd& th
   }
   const MotionSettings& m = motions->checker->settings();
   const double h = problem.options().motion_spacing;
+  // Only a blocked motion is constrained here: g_f or the object at x_f blocked is not.
+  if (problem.VerifiedClearance(theta) < problem.d_safe()) return false;
+  const ObjectClearanceChecker* object = problem.options().object;
+  const ObjectClearance o =
+      object ? object->Check(problem.ObjectPose(theta)) : ObjectClearance{true};
+  if (!o.clear && !std::isfinite(o.leg_blocked_at)) return false;
   const Eigen::Isometry3d g_f = problem.GripperPose(theta);
   // A pose at u along the leg is s = (1 − u)·place_leg back from g_f; along the retreat, u·retreat.
   const SegmentClearance leg = motions->checker->PlaceLeg(problem.prepared_gripper(), g_f);
@@ -299,11 +306,8 @@ bool ConstrainMotions(const PlacementProblem& problem, const Eigen::VectorXd& th
   if (!retreat.clear) {
     return AddAround(retreat.blocked_at * m.retreat, h, m.retreat, &motions->retreat_offsets);
   }
-  if (const ObjectClearanceChecker* object = problem.options().object) {
-    const ObjectClearance o = object->Check(problem.ObjectPose(theta));
-    if (!o.clear && std::isfinite(o.leg_blocked_at)) {
-      return AddAround((1 - o.leg_blocked_at) * m.place_leg, h, m.place_leg, &motions->leg_offsets);
-    }
+  if (!o.clear) {
+    return AddAround((1 - o.leg_blocked_at) * m.place_leg, h, m.place_leg, &motions->leg_offsets);
   }
   return false;
 }

@@ -50,6 +50,9 @@ struct PlacementProblemOptions {
   /// its surface samples become constraints over its own field, and its certified check at x_f
   /// and along the place leg is part of the verification. Must outlive the problem.
   const ObjectClearanceChecker* object = nullptr;
+  /// The field the object's constraints read (normally the C1 interpolant of the object
+  /// checker's grid); null: the checker's own.
+  std::shared_ptr<const SignedDistanceField> object_field;
   /// The motions' constrained poses (PlacementMotions) are added this far apart [m] around a
   /// blocked one, and each asks half of it more (bound S's h/2 at the samples).
   double motion_spacing = 0.005;
@@ -160,7 +163,6 @@ class PlacementProblem {
     return VerificationFailure(theta).empty();
   }
   double d_safe() const { return checker_.d_safe(); }
-  const PlacementMotions& motions() const { return motions_; }
   const PreparedGripper& prepared_gripper() const { return gripper_; }
 
   /// Field queries so far (constraints and verification).

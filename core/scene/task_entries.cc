@@ -92,11 +92,9 @@ ObjectClearanceSettings ReadObjectClearance(const YamlReader& in, const YAML::No
   if (node["spacing"]) settings.spacing = in.Positive(node["spacing"], "object_clearance.spacing");
   const YAML::Node except = node["except"];
   if (!except) return settings;
-  {
-    settings.except = except.IsScalar()
-                          ? std::vector<std::string>{in.String(except, "object_clearance.except")}
-                          : in.StringList(except, "object_clearance.except");
-  }
+  settings.except = except.IsScalar()
+                        ? std::vector<std::string>{in.String(except, "object_clearance.except")}
+                        : in.StringList(except, "object_clearance.except");
   for (const std::string& name : *settings.except) {
     if (std::find(part_names.begin(), part_names.end(), name) == part_names.end()) {
       std::string known;

@@ -69,7 +69,7 @@ ReferenceSearch RunReferenceSearch(const Scene& scene, const FilterRun& run, dou
   ReferenceSearch reference;
   for (double s : run.steps) reference.steps.push_back(s / refinement);
   std::vector<Placement> placements = scene.placing_set.Sample(reference.steps);
-  std::vector<ObjectClearance> object;  // the object's blocked placements are none either
+  std::vector<ObjectClearance> object;  // placements the object blocks are skipped here too
   if (run.object) object = run.object->CheckAll(placements);
   const DiscreteSearch search(std::move(placements), false, std::move(object));
   reference.placements = static_cast<long>(search.placements().size());
@@ -116,8 +116,8 @@ ComparisonResult CompareMethods(const Scene& scene, const FilterRun& run,
       bar.Advance(summary.grasps);
       continue;
     }
-    const FilterResult filter =
-        FilterGrasps(run.grasps, scene.object.X_WO0, *run.checker, *search, run.motions.get(), &bar);
+    const FilterResult filter = FilterGrasps(run.grasps, scene.object.X_WO0, *run.checker, *search,
+                                             run.motions.get(), &bar);
     summary.total_s = filter.seconds;
     std::vector<double> ms;
     long evaluations = 0;

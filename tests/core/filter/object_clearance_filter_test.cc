@@ -28,7 +28,7 @@ Scene WideHangingTask() {
 TEST(FilterObjectClearance, BlocksEveryPlacementWhereTheObjectMeetsThePartsButItsSupport) {
   const Scene scene = WideHangingTask();
   FilterSettings settings;
-  settings.object_clearance = true;
+  settings.object_margin = 0.001;  // turns it on
   const FilterRun run = test::RunDiscreteFilter(scene, CandidateGrasps(scene), settings);
   ASSERT_TRUE(run.object);
   EXPECT_EQ(run.object->settings().except, std::vector<std::string>{"rack_peg"});
@@ -84,6 +84,18 @@ TEST(FilterObjectClearance, RefusesAnExceptionThatNamesNoPartOrEveryPart) {
   FilterSettings negative;
   negative.object_margin = -0.001;
   EXPECT_THROW(PrepareFilter(MugHangingTask(), {}, negative), InvalidField);
+  FilterSettings both;  // a margin turns it on: with `off` the two disagree
+  both.object_clearance = false, both.object_margin = 0.001;
+  EXPECT_THROW(PrepareFilter(MugHangingTask(), {}, both), InvalidField);
+  Scene untasked = MugHangingTask();  // no task: no support to except by default
+  untasked.task.reset();
+  untasked.object_clearance.check = true;
+  try {
+    PrepareFilter(untasked, {}, {});
+    ADD_FAILURE() << "object clearance without a support was accepted";
+  } catch (const InvalidField& e) {
+    EXPECT_EQ(e.field(), "object_clearance.except");
+  }
 }
 
 }  // namespace
