@@ -112,6 +112,35 @@ nlohmann::json MotionFigures(const Scene& scene, const std::vector<Grasp>& grasp
           {"clear_pairs_blocked_on_retreat", retreats / std::max(1.0, double(clear_pairs))}};
 }
 
+// The object clearance (core/placement/object_clearance.h) on the same grasps and placements:
+// its own grid, one verdict per placement (placements per second), and the first-feasible
+// filter skipping the blocked placements against the filter without it.
+nlohmann::json ObjectFigures(const Scene& scene, const std::vector<Grasp>& grasps,
+                             FilterSettings settings, const FilterRun& run) {
+  settings.object_clearance = true;
+  const FilterRun with = PrepareFilter(scene, grasps, settings);
+  auto start = Clock::now();
+  const std::vector<ObjectClearance> verdicts = with.object->CheckAll(with.placements);
+  const double check_s = SecondsSince(start);
+  const auto first_feasible = [&](const FilterRun& r, std::vector<ObjectClearance> object) {
+    const DiscreteSearch search(r.placements, false, std::move(object));
+    const auto t = Clock::now();
+    (void)FilterGrasps(grasps, scene.object.X_WO0, *r.checker, search);
+    return SecondsSince(t);
+  };
+  const double without_s = first_feasible(run, {});
+  const double with_s = first_feasible(with, verdicts);
+  return {{"samples", with.object->samples_O().size()},
+          {"covering_radius", with.object->sample_covering_radius()},
+          {"grid_build_s", with.grid_seconds - run.grid_seconds},
+          {"check_all_placements_s", check_s},
+          {"placements_per_s", static_cast<double>(with.placements.size()) / check_s},
+          {"blocked_placements", ObjectClearanceChecker::CountBlocked(verdicts)},
+          {"first_feasible_s", without_s},
+          {"first_feasible_with_object_s", with_s},
+          {"first_feasible_ratio", with_s / without_s}};
+}
+
 // Queries per second of a field at `points`, in parallel.
 double QueriesPerSecond(const SignedDistanceField& field,
                         const std::vector<Eigen::Vector3d>& points) {
@@ -274,6 +303,7 @@ struct Arguments {
 nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
                           FilterSettings settings, long fcl_pairs, FilterRun* run) {
   *run = PrepareFilter(scene, grasps, settings);
+  const FilterSettings settings_conservative = settings;
   settings.mode = ClearanceMode::kNominal;
   const FilterRun nominal_run = PrepareFilter(scene, grasps, settings);
   const std::vector<Placement>& placements = run->placements;
@@ -284,6 +314,7 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
   const PairMap conservative = FullMap(grasps, placements, scene.object.X_WO0, *run->checker);
   const PairMap nominal = FullMap(grasps, placements, scene.object.X_WO0, *nominal_run.checker);
   const nlohmann::json motion = MotionFigures(scene, grasps, *run);
+  const nlohmann::json object = ObjectFigures(scene, grasps, settings_conservative, *run);
   const DiscreteSearch search(placements);
   auto start = Clock::now();
   (void)FilterGrasps(grasps, scene.object.X_WO0, *run->checker, search);
@@ -345,7 +376,8 @@ nlohmann::json MapFigures(const Scene& scene, const std::vector<Grasp>& grasps,
           {"nominal_clear_pairs", std::count(nominal.clear.begin(), nominal.clear.end(), 1)},
           {"pair_checks_per_s", pairs / conservative.seconds},
           {"sdf_lookups_per_pair", static_cast<double>(conservative.queries) / pairs},
-          {"motion_checks", motion}};
+          {"motion_checks", motion},
+          {"object_clearance", object}};
 }
 
 void PrintMapFigures(const nlohmann::json& m) {
@@ -385,6 +417,14 @@ void PrintMapFigures(const nlohmann::json& m) {
       100 * motion["grasps_blocked_on_lift"].get<double>(),
       100 * motion["clear_pairs_blocked_on_place_leg"].get<double>(),
       100 * motion["clear_pairs_blocked_on_retreat"].get<double>());
+  const nlohmann::json& object = m["object_clearance"];
+  std::printf("%-34s grid %.3f s, %.0f placements/s (%d samples), %d blocked\n", "object clearance",
+              object["grid_build_s"].get<double>(), object["placements_per_s"].get<double>(),
+              object["samples"].get<int>(), object["blocked_placements"].get<int>());
+  std::printf("%-34s %.3f s against %.3f s (%.2fx)\n", "first-feasible with object",
+              object["first_feasible_with_object_s"].get<double>(),
+              object["first_feasible_s"].get<double>(),
+              object["first_feasible_ratio"].get<double>());
 }
 
 int Run(const Arguments& a) {
