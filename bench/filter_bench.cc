@@ -132,7 +132,7 @@ nlohmann::json ObjectFigures(const Scene& scene, const std::vector<Grasp>& grasp
   const double with_s = first_feasible(with, verdicts);
   return {{"samples", with.object->samples_O().size()},
           {"covering_radius", with.object->sample_covering_radius()},
-          {"grid_build_s", with.grid_seconds - run.grid_seconds},
+          {"grid_and_verdicts_s", with.object_seconds},
           {"check_all_placements_s", check_s},
           {"placements_per_s", static_cast<double>(with.placements.size()) / check_s},
           {"blocked_placements", ObjectClearanceChecker::CountBlocked(verdicts)},
@@ -418,9 +418,10 @@ void PrintMapFigures(const nlohmann::json& m) {
       100 * motion["clear_pairs_blocked_on_place_leg"].get<double>(),
       100 * motion["clear_pairs_blocked_on_retreat"].get<double>());
   const nlohmann::json& object = m["object_clearance"];
-  std::printf("%-34s grid %.3f s, %.0f placements/s (%d samples), %d blocked\n", "object clearance",
-              object["grid_build_s"].get<double>(), object["placements_per_s"].get<double>(),
-              object["samples"].get<int>(), object["blocked_placements"].get<int>());
+  std::printf("%-34s grid and verdicts %.3f s, %.0f placements/s (%d samples), %d blocked\n",
+              "object clearance", object["grid_and_verdicts_s"].get<double>(),
+              object["placements_per_s"].get<double>(), object["samples"].get<int>(),
+              object["blocked_placements"].get<int>());
   std::printf("%-34s %.3f s against %.3f s (%.2fx)\n", "first-feasible with object",
               object["first_feasible_with_object_s"].get<double>(),
               object["first_feasible_s"].get<double>(),

@@ -140,6 +140,7 @@ std::shared_ptr<const GridSdf> GridOver(std::shared_ptr<const SignedDistanceFiel
 
 void PrepareObjectClearance(const Scene& scene, const ObjectClearanceSettings& settings,
                             bool check_motions, bool progress, FilterRun* run) {
+  const auto start = std::chrono::steady_clock::now();
   settings.Validate();
   for (const EnvironmentPart& part : scene.environment) {
     if (part.sensed) {
@@ -171,6 +172,7 @@ void PrepareObjectClearance(const Scene& scene, const ObjectClearanceSettings& s
   run->object = std::make_shared<const ObjectClearanceChecker>(
       field, environment.representative_points(), scene.object.mesh_O, settings, run->mode, leg_W);
   run->object_at_placements = run->object->CheckAll(run->placements);
+  run->object_seconds = SecondsSince(start);
 }
 
 }  // namespace

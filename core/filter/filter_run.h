@@ -61,6 +61,7 @@ struct FilterRun {
   std::shared_ptr<const GridSdf> object_grid;  ///< null when no placement meets the parts
   std::shared_ptr<const SignedDistanceField> object_exact_field;  ///< the object grid's source
   std::vector<ObjectClearance> object_at_placements;
+  double object_seconds = 0;  ///< the object's grid and its verdicts on every placement
   double grid_seconds = 0, total_seconds = 0;  ///< grid: both grids' build
 };
 
