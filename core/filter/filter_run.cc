@@ -15,10 +15,7 @@ void FilterSettings::Validate() const {
   if (d_safe) CheckDSafe(*d_safe);
   if (step_linear) CheckStep(*step_linear, "step_linear");
   if (step_angle) CheckStep(*step_angle, "step_angle");
-  if (object_margin && (!(*object_margin >= 0) || !std::isfinite(*object_margin))) {
-    throw InvalidField("object_margin", "must be a non-negative length in metres, got " +
-                                            FormatNumber(*object_margin));
-  }
+  if (object_margin) RequireNonNegativeLength(*object_margin, "object_margin");
   if (object_margin && object_clearance == false) {
     throw InvalidField(
         "object_margin",

@@ -13,12 +13,7 @@ namespace {
 constexpr int kLeafSize = 8;
 }  // namespace
 
-void CheckDSafe(double d_safe) {
-  if (!(d_safe >= 0) || !std::isfinite(d_safe)) {
-    throw InvalidField("d_safe",
-                       "must be a non-negative length in metres, got " + FormatNumber(d_safe));
-  }
-}
+void CheckDSafe(double d_safe) { RequireNonNegativeLength(d_safe, "d_safe"); }
 
 ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> field,
                                    std::vector<Eigen::Vector3d> environment_points,

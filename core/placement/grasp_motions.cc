@@ -6,18 +6,6 @@
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {
-namespace {
-
-// The segment that ends at X_WG after moving by `displacement_W`.
-GripperSegment Into(const Eigen::Isometry3d& X_WG, const Eigen::Vector3d& displacement_W) {
-  GripperSegment segment;
-  segment.start = X_WG;
-  segment.start.translation() -= displacement_W;
-  segment.displacement_W = displacement_W;
-  return segment;
-}
-
-}  // namespace
 
 void MotionSettings::Validate() const {
   const std::pair<const char*, double> lengths[] = {{"approach", approach},
@@ -26,10 +14,7 @@ void MotionSettings::Validate() const {
                                                     {"retreat", retreat},
                                                     {"release", release}};
   for (const auto& [name, value] : lengths) {
-    if (!(value >= 0) || !std::isfinite(value)) {
-      throw InvalidField(std::string("motion.") + name,
-                         "must be a non-negative length in metres, got " + FormatNumber(value));
-    }
+    RequireNonNegativeLength(value, std::string("motion.") + name);
   }
   if (!place_direction.allFinite() || std::abs(place_direction.norm() - 1) > 1e-6) {
     throw InvalidField("motion.place_direction", "must be a unit vector");
@@ -46,10 +31,10 @@ Eigen::Vector3d DefaultPlaceDirection(const PlacingSet& set) {
 GraspMotions MotionsOf(const Eigen::Isometry3d& g0, const Eigen::Isometry3d& g_f,
                        const MotionSettings& motion) {
   GraspMotions out;
-  out.approach = Into(g0, motion.approach * g0.linear().col(2));
+  out.approach = GripperSegment::Ending(g0, motion.approach * g0.linear().col(2));
   out.lift.start = g0;
   out.lift.displacement_W = motion.lift * Eigen::Vector3d::UnitZ();
-  out.place_leg = Into(g_f, motion.place_leg * motion.place_direction);
+  out.place_leg = GripperSegment::Ending(g_f, motion.place_leg * motion.place_direction);
   out.retreat.start = g_f;
   out.retreat.displacement_W = -motion.retreat * g_f.linear().col(2);
   return out;

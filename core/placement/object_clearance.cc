@@ -16,10 +16,7 @@ constexpr int kLeafSize = 8;  // as the gripper's trees (clearance.cc)
 }  // namespace
 
 void ObjectClearanceSettings::Validate() const {
-  if (!(margin >= 0) || !std::isfinite(margin)) {
-    throw InvalidField("object_clearance.margin",
-                       "must be a non-negative length in metres, got " + FormatNumber(margin));
-  }
+  RequireNonNegativeLength(margin, "object_clearance.margin");
   RequirePositive(spacing, "object_clearance.spacing");
 }
 
@@ -49,8 +46,7 @@ ObjectClearanceChecker::ObjectClearanceChecker(std::shared_ptr<const SignedDista
 ObjectClearanceChecker::~ObjectClearanceChecker() = default;
 
 double ObjectClearanceChecker::SampleValue(const Eigen::Vector3d& p_W) const {
-  const double f = field_->Distance(p_W);
-  return mode_ == ClearanceMode::kConservative ? f - field_->ErrorBound(p_W) : f;
+  return mode_ == ClearanceMode::kConservative ? field_->LowerBound(p_W) : field_->Distance(p_W);
 }
 
 double ObjectClearanceChecker::NodeBound(const SampleTree::Node& node,
@@ -94,8 +90,7 @@ ObjectClearance ObjectClearanceChecker::Check(const Eigen::Isometry3d& X_WOf) co
     out.clear = place.clear;
     return out;
   }
-  StraightMotion leg{X_WOf, leg_W_};
-  leg.start.translation() -= leg_W_;
+  const StraightMotion leg = StraightMotion::Ending(X_WOf, leg_W_);
   if (EnvironmentInside(leg.start)) {  // part (b) at the leg's start, as CheckSegment does
     out.along_leg = kInside;
     out.leg_blocked_at = 0;

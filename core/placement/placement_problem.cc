@@ -13,25 +13,13 @@ namespace {
 constexpr double kMinusInfinity = -1e20;  // what Ipopt and NLopt read as −∞
 }
 
-namespace {
-
-void RequireNonNegative(double value, const std::string& field, bool infinity_allowed) {
-  if (!(value >= 0) || (!infinity_allowed && !std::isfinite(value))) {
-    throw InvalidField(field, std::string("must be a non-negative length in metres") +
-                                  (infinity_allowed ? " (or infinity)" : "") + ", got " +
-                                  FormatNumber(value));
-  }
-}
-
-}  // namespace
-
 void PlacementProblemOptions::Validate() const {
   if (!(margin_cap > 0)) {
     throw InvalidField("margin_cap", "must be a positive length in metres (or infinity), got " +
                                          FormatNumber(margin_cap));
   }
-  RequireNonNegative(prune_beyond, "prune_beyond", true);
-  RequireNonNegative(buffer, "buffer", false);
+  RequireNonNegativeLength(prune_beyond, "prune_beyond", true);
+  RequireNonNegativeLength(buffer, "buffer");
   if (!(motion_spacing > 0) || !std::isfinite(motion_spacing)) {
     throw InvalidField("motion_spacing",
                        "must be a positive length in metres, got " + FormatNumber(motion_spacing));

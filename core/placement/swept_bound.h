@@ -14,6 +14,13 @@ namespace placegrasp {
 struct StraightMotion {
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   Eigen::Vector3d displacement_W = Eigen::Vector3d::Zero();
+  /// The motion that ends at `end` after moving by `displacement_W`.
+  static StraightMotion Ending(const Eigen::Isometry3d& end,
+                               const Eigen::Vector3d& displacement_W) {
+    StraightMotion motion{end, displacement_W};
+    motion.start.translation() -= displacement_W;
+    return motion;
+  }
   /// The pose at u ∈ [0, 1] along the motion.
   Eigen::Isometry3d At(double u) const {
     Eigen::Isometry3d X = start;

@@ -34,6 +34,11 @@ Enum FieldValue(const EnumName<Enum> (&table)[N], const std::string& name,
 /// Throws InvalidField(field, "must be positive, got V") unless `value` is positive and finite.
 void RequirePositive(double value, const std::string& field);
 
+/// Throws InvalidField(field, "must be a non-negative length in metres[ (or infinity)], got V")
+/// unless `value` ≥ 0 and finite (or +∞ when `infinity_allowed`).
+void RequireNonNegativeLength(double value, const std::string& field,
+                              bool infinity_allowed = false);
+
 /// The number as the messages print it: shortest form that reads back the same ("0.005", "-1").
 std::string FormatNumber(double value);
 
