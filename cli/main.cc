@@ -26,6 +26,7 @@
 #include "experiments/runners/experiment_runner.h"
 #include "experiments/runners/paper_experiment.h"
 #include "experiments/runners/solver_comparison.h"
+#include "experiments/shards/shard_runner.h"
 #include "experiments/trials/trial_runner.h"
 #include "output/result_mesh.h"
 #include "output/result_viewer.h"
@@ -334,6 +335,68 @@ int RunTrialCommand(TrialArguments a) {
   return 0;
 }
 
+struct ExperimentArguments {
+  std::string config, out, commit = "unknown", shard;
+  bool sweep = false, list_shards = false, pending = false, merge = false, quiet = false;
+  int jobs = 1;
+};
+
+void AddExperimentOptions(CLI::App* cmd, ExperimentArguments* a) {
+  cmd->add_option("config", a->config, "experiment file (YAML)")->required();
+  cmd->add_option("--out,--out-dir", a->out, "output folder (tables; shard files in shards/)")
+      ->required();
+  cmd->add_option("--commit", a->commit, "code version recorded in every shard and the manifest")
+      ->capture_default_str();
+  CLI::Option* list = cmd->add_flag("--list-shards", a->list_shards, "print the shard IDs");
+  cmd->add_flag("--pending", a->pending, "with --list-shards: only those without a file yet")
+      ->needs(list);
+  CLI::Option* shard = cmd->add_option("--shard", a->shard, "run one shard, write shards/ID.json");
+  CLI::Option* merge = cmd->add_flag("--merge", a->merge, "build the tables from the shard files");
+  CLI::Option* jobs =
+      cmd->add_option("--jobs", a->jobs, "shards run at once, each in its own process")
+          ->check(CLI::Range(1, 256))
+          ->capture_default_str();
+  list->excludes(shard, merge, jobs);
+  shard->excludes(merge, jobs);
+  merge->excludes(jobs);
+  cmd->add_flag("--quiet", a->quiet, "no progress bars");
+}
+
+int RunExperimentCommand(const ExperimentArguments& a) {
+  const std::unique_ptr<ShardedExperiment> experiment = LoadExperiment(a.config, a.sweep);
+  ShardRunOptions options;
+  options.out_dir = a.out;
+  options.commit = a.commit;
+  options.jobs = a.jobs;
+  options.progress = !a.quiet;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  options.shard_command = [&a, &self](const std::string& id) {
+    return std::vector<std::string>{self,     a.sweep ? "sweep" : "experiment",
+                                    a.config, "--out",
+                                    a.out,    "--commit",
+                                    a.commit, "--shard",
+                                    id,       "--quiet"};
+  };
+  if (a.list_shards) {
+    for (const std::string& id : ListShards(*experiment, options, a.pending)) {
+      std::printf("%s\n", id.c_str());
+    }
+    return 0;
+  }
+  if (!a.shard.empty()) {
+    const bool ran = RunOneShard(*experiment, a.shard, options);
+    std::printf("%s %s/shards/%s.json\n", ran ? "wrote" : "already done:", a.out.c_str(),
+                a.shard.c_str());
+    return 0;
+  }
+  const std::vector<std::string> files =
+      a.merge ? MergeShards(*experiment, options) : RunAllShards(*experiment, options);
+  std::string names;
+  for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
+  std::printf("wrote %s/{%s}\n", a.out.c_str(), names.c_str());
+  return 0;
+}
+
 int RunInspect(const std::string& path, double scale) {
   const TriangleMesh mesh = LoadMesh(path).Scaled(scale);
   const MeshReport report = AnalyseMesh(mesh);
@@ -422,22 +485,15 @@ int Main(int argc, char** argv) {
   AddSettingsOptions(compare_cmd, &compare.request.settings, &compare.enums, &compare.quiet);
   AddSolverOptions(compare_cmd, &compare.request.method_settings, &compare.enums);
 
-  std::string experiment_config, experiment_out, commit = "unknown";
   bool quiet = false;
-  CLI::App* experiment_cmd =
-      app.add_subcommand("experiment", "run a published experiment from its config");
-  experiment_cmd->add_option("config", experiment_config, "experiment file (YAML)")->required();
-  experiment_cmd->add_option("--out,--out-dir", experiment_out, "output folder")->required();
-  experiment_cmd->add_option("--commit", commit, "code version recorded in the manifest")
-      ->capture_default_str();
-  experiment_cmd->add_flag("--quiet", quiet, "no progress bars");
+  ExperimentArguments experiment, sweep;
+  sweep.sweep = true;
+  CLI::App* experiment_cmd = app.add_subcommand(
+      "experiment", "run a published experiment from its config, as resumable shards");
+  AddExperimentOptions(experiment_cmd, &experiment);
   CLI::App* sweep_cmd = app.add_subcommand(
-      "sweep", "run a paper_tables config's sweep: d_safe x set steps x methods");
-  sweep_cmd->add_option("config", experiment_config, "experiment file (YAML)")->required();
-  sweep_cmd->add_option("--out", experiment_out, "output folder")->required();
-  sweep_cmd->add_option("--commit", commit, "code version recorded in the manifest")
-      ->capture_default_str();
-  sweep_cmd->add_flag("--quiet", quiet, "no progress bars");
+      "sweep", "run a paper_tables config's sweep (d_safe x set steps x methods) as shards");
+  AddExperimentOptions(sweep_cmd, &sweep);
 
   std::string task = "mug-hanging", demo_out = "placegrasp_demo";
   CLI::App* demo_cmd = app.add_subcommand("demo", "run a built-in task end to end");
@@ -528,20 +584,8 @@ int Main(int argc, char** argv) {
   try {
     if (*filter_cmd) return RunFilterCommand(filter);
     if (*compare_cmd) return RunCompareCommand(compare);
-    if (*experiment_cmd) {
-      std::string files;
-      for (const std::string& f :
-           RunExperiment(experiment_config, experiment_out, commit, !quiet)) {
-        files += (files.empty() ? "" : ", ") + f;
-      }
-      std::printf("wrote %s/{%s}\n", experiment_out.c_str(), files.c_str());
-      return 0;
-    }
-    if (*sweep_cmd) {
-      RunSweep(LoadPaperExperimentConfig(experiment_config), experiment_out, commit, !quiet);
-      std::printf("wrote %s/{sweep.csv, manifest.json}\n", experiment_out.c_str());
-      return 0;
-    }
+    if (*experiment_cmd) return RunExperimentCommand(experiment);
+    if (*sweep_cmd) return RunExperimentCommand(sweep);
     if (*demo_cmd) return RunDemo(task, demo_out, quiet);
     if (*view_cmd) return RunView(view_result, view_out);
     if (*trial_cmd) return RunTrialCommand(trial);

@@ -176,17 +176,25 @@ def figures_sweep(rows):
         save(fig, name)
 
 
-def figure_solver_time(rows, suffix):
+def method_seconds(timings):
+    """Each (task, meshes, method)'s seconds over its scenarios, from timings.csv."""
+    total = {}
+    for r in timings:
+        key = (r["task"], r["meshes"], r["stage"])
+        total[key] = total.get(key, 0.0) + float(r["seconds"])
+    return total
+
+
+def figure_solver_time(rows, seconds, suffix):
     os.makedirs(OUT_FIGURES, exist_ok=True)
     fig, axes = plt.subplots(1, len(TASKS), figsize=(11, 3.6), sharey=True)
     for j, t in enumerate(TASKS):
         for r in rows:
             if r["task"] != t or r["method"] in ("vanilla", "sodg"):
                 continue
-            axes[j].scatter(float(r["seconds"]), rate(r["successes"], r["executed"]))
-            axes[j].annotate(r["method"], (float(r["seconds"]), rate(r["successes"],
-                                                                      r["executed"])),
-                             fontsize=7)
+            t = seconds[(r["task"], r["meshes"], r["method"])]
+            axes[j].scatter(t, rate(r["successes"], r["executed"]))
+            axes[j].annotate(r["method"], (t, rate(r["successes"], r["executed"])), fontsize=7)
         axes[j].set_xscale("log")
         axes[j].set_title(TASK_TITLES[t])
         axes[j].set_xlabel("time over the 5 scenarios [s]")
@@ -202,6 +210,7 @@ def main():
     success = read(os.path.join(TABLES, "success.csv"))
     recall = read(os.path.join(TABLES, "recall.csv"))
     ablation = read(os.path.join(TABLES, "ablation.csv"))
+    seconds = method_seconds(read(os.path.join(TABLES, "timings.csv")))
     for meshes in dict.fromkeys(r["meshes"] for r in success):
         def only(rows):
             return [r for r in rows if r["meshes"] == meshes]
@@ -209,7 +218,7 @@ def main():
         table_recall(only(recall), meshes)
         if only(ablation):
             table_ablation(only(ablation), meshes)
-        figure_solver_time(only(success), meshes)
+        figure_solver_time(only(success), seconds, meshes)
     sweep = os.path.join(SWEEPS, "sweep.csv")
     if os.path.exists(sweep):
         figures_sweep(read(sweep))

@@ -259,7 +259,7 @@ py::dict SummaryDict(const MethodSummary& m) {
 
 using namespace placegrasp;  // NOLINT: the module's own namespace
 
-PYBIND11_MODULE(placegrasp, m) {
+PYBIND11_MODULE(_placegrasp, m) {
   m.doc() =
       "placegrasp: task-oriented picking under placing constraints. Scenes, signed distance "
       "fields, placing sets, grasp proposals, the filter with every placement method, solver "

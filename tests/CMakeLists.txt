@@ -35,7 +35,7 @@ target_link_libraries(solvers_tests PRIVATE placegrasp_solvers)
 
 # The Python bindings, the viewer page in headless Chromium and the notebook's script (pytest and
 # Python from Debian: python3-pytest, chromium, python3-pil, python3-matplotlib).
-set(python_environment "PYTHONPATH=$<TARGET_FILE_DIR:placegrasp_python>"
+set(python_environment "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
   "PLACEGRASP_CLI=$<TARGET_FILE:placegrasp>" "PYTHONDONTWRITEBYTECODE=1")
 add_test(NAME python.bindings COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${PROJECT_SOURCE_DIR}/python/tests)
@@ -47,7 +47,10 @@ add_test(NAME cli.malformed_inputs COMMAND ${Python3_EXECUTABLE} -m pytest -q -p
   ${PROJECT_SOURCE_DIR}/tests/cli/test_malformed_inputs.py)
 add_test(NAME cli.interrupts COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${PROJECT_SOURCE_DIR}/tests/cli/test_interrupts.py)
-set_tests_properties(cli.malformed_inputs cli.interrupts PROPERTIES ENVIRONMENT
+# Experiments as shards: serial, --jobs 2 and a Dask LocalCluster (python3-distributed).
+add_test(NAME experiments.shards COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+  ${PROJECT_SOURCE_DIR}/tests/experiments/test_shards.py)
+set_tests_properties(cli.malformed_inputs cli.interrupts experiments.shards PROPERTIES ENVIRONMENT
   "${python_environment}")
 add_test(NAME notebooks.demo_analysis COMMAND ${Python3_EXECUTABLE}
   ${PROJECT_SOURCE_DIR}/notebooks_data/demo_analysis.py)

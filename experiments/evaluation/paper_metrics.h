@@ -1,5 +1,6 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/grasps/grasp.h"
@@ -23,6 +24,9 @@ struct MethodScore {
 
   MethodScore& operator+=(const MethodScore& other);
 };
+/// A score as JSON (a shard's result) and back.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MethodScore, executed, successes, recall_vanilla_hits,
+                                   recall_vanilla_total, recall_all_hits, recall_all_total)
 
 /// The score of a method with the given feasibility and executed set, against `successful`
 /// (ground truth, per grasp) and Vanilla's executed set.

@@ -1,10 +1,13 @@
 #include "experiments/runners/experiment_runner.h"
 
+#include <stdexcept>
+
 #include "core/io/yaml_reader.h"
 #include "core/util/enum_names.h"
 #include "experiments/runners/paper_experiment.h"
 #include "experiments/runners/sensing_experiment.h"
 #include "experiments/runners/solver_experiment.h"
+#include "experiments/shards/shard_runner.h"
 
 namespace placegrasp {
 namespace {
@@ -28,20 +31,29 @@ ExperimentKind ReadKind(const std::string& path) {
 
 }  // namespace
 
-std::vector<std::string> RunExperiment(const std::string& config, const std::string& out_dir,
-                                       const std::string& commit, bool progress) {
+std::unique_ptr<ShardedExperiment> LoadExperiment(const std::string& config, bool sweep) {
   switch (ReadKind(config)) {
-    case ExperimentKind::kPaperTables:
-      RunPaperExperiment(LoadPaperExperimentConfig(config), out_dir, commit, progress);
-      return {"success.csv", "recall.csv", "ablation.csv", "per_grasp.csv", "manifest.json"};
+    case ExperimentKind::kPaperTables: {
+      const PaperExperimentConfig paper = LoadPaperExperimentConfig(config);
+      return sweep ? SweepExperiment(paper) : PaperExperiment(paper);
+    }
     case ExperimentKind::kSensing:
-      RunSensingExperiment(LoadSensingExperimentConfig(config), out_dir, commit, progress);
-      return {"sensing.csv", "manifest.json"};
+      if (!sweep) return SensingExperiment(LoadSensingExperimentConfig(config));
+      break;
     case ExperimentKind::kSolverComparison:
+      if (!sweep) return SolverExperiment(LoadSolverExperimentConfig(config));
       break;
   }
-  RunSolverExperiment(LoadSolverExperimentConfig(config), out_dir, commit, progress);
-  return {"summary.csv", "per_grasp.csv", "manifest.json"};
+  throw std::invalid_argument(config + ": a sweep needs an `experiment: paper_tables` config");
+}
+
+std::vector<std::string> RunExperiment(const std::string& config, const std::string& out_dir,
+                                       const std::string& commit, bool progress) {
+  ShardRunOptions options;
+  options.out_dir = out_dir;
+  options.commit = commit;
+  options.progress = progress;
+  return RunAllShards(*LoadExperiment(config), options);
 }
 
 }  // namespace placegrasp

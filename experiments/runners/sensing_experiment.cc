@@ -1,6 +1,6 @@
 #include "experiments/runners/sensing_experiment.h"
 
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -9,7 +9,6 @@
 #include <thread>
 
 #include "core/filter/filter_run.h"
-#include "core/io/atomic_file.h"
 #include "core/io/yaml_reader.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/util/enum_names.h"
@@ -18,6 +17,7 @@
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/fixtures/scene_sensing.h"
 #include "experiments/fixtures/task_scenarios.h"
+#include "experiments/shards/sharded_experiment.h"
 #include "solvers/filter_request.h"
 
 namespace placegrasp {
@@ -119,124 +119,151 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
   });
 }
 
-void RunSensingExperiment(const SensingExperimentConfig& config, const std::string& out_dir,
-                          const std::string& commit, bool progress) {
-  const auto start = std::chrono::steady_clock::now();
-  std::ostringstream csv;
-  csv << "task,cameras,noise,method,voxel,mode,grasps,feasible_true,feasible_sensed,agreement,"
-         "false_feasible,missed,pick_rejected_true,pick_rejected_sensed,selected_truly_feasible,"
-         "build_s,solve_s,grid_s,occupied_voxels,unobserved_voxels,points,triangles\n";
-  nlohmann::json tasks = nlohmann::json::array(), failures = nlohmann::json::array();
-  long builds_per_capture = 0;
-  for (const std::string& method : config.methods) {
-    builds_per_capture +=
-        static_cast<long>(IsTsdf(method) ? config.voxels.size() : config.poisson_cells.size());
+namespace {
+
+// One field build of the experiment: a task filmed by some cameras at one noise level, built by
+// one method at one voxel, then filtered in every mode.
+struct SensingShard {
+  std::string task, method;
+  int cameras = 0;
+  double noise = 0, voxel = 0;
+  std::string id() const {
+    std::string name = task;
+    std::replace(name.begin(), name.end(), ':', '-');
+    char text[160];
+    std::snprintf(text, sizeof text, "%s.cameras%d.noise%g.%s.voxel%g", name.c_str(), cameras,
+                  noise, method.c_str(), voxel);
+    return text;
   }
-  ProgressBar bar(
-      "sensing (field builds)",
-      static_cast<long>(config.tasks.size() * config.cameras.size() * config.noise_levels.size()) *
-          builds_per_capture,
-      progress);
-  for (const std::string& task : config.tasks) {
-    const Scene scene = TaskScene(task, config.grasps);
-    const std::vector<Grasp> grasps = CandidateGrasps(scene);
-    std::vector<FilterRequest> modes;
-    std::vector<FilterResult> truth;  // per mode, on the true meshes
-    for (const std::string& mode : config.modes) {
-      modes.emplace_back().settings.mode = ClearanceModeFromString(mode);
-      truth.push_back(RunFilter(scene, grasps, modes.back()).filter);
-      bar.Print("%s: %zu grasps, %d feasible on the true meshes (%s)\n", task.c_str(),
-                grasps.size(), Compare(truth.back(), truth.back()).feasible_true, mode.c_str());
-    }
-    tasks.push_back({{"task", task}, {"grasps", grasps.size()}});
-    for (const int cameras : config.cameras) {
-      for (const double noise : config.noise_levels) {
-        SenseOptions sense;
-        sense.cameras = cameras;
-        sense.noise.level = noise;
-        sense.noise.seed = config.seed;
-        const SceneCapture capture = CaptureScene(scene, sense);
-        for (const std::string& method : config.methods) {
-          const SensingVariant variant = ValueOf(kSensingVariantNames, method, "method");
-          for (const double voxel : IsTsdf(method) ? config.voxels : config.poisson_cells) {
-            SensingOptions sensing;
-            sensing.tsdf.voxel = voxel;
-            sensing.poisson.cell = voxel;
-            sensing.method = variant == SensingVariant::kTsdf ? SensedFieldMethod::kTsdf
-                                                              : SensedFieldMethod::kPoisson;
-            sensing.poisson.solver = variant == SensingVariant::kPoissonIterative
-                                         ? PoissonSolver::kIterative
-                                         : PoissonSolver::kCholmod;
-            SensingReport report;
-            Scene sensed;
-            try {
-              sensed = WithSensedEnvironment(scene, capture, sensing, &report);
-            } catch (const std::invalid_argument& e) {  // a failed build is a result too
-              csv << task << ',' << cameras << ',' << noise << ',' << method << ',' << voxel
-                  << ",,,,,,,,,,,,,,,,,\n";
-              failures.push_back({{"task", task},
-                                  {"cameras", cameras},
-                                  {"noise", noise},
-                                  {"method", method},
-                                  {"voxel", voxel},
-                                  {"error", e.what()}});
-              bar.Print("  noise %.2f %-17s voxel %.3f: failed: %s\n", noise, method.c_str(), voxel,
-                        e.what());
-              bar.Advance();
-              continue;
+};
+
+class SensingShards : public ShardedExperiment {
+ public:
+  explicit SensingShards(SensingExperimentConfig config) : c_(std::move(config)) {
+    for (const std::string& task : c_.tasks) {
+      for (const int cameras : c_.cameras) {
+        for (const double noise : c_.noise_levels) {
+          for (const std::string& method : c_.methods) {
+            for (const double voxel : IsTsdf(method) ? c_.voxels : c_.poisson_cells) {
+              units_.push_back({task, method, cameras, noise, voxel});
             }
-            for (size_t m = 0; m < modes.size(); ++m) {
-              const FilterRun run = RunFilter(sensed, grasps, modes[m]);
-              const Agreement a = Compare(truth[m], run.filter);
-              const double agreement = grasps.empty() ? 1.0 : double(a.agree) / grasps.size();
-              csv << task << ',' << cameras << ',' << noise << ',' << method << ',' << voxel << ','
-                  << config.modes[m] << ',' << grasps.size() << ',' << a.feasible_true << ','
-                  << a.feasible_sensed << ',' << agreement << ',' << a.false_feasible << ','
-                  << a.missed << ',' << a.pick_rejected_true << ',' << a.pick_rejected_sensed << ','
-                  << (a.selected < 0              ? "none"
-                      : a.selected_truly_feasible ? "yes"
-                                                  : "no")
-                  << ',' << report.seconds << ',' << report.poisson.solve_seconds << ','
-                  << run.grid_seconds << ',' << report.occupied_voxels << ','
-                  << report.unobserved_voxels << ',' << report.poisson.used_points << ','
-                  << report.triangles << '\n';
-              bar.Print(
-                  "  noise %.2f %-17s voxel %.3f %-12s: agreement %.2f, false feasible %d, "
-                  "missed %d, build %.2f s\n",
-                  noise, method.c_str(), voxel, config.modes[m].c_str(), agreement,
-                  a.false_feasible, a.missed, report.seconds);
-            }
-            bar.Advance();
           }
         }
       }
     }
   }
-  const nlohmann::json manifest = {
-      {"experiment", "sensing"},
-      {"config", config.path},
-      {"commit", commit},
-      {"date", UtcNow()},
-      {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
-      {"options",
-       {{"noise_levels", config.noise_levels},
-        {"voxels", config.voxels},
-        {"cameras", config.cameras},
-        {"methods", config.methods},
-        {"seed", config.seed},
-        {"modes", config.modes},
-        {"filter", "discrete, the scene's d_safe and sdf settings"},
-        {"unobserved", "occupied"}}},
-      {"tasks", tasks},
-      {"failed_builds", failures},
-      {"outputs", {"sensing.csv"}},
-      {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
-  std::filesystem::create_directories(out_dir);
-  const std::filesystem::path dir(out_dir);
-  OutputFiles outputs;
-  outputs.AddText((dir / "sensing.csv").string(), csv.str());
-  outputs.AddText((dir / "manifest.json").string(), manifest.dump(1) + "\n");
-  outputs.Commit();
+  std::string kind() const override { return "sensing"; }
+  std::vector<std::string> inputs() const override { return {c_.path}; }
+  std::vector<std::string> shards() const override {
+    std::vector<std::string> ids;
+    for (const SensingShard& u : units_) ids.push_back(u.id());
+    return ids;
+  }
+  nlohmann::json RunShard(const std::string& id, ProgressBar& log) const override;
+  MergedTables Merge(const std::vector<nlohmann::json>& results) const override;
+
+ private:
+  SensingExperimentConfig c_;
+  std::vector<SensingShard> units_;
+};
+
+nlohmann::json SensingShards::RunShard(const std::string& id, ProgressBar& log) const {
+  const auto unit = std::find_if(units_.begin(), units_.end(),
+                                 [&id](const SensingShard& u) { return u.id() == id; });
+  if (unit == units_.end())
+    throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
+  const SensingShard& u = *unit;
+  const Scene scene = TaskScene(u.task, c_.grasps);
+  const std::vector<Grasp> grasps = CandidateGrasps(scene);
+  SenseOptions sense;
+  sense.cameras = u.cameras;
+  sense.noise.level = u.noise;
+  sense.noise.seed = c_.seed;
+  const SensingVariant variant = ValueOf(kSensingVariantNames, u.method, "method");
+  SensingOptions sensing;
+  sensing.tsdf.voxel = u.voxel;
+  sensing.poisson.cell = u.voxel;
+  sensing.method =
+      variant == SensingVariant::kTsdf ? SensedFieldMethod::kTsdf : SensedFieldMethod::kPoisson;
+  sensing.poisson.solver = variant == SensingVariant::kPoissonIterative ? PoissonSolver::kIterative
+                                                                        : PoissonSolver::kCholmod;
+  std::ostringstream settings;
+  settings << u.task << ',' << u.cameras << ',' << u.noise << ',' << u.method << ',' << u.voxel;
+  nlohmann::json result = {{"task", {{"task", u.task}, {"grasps", grasps.size()}}}};
+  SensingReport report;
+  Scene sensed;
+  try {
+    sensed = WithSensedEnvironment(scene, CaptureScene(scene, sense), sensing, &report);
+  } catch (const std::invalid_argument& e) {  // a failed build is a result too
+    log.Print("%s: failed: %s\n", id.c_str(), e.what());
+    result["rows"] = settings.str() + ",,,,,,,,,,,,,,\n";
+    result["timings"] = "";
+    result["failure"] = {{"task", u.task},     {"cameras", u.cameras}, {"noise", u.noise},
+                         {"method", u.method}, {"voxel", u.voxel},     {"error", e.what()}};
+    return result;
+  }
+  std::ostringstream rows, timings;
+  for (const std::string& mode_name : c_.modes) {
+    FilterRequest mode;
+    mode.settings.mode = ClearanceModeFromString(mode_name);
+    const FilterResult truth = RunFilter(scene, grasps, mode).filter;
+    const FilterRun run = RunFilter(sensed, grasps, mode);
+    const Agreement a = Compare(truth, run.filter);
+    const double agreement = grasps.empty() ? 1.0 : double(a.agree) / grasps.size();
+    rows << settings.str() << ',' << mode_name << ',' << grasps.size() << ',' << a.feasible_true
+         << ',' << a.feasible_sensed << ',' << agreement << ',' << a.false_feasible << ','
+         << a.missed << ',' << a.pick_rejected_true << ',' << a.pick_rejected_sensed << ','
+         << (a.selected < 0              ? "none"
+             : a.selected_truly_feasible ? "yes"
+                                         : "no")
+         << ',' << report.occupied_voxels << ',' << report.unobserved_voxels << ','
+         << report.poisson.used_points << ',' << report.triangles << '\n';
+    timings << settings.str() << ',' << mode_name << ',' << report.seconds << ','
+            << report.poisson.solve_seconds << ',' << run.grid_seconds << '\n';
+    log.Print("%s %-12s: agreement %.2f, false feasible %d, missed %d, build %.2f s\n", id.c_str(),
+              mode_name.c_str(), agreement, a.false_feasible, a.missed, report.seconds);
+  }
+  result["rows"] = rows.str();
+  result["timings"] = timings.str();
+  return result;
+}
+
+MergedTables SensingShards::Merge(const std::vector<nlohmann::json>& results) const {
+  std::string csv =
+      "task,cameras,noise,method,voxel,mode,grasps,feasible_true,feasible_sensed,agreement,"
+      "false_feasible,missed,pick_rejected_true,pick_rejected_sensed,selected_truly_feasible,"
+      "occupied_voxels,unobserved_voxels,points,triangles\n";
+  std::string timings = "task,cameras,noise,method,voxel,mode,build_s,solve_s,grid_s\n";
+  nlohmann::json tasks = nlohmann::json::array(), failures = nlohmann::json::array();
+  for (size_t i = 0; i < results.size(); ++i) {
+    const nlohmann::json& r = results[i];
+    if (i == 0 || units_[i].task != units_[i - 1].task) tasks.push_back(r["task"]);
+    csv += r["rows"].get<std::string>();
+    timings += r["timings"].get<std::string>();
+    if (r.contains("failure")) failures.push_back(r["failure"]);
+  }
+  MergedTables merged;
+  merged.files = {{"sensing.csv", csv}, {"timings.csv", timings}};
+  merged.manifest = {{"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
+                     {"options",
+                      {{"noise_levels", c_.noise_levels},
+                       {"voxels", c_.voxels},
+                       {"poisson_cells", c_.poisson_cells},
+                       {"cameras", c_.cameras},
+                       {"methods", c_.methods},
+                       {"seed", c_.seed},
+                       {"modes", c_.modes},
+                       {"filter", "discrete, the scene's d_safe and sdf settings"},
+                       {"unobserved", "occupied"}}},
+                     {"tasks", tasks},
+                     {"failed_builds", failures}};
+  return merged;
+}
+
+}  // namespace
+
+std::unique_ptr<ShardedExperiment> SensingExperiment(const SensingExperimentConfig& config) {
+  return std::make_unique<SensingShards>(config);
 }
 
 }  // namespace placegrasp

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "experiments/shards/sharded_experiment.h"
 
 namespace placegrasp {
 
@@ -23,13 +26,12 @@ struct SensingExperimentConfig {
 /// @throws std::invalid_argument "FILE:LINE: KEY: what" for unknown keys and bad values.
 SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path);
 
-/// For every task, camera count, noise level, voxel size, method and mode: films the scene
-/// (scene_sensing.h), builds the sensed field, filters the same grasps as on the true meshes and
-/// compares the decisions. Writes sensing.csv (one row per run: agreement, false feasible,
-/// missed, build and solve times; a build that fails leaves its row empty after the settings
-/// and its error in the manifest's failed_builds) and manifest.json into out_dir, all
-/// together; one line per run to stdout.
-void RunSensingExperiment(const SensingExperimentConfig& config, const std::string& out_dir,
-                          const std::string& commit, bool progress);
+/// For every task, camera count, noise level, method and voxel size (one shard each): films
+/// the scene (scene_sensing.h), builds the sensed field, filters the same grasps in every mode
+/// as on the true meshes and compares the decisions. Its tables: sensing.csv (one row per run:
+/// agreement, false feasible, missed, field sizes; a build that fails leaves its row empty
+/// after the settings and its error in the manifest's failed_builds) and timings.csv (build,
+/// Poisson solve and grid seconds per run).
+std::unique_ptr<ShardedExperiment> SensingExperiment(const SensingExperimentConfig& config);
 
 }  // namespace placegrasp

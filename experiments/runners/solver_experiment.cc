@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "core/filter/filter_run.h"
-#include "core/io/atomic_file.h"
 #include "core/io/yaml_reader.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/scene/scene.h"
@@ -19,6 +18,7 @@
 #include "core/util/wall_clock.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/runners/solver_comparison.h"
+#include "experiments/shards/sharded_experiment.h"
 #include "solvers/placement_methods.h"
 
 namespace placegrasp {
@@ -84,130 +84,181 @@ SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path) {
   });
 }
 
-void RunSolverExperiment(const SolverExperimentConfig& config, const std::string& out_dir,
-                         const std::string& commit, bool progress) {
-  const auto start = std::chrono::steady_clock::now();
-  std::string summary = "scene,setting," + SummaryCsvHeader() + "\n";
-  std::string per_grasp = "scene,setting," + PerGraspCsvHeader() + "\n";
-  nlohmann::json scenes = nlohmann::json::array();
-  long settings_per_scene = 0;
-  for (const std::string& method : config.methods) {
-    settings_per_scene += static_cast<long>(KindOf(method) == MethodKind::kSampling
-                                                ? config.discrete_step_scales.size()
-                                                : config.tolerances.size());
+namespace {
+
+// One shard per scene × method: each loads its scene and runs its own reference search (a few
+// seconds), so that the methods' shards run anywhere.
+class SolverShards : public ShardedExperiment {
+ public:
+  explicit SolverShards(SolverExperimentConfig config) : c_(std::move(config)) {}
+  std::string kind() const override { return "solver_comparison"; }
+  std::vector<std::string> inputs() const override {
+    std::vector<std::string> files = {c_.path};
+    for (const auto& entry : c_.scenes) {
+      if (!entry.file.empty()) files.push_back(entry.file);
+    }
+    return files;
   }
-  ProgressBar bar("solver comparison (runs)",
-                  static_cast<long>(config.scenes.size()) * settings_per_scene, progress);
-  for (const auto& entry : config.scenes) {
-    const std::string name = entry.task.empty() ? entry.file : entry.task;
-    if (!entry.file.empty() && !std::filesystem::is_regular_file(entry.file)) {
-      throw std::invalid_argument(config.path + ": scene file '" + entry.file +
-                                  "' does not exist or is not a file");
+  std::vector<std::string> shards() const override {
+    std::vector<std::string> ids;
+    for (const auto& entry : c_.scenes) {
+      for (const std::string& method : c_.methods) ids.push_back(Label(entry) + "." + method);
     }
-    Scene scene;
-    try {
-      scene = entry.task.empty() ? LoadScene(entry.file) : DefaultTask(entry.task);
-    } catch (const std::invalid_argument& e) {
-      if (entry.file.empty() || std::string(e.what()).find("does not exist") == std::string::npos) {
-        throw;
-      }
-      bar.Print("skipping %s: %s\n", name.c_str(), e.what());
-      bar.Advance(settings_per_scene);
-      scenes.push_back({{"scene", name}, {"skipped", e.what()}});
-      continue;
+    return ids;
+  }
+  nlohmann::json RunShard(const std::string& id, ProgressBar& log) const override;
+  MergedTables Merge(const std::vector<nlohmann::json>& results) const override;
+
+ private:
+  static std::string Name(const SolverExperimentConfig::SceneEntry& e) {
+    return e.task.empty() ? e.file : e.task;
+  }
+  static std::string Label(const SolverExperimentConfig::SceneEntry& e) {
+    return std::filesystem::path(Name(e)).stem().string();
+  }
+  // The method's settings: the discrete steps at every scale, or every tolerance.
+  std::vector<std::pair<std::string, SolverOptions>> Settings(const std::string& method,
+                                                              const FilterRun& run) const;
+
+  SolverExperimentConfig c_;
+};
+
+std::vector<std::pair<std::string, SolverOptions>> SolverShards::Settings(
+    const std::string& method, const FilterRun& run) const {
+  std::vector<std::pair<std::string, SolverOptions>> settings;
+  SolverOptions base;
+  base.max_seconds = c_.max_seconds;
+  base.max_iterations = c_.max_iterations;
+  char name[32];
+  if (KindOf(method) == MethodKind::kSampling) {
+    for (double scale : c_.discrete_step_scales) {
+      std::snprintf(name, sizeof name, "step_x%g", scale);
+      SolverOptions options = base;
+      for (double step : run.steps) options.discrete_steps.push_back(scale * step);
+      settings.emplace_back(name, options);
     }
-    const std::string label = std::filesystem::path(name).stem().string();
-    const FilterRun run = PrepareFilter(scene, CandidateGrasps(scene), FilterSettings{});
-    const ReferenceSearch reference = RunReferenceSearch(scene, run, config.reference_refinement);
-    bar.Print("%s: %zu grasps, reference %ld placements, %ld feasible (%.1f s)\n", label.c_str(),
-              run.grasps.size(), reference.placements, reference.feasible_count, reference.seconds);
-    scenes.push_back({{"scene", name},
-                      {"grasps", run.grasps.size()},
-                      {"grasp_detector", scene.grasps.file.empty() ? "antipodal" : "file"},
-                      {"grasp_seed", scene.grasps.seed},
-                      {"steps", run.steps},
-                      {"reference_steps", reference.steps},
-                      {"reference_placements", reference.placements},
-                      {"reference_feasible", reference.feasible_count},
-                      {"reference_s", reference.seconds},
-                      {"d_safe", run.d_safe},
-                      {"mode", ToString(run.mode)},
-                      {"voxel", scene.sdf.voxel}});
-    for (const std::string& method : config.methods) {
-      struct Setting {
-        std::string name;
-        SolverOptions options;
-      };
-      std::vector<Setting> settings;
-      SolverOptions base;
-      base.max_seconds = config.max_seconds;
-      base.max_iterations = config.max_iterations;
-      if (KindOf(method) == MethodKind::kSampling) {
-        for (double scale : config.discrete_step_scales) {
-          char name[32];
-          std::snprintf(name, sizeof name, "step_x%g", scale);
-          Setting s{name, base};
-          for (double step : run.steps) s.options.discrete_steps.push_back(scale * step);
-          settings.push_back(s);
-        }
-      } else {
-        for (double tolerance : config.tolerances) {
-          char name[32];
-          std::snprintf(name, sizeof name, "tol_%g", tolerance);
-          Setting s{name, base};
-          s.options.tolerance = tolerance;
-          settings.push_back(s);
-        }
+  } else {
+    for (double tolerance : c_.tolerances) {
+      std::snprintf(name, sizeof name, "tol_%g", tolerance);
+      SolverOptions options = base;
+      options.tolerance = tolerance;
+      settings.emplace_back(name, options);
+    }
+  }
+  return settings;
+}
+
+nlohmann::json SolverShards::RunShard(const std::string& id, ProgressBar& log) const {
+  const auto is_shard = [&id](const auto& entry, const std::string& method) {
+    return Label(entry) + "." + method == id;
+  };
+  for (const auto& entry : c_.scenes) {
+    for (const std::string& method : c_.methods) {
+      if (!is_shard(entry, method)) continue;
+      const std::string name = Name(entry), label = Label(entry);
+      if (!entry.file.empty() && !std::filesystem::is_regular_file(entry.file)) {
+        throw std::invalid_argument(c_.path + ": scene file '" + entry.file +
+                                    "' does not exist or is not a file");
       }
-      for (const Setting& setting : settings) {
+      Scene scene;
+      try {
+        scene = entry.task.empty() ? LoadScene(entry.file) : DefaultTask(entry.task);
+      } catch (const std::invalid_argument& e) {
+        if (entry.file.empty() ||
+            std::string(e.what()).find("does not exist") == std::string::npos) {
+          throw;
+        }
+        log.Print("skipping %s: %s\n", name.c_str(), e.what());
+        return {{"scene", {{"scene", name}, {"skipped", e.what()}}}};
+      }
+      const FilterRun run = PrepareFilter(scene, CandidateGrasps(scene), FilterSettings{});
+      const ReferenceSearch reference = RunReferenceSearch(scene, run, c_.reference_refinement);
+      log.Print("%s: %zu grasps, reference %ld placements, %ld feasible (%.1f s)\n", label.c_str(),
+                run.grasps.size(), reference.placements, reference.feasible_count,
+                reference.seconds);
+      const nlohmann::json manifest = {
+          {"scene", name},
+          {"grasps", run.grasps.size()},
+          {"grasp_detector", scene.grasps.file.empty() ? "antipodal" : "file"},
+          {"grasp_seed", scene.grasps.seed},
+          {"steps", run.steps},
+          {"reference_steps", reference.steps},
+          {"reference_placements", reference.placements},
+          {"reference_feasible", reference.feasible_count},
+          {"d_safe", run.d_safe},
+          {"mode", ToString(run.mode)},
+          {"voxel", scene.sdf.voxel}};
+      std::string summary, per_grasp;
+      for (const auto& [setting, options] : Settings(method, run)) {
         CompareRequest request;
         request.methods = {method};
-        request.method_settings.solver = setting.options;
-        request.reference_refinement = config.reference_refinement;
+        request.method_settings.solver = options;
+        request.reference_refinement = c_.reference_refinement;
         const ComparisonResult result = CompareMethods(scene, run, reference, request);
         const MethodSummary& m = result.summaries.front();
-        const std::string prefix = label + "," + setting.name + ",";
+        const std::string prefix = label + "," + setting + ",";
         summary += prefix + SummaryCsvRow(m, reference) + "\n";
         for (const GraspComparison& row : result.per_grasp) {
           per_grasp += prefix + PerGraspCsvRow(row) + "\n";
         }
         if (m.available) {
-          bar.Print(
+          log.Print(
               "  %-13s %-10s feasible %3ld  missed %3ld  false %ld  median %8.3f ms  %6.1f s\n",
-              method.c_str(), setting.name.c_str(), m.feasible, m.missed, m.false_feasible,
+              method.c_str(), setting.c_str(), m.feasible, m.missed, m.false_feasible,
               m.median_ms_per_grasp, m.total_s);
         } else {
-          bar.Print("  %-13s %s\n", method.c_str(), m.note.c_str());
+          log.Print("  %-13s %s\n", method.c_str(), m.note.c_str());
         }
-        bar.Advance();
       }
+      char timings[128];
+      std::snprintf(timings, sizeof timings, "%s,reference,%.3f\n", id.c_str(), reference.seconds);
+      return {{"scene", manifest},
+              {"summary", summary},
+              {"per_grasp", per_grasp},
+              {"timings", timings}};
     }
   }
-  const nlohmann::json manifest = {
-      {"experiment", "solver_comparison"},
-      {"config", config.path},
-      {"commit", commit},
-      {"date", UtcNow()},
+  throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
+}
+
+MergedTables SolverShards::Merge(const std::vector<nlohmann::json>& results) const {
+  std::string summary = "scene,setting," + SummaryCsvHeader() + "\n";
+  std::string per_grasp = "scene,setting," + PerGraspCsvHeader() + "\n";
+  std::string timings = "shard,stage,seconds\n";
+  nlohmann::json scenes = nlohmann::json::array();
+  for (size_t i = 0; i < results.size(); ++i) {
+    const nlohmann::json& r = results[i];
+    if (i % c_.methods.size() == 0) scenes.push_back(r["scene"]);  // a scene's first method
+    if (r["scene"].contains("skipped")) continue;
+    summary += r["summary"].get<std::string>();
+    per_grasp += r["per_grasp"].get<std::string>();
+    timings += r["timings"].get<std::string>();
+  }
+  MergedTables merged;
+  merged.files = {{"summary.csv", summary}, {"per_grasp.csv", per_grasp}, {"timings.csv", timings}};
+  merged.manifest = {
       {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
       {"options",
-       {{"methods", config.methods},
-        {"discrete_step_scales", config.discrete_step_scales},
-        {"tolerances", config.tolerances},
-        {"reference_refinement", config.reference_refinement},
-        {"max_seconds", config.max_seconds},
-        {"max_iterations", config.max_iterations},
+       {{"methods", c_.methods},
+        {"discrete_step_scales", c_.discrete_step_scales},
+        {"tolerances", c_.tolerances},
+        {"reference_refinement", c_.reference_refinement},
+        {"max_seconds", c_.max_seconds},
+        {"max_iterations", c_.max_iterations},
         {"objective", "max-margin"},
         {"solver_field", "cubic"}}},
       {"scenes", scenes},
-      {"outputs", {"summary.csv", "per_grasp.csv"}},
-      {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
-  std::filesystem::create_directories(out_dir);
-  const std::filesystem::path dir(out_dir);
-  OutputFiles outputs;
-  outputs.AddText((dir / "summary.csv").string(), summary);
-  outputs.AddText((dir / "per_grasp.csv").string(), per_grasp);
-  outputs.AddText((dir / "manifest.json").string(), manifest.dump(1) + "\n");
-  outputs.Commit();
+      {"notes",
+       {"summary.csv and per_grasp.csv hold measured times, and a solver stopped by "
+        "max_seconds decides by how far it got: these two tables repeat run to run up to "
+        "timing, not byte for byte"}}};
+  return merged;
+}
+
+}  // namespace
+
+std::unique_ptr<ShardedExperiment> SolverExperiment(const SolverExperimentConfig& config) {
+  return std::make_unique<SolverShards>(config);
 }
 
 }  // namespace placegrasp

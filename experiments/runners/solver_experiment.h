@@ -1,7 +1,10 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "experiments/shards/sharded_experiment.h"
 
 namespace placegrasp {
 
@@ -32,13 +35,11 @@ struct SolverExperimentConfig {
 /// @throws std::invalid_argument naming the file, line and key for anything wrong.
 SolverExperimentConfig LoadSolverExperimentConfig(const std::string& path);
 
-/// Runs every method at every setting on every scene against one reference per scene and
-/// writes, all together or not at all, out_dir/summary.csv (one row per scene × method ×
-/// setting), out_dir/per_grasp.csv and out_dir/manifest.json (commit, seeds, options, machine,
-/// per-scene reference, skipped scenes with the reason). A scene file whose meshes are missing
-/// is skipped with its error in the manifest; every other error stops the run. One progress
-/// line per run goes to stdout (above the progress bar when `progress`).
-void RunSolverExperiment(const SolverExperimentConfig& config, const std::string& out_dir,
-                         const std::string& commit, bool progress);
+/// Every method at every setting on every scene against one reference per scene, as shards of
+/// scene × method (each runs its scene's reference itself). Its tables: summary.csv (one row per
+/// scene × method × setting), per_grasp.csv and timings.csv (each shard's reference search);
+/// the manifest lists per-scene references and skipped scenes with the reason. A scene file
+/// whose meshes are missing is skipped; every other error fails its shards.
+std::unique_ptr<ShardedExperiment> SolverExperiment(const SolverExperimentConfig& config);
 
 }  // namespace placegrasp

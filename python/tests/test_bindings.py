@@ -275,11 +275,16 @@ def test_run_experiment_writes_its_files(tmp_path):
     config.write_text("experiment: solver_comparison\nscenes:\n  - task: mug-hanging\n"
                       "methods: [discrete]\ndiscrete_step_scales: [1]\nreference_refinement: 2\n")
     files = placegrasp.run_experiment(str(config), str(tmp_path / "out"), commit="test")
-    assert files == ["summary.csv", "per_grasp.csv", "manifest.json"]
+    assert files == ["summary.csv", "per_grasp.csv", "timings.csv", "manifest.json"]
     for name in files:
         assert (tmp_path / "out" / name).stat().st_size > 0
     manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
     assert manifest["commit"] == "test"
+    assert os.listdir(tmp_path / "out" / "shards") == ["mug-hanging.discrete.json"]
+    # Run again: the shard is there, so nothing is rerun and the tables come out the same.
+    summary = (tmp_path / "out" / "summary.csv").read_bytes()
+    assert placegrasp.run_experiment(str(config), str(tmp_path / "out"), commit="test") == files
+    assert (tmp_path / "out" / "summary.csv").read_bytes() == summary
 
 
 def test_trial_runs_the_selected_grasp_as_the_cli_does(tmp_path, cli):

@@ -381,7 +381,7 @@ TEST(PlacegraspCli, ExperimentWritesThePaperTablesAndSweepWritesItsCsv) {
   const std::string success = ReadFile(dir.File("tables/success.csv"));
   EXPECT_EQ(success.substr(0, success.find('\n')),
             "task,meshes,method,executed,successes,success_rate,noise_draws,noise_successes,"
-            "noise_success_rate,seconds");
+            "noise_success_rate");
   EXPECT_EQ(std::count(success.begin(), success.end(), '\n'), 1 + 3 * 3);  // tasks × methods
   const std::string ablation = ReadFile(dir.File("tables/ablation.csv"));
   EXPECT_EQ(std::count(ablation.begin(), ablation.end(), '\n'), 1 + 2 * 2);
@@ -390,6 +390,9 @@ TEST(PlacegraspCli, ExperimentWritesThePaperTablesAndSweepWritesItsCsv) {
   EXPECT_NE(ReadFile(dir.File("tables/manifest.json")).find("stand-in for R-NDF"),
             std::string::npos);
   EXPECT_TRUE(Exists(dir.File("tables/recall.csv")));
+  const std::string timings = ReadFile(dir.File("tables/timings.csv"));
+  EXPECT_EQ(timings.substr(0, timings.find('\n')), "task,meshes,scenario,stage,seconds");
+  EXPECT_NE(timings.find("mug-hanging,procedural,0,oracle,"), std::string::npos);
 
   const CliRun sweep =
       Cli("sweep " + dir.File("paper.yaml") + " --out " + dir.File("sweeps") + " --quiet", dir);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "experiments/runners/experiment_runner.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -52,8 +53,7 @@ TEST(SensingExperimentConfig, RefusesBadConfigsNamingTheKey) {
 TEST(SensingExperiment, WritesOneConsistentRowPerRun) {
   test::TemporaryDirectory dir;
   std::ofstream(dir.File("c.yaml")) << kConfig;
-  RunSensingExperiment(LoadSensingExperimentConfig(dir.File("c.yaml")), dir.File("out"), "test",
-                       false);
+  RunExperiment(dir.File("c.yaml"), dir.File("out"), "test", false);
   std::ifstream csv(dir.File("out/sensing.csv"));
   std::string header, line;
   std::getline(csv, header);
@@ -74,6 +74,7 @@ TEST(SensingExperiment, WritesOneConsistentRowPerRun) {
   }
   EXPECT_EQ(rows, 2);  // one per mode
   EXPECT_TRUE(std::filesystem::exists(dir.File("out/manifest.json")));
+  EXPECT_TRUE(std::filesystem::exists(dir.File("out/timings.csv")));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "experiments/runners/experiment_runner.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -72,7 +73,7 @@ TEST(SolverExperiment, WritesSummaryPerGraspAndManifest) {
             "methods: [discrete, nlopt-slsqp]\ndiscrete_step_scales: [2, 1]\n"
             "tolerances: [1.0e-4]\n");
   const std::string out = dir.File("out");
-  RunSolverExperiment(LoadSolverExperimentConfig(config_path), out, "abc1234", false);
+  RunExperiment(config_path, out, "abc1234", false);
   const std::string summary = ReadFile(out + "/summary.csv");
   EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 3);  // 2 steps + 1 tolerance
   EXPECT_NE(summary.find("mug-hanging,step_x2,discrete,1,200,"), std::string::npos) << summary;

@@ -1,0 +1,169 @@
+#include "experiments/shards/shard_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "core/io/atomic_file.h"
+#include "core/util/progress_bar.h"
+#include "core/util/wall_clock.h"
+#include "experiments/shards/process_pool.h"
+#include "experiments/shards/shard_store.h"
+
+namespace placegrasp {
+namespace {
+
+ShardStore StoreOf(const ShardedExperiment& experiment, const ShardRunOptions& options) {
+  return ShardStore(options.out_dir, experiment.kind(), options.commit,
+                    ConfigHash(experiment.kind(), experiment.inputs()));
+}
+
+// The log's last non-empty line: what a failed shard process said last.
+std::string LastLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  }
+  return last;
+}
+
+}  // namespace
+
+std::vector<std::string> ListShards(const ShardedExperiment& experiment,
+                                    const ShardRunOptions& options, bool pending_only) {
+  const ShardStore store = StoreOf(experiment, options);
+  std::vector<std::string> ids = experiment.shards();
+  store.Check(ids);
+  if (pending_only) {
+    ids.erase(std::remove_if(ids.begin(), ids.end(),
+                             [&store](const std::string& id) { return store.Done(id); }),
+              ids.end());
+  }
+  return ids;
+}
+
+bool RunOneShard(const ShardedExperiment& experiment, const std::string& id,
+                 const ShardRunOptions& options) {
+  const std::vector<std::string> ids = experiment.shards();
+  if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
+    throw std::invalid_argument("--shard: '" + id + "' is not a shard of " +
+                                experiment.inputs().front() + " (--list-shards lists them)");
+  }
+  const ShardStore store = StoreOf(experiment, options);
+  if (store.Done(id)) {
+    (void)store.Read(id);  // refuses a stale file
+    return false;
+  }
+  ProgressBar log(id, 0, false);
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json result = experiment.RunShard(id, log);
+  store.Write(id, result, SecondsSince(start));
+  return true;
+}
+
+std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
+                                     const ShardRunOptions& options) {
+  const ShardStore store = StoreOf(experiment, options);
+  const std::vector<std::string> ids = experiment.shards();
+  store.Check(ids);
+  std::vector<std::string> missing;
+  for (const std::string& id : ids) {
+    if (!store.Done(id)) missing.push_back(id);
+  }
+  if (!missing.empty()) {
+    throw std::invalid_argument("--merge: " + std::to_string(missing.size()) + " of " +
+                                std::to_string(ids.size()) + " shards have no file in " +
+                                store.directory() + " (the first: " + missing.front() +
+                                "): run them first (without --merge, or with --shard ID)");
+  }
+  std::vector<nlohmann::json> results;
+  std::set<std::string> hosts;
+  double shard_seconds = 0;
+  for (const std::string& id : ids) {
+    nlohmann::json file = store.Read(id);
+    hosts.insert(file["host"].get<std::string>());
+    shard_seconds += file["seconds"].get<double>();
+    results.push_back(std::move(file["result"]));
+  }
+  MergedTables merged = experiment.Merge(results);
+  std::vector<std::string> names;
+  OutputFiles outputs;
+  for (const auto& [name, text] : merged.files) {
+    names.push_back(name);
+    outputs.AddText(options.out_dir + "/" + name, text);
+  }
+  nlohmann::json manifest = {{"experiment", experiment.kind()},
+                             {"config", experiment.inputs().front()},
+                             {"inputs", experiment.inputs()},
+                             {"commit", options.commit},
+                             {"config_hash", ConfigHash(experiment.kind(), experiment.inputs())},
+                             {"date", UtcNow()},
+                             {"shards", ids.size()},
+                             {"hosts", hosts},
+                             {"shard_seconds", shard_seconds},
+                             {"outputs", names}};
+  manifest.update(merged.manifest);
+  outputs.AddText(options.out_dir + "/manifest.json", manifest.dump(1) + "\n");
+  outputs.Commit();
+  names.push_back("manifest.json");
+  return names;
+}
+
+std::vector<std::string> RunAllShards(const ShardedExperiment& experiment,
+                                      const ShardRunOptions& options) {
+  const std::vector<std::string> all = experiment.shards();
+  const std::vector<std::string> pending = ListShards(experiment, options, true);
+  ProgressBar bar(experiment.kind() + " (shards)", static_cast<long>(all.size()), options.progress);
+  if (pending.size() < all.size()) {
+    bar.Print("%zu of %zu shards are done already (%s/shards): skipping them\n",
+              all.size() - pending.size(), all.size(), options.out_dir.c_str());
+    bar.Advance(static_cast<long>(all.size() - pending.size()));
+  }
+  std::vector<std::string> failures;
+  if (options.jobs <= 1) {
+    const ShardStore store = StoreOf(experiment, options);
+    for (const std::string& id : pending) {
+      try {
+        const auto start = std::chrono::steady_clock::now();
+        store.Write(id, experiment.RunShard(id, bar), SecondsSince(start));
+      } catch (const std::exception& e) {
+        failures.push_back(id + ": " + e.what());
+        bar.Print("shard %s failed: %s\n", id.c_str(), e.what());
+      }
+      bar.Advance();
+    }
+  } else {
+    const std::string logs = options.out_dir + "/logs";
+    std::filesystem::create_directories(logs);
+    std::vector<ProcessJob> jobs;
+    for (const std::string& id : pending) {
+      jobs.push_back({id, options.shard_command(id), logs + "/" + id + ".log"});
+    }
+    RunProcesses(jobs, options.jobs, [&](const ProcessOutcome& outcome) {
+      if (outcome.failure.empty()) {
+        bar.Print("shard %s done\n", outcome.name.c_str());
+      } else {
+        const std::string log = logs + "/" + outcome.name + ".log";
+        failures.push_back(outcome.name + ": " + LastLine(log) + " (" + outcome.failure + "; " +
+                           log + ")");
+        bar.Print("shard %s failed: %s\n", outcome.name.c_str(), failures.back().c_str());
+      }
+      bar.Advance();
+    });
+  }
+  if (!failures.empty()) {
+    std::string text = std::to_string(failures.size()) + " of " + std::to_string(pending.size()) +
+                       " shards failed, so no tables were written; the other shards' files are "
+                       "kept, and a rerun after fixing the cause runs only the failed ones:";
+    for (const std::string& f : failures) text += "\n  " + f;
+    throw std::runtime_error(text);
+  }
+  return MergeShards(experiment, options);
+}
+
+}  // namespace placegrasp
