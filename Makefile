@@ -1,6 +1,8 @@
 # The two README commands and a few helpers. Every target installs missing Debian packages first.
 BUILD_DIR ?= build
 JOBS ?= 2
+# Shards an experiment runs at once, each in its own process (README "Experiments as shards").
+EXPERIMENT_JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
 	-DPython3_EXECUTABLE=/usr/bin/python3
@@ -18,7 +20,7 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# The Python module alone (build/python/placegrasp*.so; `make build` builds it too).
+# The Python package alone (build/python/placegrasp/; `make build` builds it too).
 python: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS) --target placegrasp_python
 
@@ -67,7 +69,8 @@ bench: build
 	$(BUILD_DIR)/bench/placegrasp_trial_bench --out notebooks_data/bench/trials.json \
 	  --commit $$(git rev-parse --short HEAD)
 
-# The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores).
+# The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores), one shard
+# at a time: its tables are times, which shards running side by side would distort.
 experiment-solvers: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/solver_comparison.yaml \
 	  --out-dir notebooks_data/solver_comparison --commit $$(git rev-parse --short HEAD)
@@ -76,15 +79,17 @@ experiment-solvers: build
 # about 15 minutes on 2 cores).
 experiment-sensing: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/sensing.yaml \
-	  --out notebooks_data/sensing --commit $$(git rev-parse --short HEAD)
+	  --out notebooks_data/sensing --commit $$(git rev-parse --short HEAD) --jobs $(EXPERIMENT_JOBS)
 
 # The paper's tables and the d_safe x step sweep (notebooks_data/paper_tables, notebooks_data/sweeps),
-# then the LaTeX tables and figures of paper/.
+# then the LaTeX tables and figures of paper/. Every experiment runs as shards and resumes a
+# killed run; after a new commit, remove the old shards/ folder, as the refusal says.
 experiment-paper: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/paper.yaml \
-	  --out notebooks_data/paper_tables --commit $$(git rev-parse --short HEAD)
+	  --out notebooks_data/paper_tables --commit $$(git rev-parse --short HEAD) \
+	  --jobs $(EXPERIMENT_JOBS)
 	$(BUILD_DIR)/cli/placegrasp sweep experiments/configs/paper.yaml \
-	  --out notebooks_data/sweeps --commit $$(git rev-parse --short HEAD)
+	  --out notebooks_data/sweeps --commit $$(git rev-parse --short HEAD) --jobs $(EXPERIMENT_JOBS)
 	/usr/bin/python3 paper/make_paper.py
 
 format:

@@ -192,9 +192,10 @@ def figure_solver_time(rows, seconds, suffix):
         for r in rows:
             if r["task"] != t or r["method"] in ("vanilla", "sodg"):
                 continue
-            t = seconds[(r["task"], r["meshes"], r["method"])]
-            axes[j].scatter(t, rate(r["successes"], r["executed"]))
-            axes[j].annotate(r["method"], (t, rate(r["successes"], r["executed"])), fontsize=7)
+            spent = seconds[(r["task"], r["meshes"], r["method"])]
+            axes[j].scatter(spent, rate(r["successes"], r["executed"]))
+            axes[j].annotate(r["method"], (spent, rate(r["successes"], r["executed"])),
+                             fontsize=7)
         axes[j].set_xscale("log")
         axes[j].set_title(TASK_TITLES[t])
         axes[j].set_xlabel("time over the 5 scenarios [s]")
@@ -210,7 +211,10 @@ def main():
     success = read(os.path.join(TABLES, "success.csv"))
     recall = read(os.path.join(TABLES, "recall.csv"))
     ablation = read(os.path.join(TABLES, "ablation.csv"))
-    seconds = method_seconds(read(os.path.join(TABLES, "timings.csv")))
+    timings = os.path.join(TABLES, "timings.csv")
+    seconds = method_seconds(read(timings)) if os.path.exists(timings) else None
+    if seconds is None:
+        print(f"make_paper.py: no {timings}; the solver-time figures are not drawn")
     for meshes in dict.fromkeys(r["meshes"] for r in success):
         def only(rows):
             return [r for r in rows if r["meshes"] == meshes]
@@ -218,7 +222,8 @@ def main():
         table_recall(only(recall), meshes)
         if only(ablation):
             table_ablation(only(ablation), meshes)
-        figure_solver_time(only(success), seconds, meshes)
+        if seconds is not None:
+            figure_solver_time(only(success), seconds, meshes)
     sweep = os.path.join(SWEEPS, "sweep.csv")
     if os.path.exists(sweep):
         figures_sweep(read(sweep))

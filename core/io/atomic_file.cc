@@ -84,7 +84,10 @@ OutputFiles::~OutputFiles() {
 }
 
 void OutputFiles::Add(const std::string& path, const FileWriter& write) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  // The host too: processes on two machines writing to shared storage may share a PID.
+  char host[64] = {};
+  ::gethostname(host, sizeof host - 1);
+  const std::string temporary = path + ".tmp." + host + "." + std::to_string(::getpid());
   const int slot = Register(temporary);  // before the first byte, so a signal removes it
   try {
     write(temporary);

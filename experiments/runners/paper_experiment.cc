@@ -187,6 +187,7 @@ class ScenarioShards : public ShardedExperiment {
   ScenarioShards(PaperExperimentConfig config, bool sweep) : c_(std::move(config)) {
     PaperExperimentConfig chosen = c_;
     if (sweep) chosen.meshes = c_.sweep_meshes;
+    meshes_ = chosen.meshes;
     for (const auto& [task, kind] : Variants(chosen, &skipped_)) {
       for (int index = 0; index < c_.scenarios; ++index) units_.push_back({task, kind, index});
     }
@@ -194,7 +195,7 @@ class ScenarioShards : public ShardedExperiment {
   std::vector<std::string> inputs() const override {
     std::vector<std::string> files = {c_.path};
     if (!skipped_.contains("real")) {
-      for (const std::string& m : c_.meshes) {
+      for (const std::string& m : meshes_) {
         if (m == "real") files.push_back(c_.real.hanging_scene);
       }
     }
@@ -211,7 +212,11 @@ class ScenarioShards : public ShardedExperiment {
     for (const ScenarioShard& u : units_) {
       if (u.id() == id) return u;
     }
-    throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
+    throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path +
+                                (skipped_.contains("real")
+                                     ? " here (skipping the real-mesh variants: " +
+                                           skipped_.at("real").get<std::string>() + ")"
+                                     : std::string()));
   }
   // The results of consecutive shards of one task × meshes, in order.
   template <typename Visit>
@@ -229,6 +234,7 @@ class ScenarioShards : public ShardedExperiment {
   }
 
   PaperExperimentConfig c_;
+  std::vector<std::string> meshes_;  ///< the paper tables' or the sweep's
   nlohmann::json skipped_ = nlohmann::json::object();
   std::vector<ScenarioShard> units_;
 };
@@ -244,7 +250,7 @@ constexpr char kTimingsHeader[] = "task,meshes,scenario,stage,seconds\n";
 
 std::string TimingsCsv(const std::vector<nlohmann::json>& results) {
   std::string csv = kTimingsHeader;
-  for (const nlohmann::json& r : results) csv += r["timings"].get<std::string>();
+  for (const nlohmann::json& r : results) csv += r.at("timings").get<std::string>();
   return csv;
 }
 
@@ -349,22 +355,22 @@ MergedTables PaperTables::Merge(const std::vector<nlohmann::json>& results) cons
         std::vector<MethodScore> ablation_scores(c_.ablation_sets.size());
         bool ablate = false;
         for (auto r = begin; r != end; ++r) {
-          per_grasp += (*r)["per_grasp"].template get<std::string>();
-          scenarios.push_back((*r)["scenario"]);
+          per_grasp += (*r).at("per_grasp").template get<std::string>();
+          scenarios.push_back((*r).at("scenario"));
           for (size_t m = 0; m < c_.methods.size(); ++m) {
-            const nlohmann::json& run = (*r)["methods"][c_.methods[m]];
+            const nlohmann::json& run = (*r).at("methods").at(c_.methods[m]);
             if (run.contains("skipped")) {
-              skipped[c_.methods[m]] = run["skipped"];
+              skipped[c_.methods[m]] = run.at("skipped");
               continue;
             }
-            scores[m] += run["score"].template get<MethodScore>();
-            noise_draws[m] += run["noise_draws"].template get<long>();
-            noise_hits[m] += run["noise_hits"].template get<long>();
+            scores[m] += run.at("score").template get<MethodScore>();
+            noise_draws[m] += run.at("noise_draws").template get<long>();
+            noise_hits[m] += run.at("noise_hits").template get<long>();
           }
-          const nlohmann::json& sets = (*r)["ablation"];
+          const nlohmann::json& sets = (*r).at("ablation");
           ablate = !sets.empty();
           for (size_t k = 0; k < sets.size(); ++k)
-            ablation_scores[k] += sets[k].template get<MethodScore>();
+            ablation_scores[k] += sets.at(k).template get<MethodScore>();
         }
         for (size_t m = 0; m < c_.methods.size(); ++m) {
           if (skipped.contains(c_.methods[m])) continue;
@@ -462,9 +468,9 @@ MergedTables Sweep::Merge(const std::vector<nlohmann::json>& results) const {
     std::vector<MethodScore> scores(c_.sweep_d_safe.size() * c_.sweep_step_scales.size() *
                                     c_.sweep_methods.size());
     for (auto r = begin; r != end; ++r) {
-      scenarios.push_back((*r)["scenario"]);
+      scenarios.push_back((*r).at("scenario"));
       for (size_t k = 0; k < scores.size(); ++k) {
-        scores[k] += (*r)["scores"][k].template get<MethodScore>();
+        scores[k] += (*r).at("scores").at(k).template get<MethodScore>();
       }
     }
     size_t k = 0;

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "core/filter/filter_run.h"
 #include "core/io/yaml_reader.h"
@@ -237,15 +236,14 @@ MergedTables SensingShards::Merge(const std::vector<nlohmann::json>& results) co
   nlohmann::json tasks = nlohmann::json::array(), failures = nlohmann::json::array();
   for (size_t i = 0; i < results.size(); ++i) {
     const nlohmann::json& r = results[i];
-    if (i == 0 || units_[i].task != units_[i - 1].task) tasks.push_back(r["task"]);
-    csv += r["rows"].get<std::string>();
-    timings += r["timings"].get<std::string>();
-    if (r.contains("failure")) failures.push_back(r["failure"]);
+    if (i == 0 || units_[i].task != units_[i - 1].task) tasks.push_back(r.at("task"));
+    csv += r.at("rows").get<std::string>();
+    timings += r.at("timings").get<std::string>();
+    if (r.contains("failure")) failures.push_back(r.at("failure"));
   }
   MergedTables merged;
   merged.files = {{"sensing.csv", csv}, {"timings.csv", timings}};
-  merged.manifest = {{"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
-                     {"options",
+  merged.manifest = {{"options",
                       {{"noise_levels", c_.noise_levels},
                        {"voxels", c_.voxels},
                        {"poisson_cells", c_.poisson_cells},

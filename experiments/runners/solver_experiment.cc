@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-#include <thread>
 
 #include "core/filter/filter_run.h"
 #include "core/io/yaml_reader.h"
@@ -156,10 +155,6 @@ nlohmann::json SolverShards::RunShard(const std::string& id, ProgressBar& log) c
     for (const std::string& method : c_.methods) {
       if (!is_shard(entry, method)) continue;
       const std::string name = Name(entry), label = Label(entry);
-      if (!entry.file.empty() && !std::filesystem::is_regular_file(entry.file)) {
-        throw std::invalid_argument(c_.path + ": scene file '" + entry.file +
-                                    "' does not exist or is not a file");
-      }
       Scene scene;
       try {
         scene = entry.task.empty() ? LoadScene(entry.file) : DefaultTask(entry.task);
@@ -210,8 +205,9 @@ nlohmann::json SolverShards::RunShard(const std::string& id, ProgressBar& log) c
           log.Print("  %-13s %s\n", method.c_str(), m.note.c_str());
         }
       }
-      char timings[128];
-      std::snprintf(timings, sizeof timings, "%s,reference,%.3f\n", id.c_str(), reference.seconds);
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%.3f", reference.seconds);
+      const std::string timings = id + ",reference," + seconds + "\n";
       return {{"scene", manifest},
               {"summary", summary},
               {"per_grasp", per_grasp},
@@ -228,16 +224,15 @@ MergedTables SolverShards::Merge(const std::vector<nlohmann::json>& results) con
   nlohmann::json scenes = nlohmann::json::array();
   for (size_t i = 0; i < results.size(); ++i) {
     const nlohmann::json& r = results[i];
-    if (i % c_.methods.size() == 0) scenes.push_back(r["scene"]);  // a scene's first method
-    if (r["scene"].contains("skipped")) continue;
-    summary += r["summary"].get<std::string>();
-    per_grasp += r["per_grasp"].get<std::string>();
-    timings += r["timings"].get<std::string>();
+    if (i % c_.methods.size() == 0) scenes.push_back(r.at("scene"));  // a scene's first method
+    if (r.at("scene").contains("skipped")) continue;
+    summary += r.at("summary").get<std::string>();
+    per_grasp += r.at("per_grasp").get<std::string>();
+    timings += r.at("timings").get<std::string>();
   }
   MergedTables merged;
   merged.files = {{"summary.csv", summary}, {"per_grasp.csv", per_grasp}, {"timings.csv", timings}};
   merged.manifest = {
-      {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
       {"options",
        {{"methods", c_.methods},
         {"discrete_step_scales", c_.discrete_step_scales},

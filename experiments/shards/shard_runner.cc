@@ -32,12 +32,25 @@ std::string LastLine(const std::string& path) {
   return last;
 }
 
+// The shard IDs, refused when two are the same (two shards would write one file).
+std::vector<std::string> UniqueShards(const ShardedExperiment& experiment) {
+  std::vector<std::string> ids = experiment.shards();
+  std::vector<std::string> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  const auto twin = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twin != sorted.end()) {
+    throw std::invalid_argument(experiment.inputs().front() + ": two shards share the ID '" +
+                                *twin + "': list each task, scene and setting once");
+  }
+  return ids;
+}
+
 }  // namespace
 
 std::vector<std::string> ListShards(const ShardedExperiment& experiment,
                                     const ShardRunOptions& options, bool pending_only) {
   const ShardStore store = StoreOf(experiment, options);
-  std::vector<std::string> ids = experiment.shards();
+  std::vector<std::string> ids = UniqueShards(experiment);
   store.Check(ids);
   if (pending_only) {
     ids.erase(std::remove_if(ids.begin(), ids.end(),
@@ -49,7 +62,7 @@ std::vector<std::string> ListShards(const ShardedExperiment& experiment,
 
 bool RunOneShard(const ShardedExperiment& experiment, const std::string& id,
                  const ShardRunOptions& options) {
-  const std::vector<std::string> ids = experiment.shards();
+  const std::vector<std::string> ids = UniqueShards(experiment);
   if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
     throw std::invalid_argument("--shard: '" + id + "' is not a shard of " +
                                 experiment.inputs().front() + " (--list-shards lists them)");
@@ -69,7 +82,7 @@ bool RunOneShard(const ShardedExperiment& experiment, const std::string& id,
 std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
                                      const ShardRunOptions& options) {
   const ShardStore store = StoreOf(experiment, options);
-  const std::vector<std::string> ids = experiment.shards();
+  const std::vector<std::string> ids = UniqueShards(experiment);
   store.Check(ids);
   std::vector<std::string> missing;
   for (const std::string& id : ids) {
@@ -90,7 +103,16 @@ std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
     shard_seconds += file["seconds"].get<double>();
     results.push_back(std::move(file["result"]));
   }
-  MergedTables merged = experiment.Merge(results);
+  MergedTables merged;
+  try {
+    merged = experiment.Merge(results);
+  } catch (const nlohmann::json::exception& e) {  // a result edited by hand
+    throw std::invalid_argument(store.directory() +
+                                ": a shard's result is not what this version "
+                                "of placegrasp writes (" +
+                                e.what() + "): remove the folder and run again");
+  }
+  std::filesystem::create_directories(options.out_dir);
   std::vector<std::string> names;
   OutputFiles outputs;
   for (const auto& [name, text] : merged.files) {
@@ -101,7 +123,7 @@ std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
                              {"config", experiment.inputs().front()},
                              {"inputs", experiment.inputs()},
                              {"commit", options.commit},
-                             {"config_hash", ConfigHash(experiment.kind(), experiment.inputs())},
+                             {"config_hash", store.config_hash()},
                              {"date", UtcNow()},
                              {"shards", ids.size()},
                              {"hosts", hosts},
@@ -116,7 +138,7 @@ std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
 
 std::vector<std::string> RunAllShards(const ShardedExperiment& experiment,
                                       const ShardRunOptions& options) {
-  const std::vector<std::string> all = experiment.shards();
+  const std::vector<std::string> all = UniqueShards(experiment);
   const std::vector<std::string> pending = ListShards(experiment, options, true);
   ProgressBar bar(experiment.kind() + " (shards)", static_cast<long>(all.size()), options.progress);
   if (pending.size() < all.size()) {
@@ -149,8 +171,8 @@ std::vector<std::string> RunAllShards(const ShardedExperiment& experiment,
         bar.Print("shard %s done\n", outcome.name.c_str());
       } else {
         const std::string log = logs + "/" + outcome.name + ".log";
-        failures.push_back(outcome.name + ": " + LastLine(log) + " (" + outcome.failure + "; " +
-                           log + ")");
+        failures.push_back(outcome.name + ": " + outcome.failure + " (its log " + log +
+                           " ends: " + LastLine(log) + ")");
         bar.Print("shard %s failed: %s\n", outcome.name.c_str(), failures.back().c_str());
       }
       bar.Advance();

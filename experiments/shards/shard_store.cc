@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <thread>
 
 #include "core/io/atomic_file.h"
 
@@ -105,6 +106,7 @@ void ShardStore::Write(const std::string& id, const nlohmann::json& result, doub
                                {"commit", commit_},
                                {"config_hash", config_hash_},
                                {"host", HostName()},
+                               {"hardware_threads", std::thread::hardware_concurrency()},
                                {"seconds", seconds},
                                {"result", result}};
   std::filesystem::create_directories(directory_);
@@ -124,9 +126,13 @@ nlohmann::json ShardStore::Read(const std::string& id) const {
                                 "): remove it and run "
                                 "again");
   }
-  if (!file.is_object() || !file.contains("result") || !file.contains("shard") ||
-      file["shard"] != id || !file.contains("placegrasp_shard") ||
-      file["placegrasp_shard"] != kShardFormat) {
+  const auto has = [&file](const char* key, bool (nlohmann::json::*is)() const noexcept) {
+    return file.contains(key) && (file[key].*is)();
+  };
+  if (!file.is_object() || !has("placegrasp_shard", &nlohmann::json::is_number) ||
+      file["placegrasp_shard"] != kShardFormat || !has("shard", &nlohmann::json::is_string) ||
+      file["shard"] != id || !has("host", &nlohmann::json::is_string) ||
+      !has("seconds", &nlohmann::json::is_number) || !has("result", &nlohmann::json::is_object)) {
     throw std::invalid_argument(path +
                                 ": not a shard file of this version of placegrasp: "
                                 "remove it and run again");

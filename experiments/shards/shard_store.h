@@ -13,7 +13,8 @@ namespace placegrasp {
 std::string ConfigHash(const std::string& kind, const std::vector<std::string>& inputs);
 
 /// The shard files of one run: DIR/shards/ID.json, each written atomically with the kind, the
-/// commit and the config hash of the run that wrote it, the host and the shard's wall time.
+/// commit and the config hash of the run that wrote it, the host, its hardware threads and the
+/// shard's wall time.
 /// Every file in DIR/shards must belong to this run: Check() refuses a stale or foreign one
 /// with a sentence naming it, what wrote it and what to do.
 class ShardStore {
@@ -21,6 +22,7 @@ class ShardStore {
   ShardStore(std::string out_dir, std::string kind, std::string commit, std::string config_hash);
 
   const std::string& directory() const { return directory_; }
+  const std::string& config_hash() const { return config_hash_; }
   std::string PathOf(const std::string& id) const;
 
   /// Whether shard `id` has its file.

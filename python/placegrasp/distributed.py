@@ -14,6 +14,7 @@ worker. A shard that fails is reported with its ID and error while the others fi
 is merged then, and a rerun runs only the shards that have no file yet.
 """
 import argparse
+import contextlib
 import os
 import shutil
 import subprocess
@@ -63,35 +64,54 @@ def pending_shards(cli, args):
     return listed.stdout.split()
 
 
+@contextlib.contextmanager
+def connect(args):
+    """A client of the scheduler the arguments name, or of a LocalCluster closed at the end."""
+    from distributed import Client, LocalCluster
+    if args.scheduler or args.scheduler_file:
+        with Client(args.scheduler, scheduler_file=args.scheduler_file, timeout=30) as client:
+            yield client
+        return
+    with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        yield client
+
+
+def run_on(client, cli, args, shards):
+    """Submits one task per shard and reports each as it ends; returns the failed ones."""
+    from distributed import as_completed
+    # pure=False: a shard is work to do, not a value to cache. When a worker dies, the scheduler
+    # runs its task again elsewhere (distributed.scheduler.allowed-failures); the dead worker's
+    # shard process, if it lives on, writes the same file, by rename.
+    futures = {client.submit(run_shard, experiment_command(cli, args, "--shard", s, "--quiet"),
+                             s, key=f"shard-{s}", pure=False): s for s in shards}
+    failures = []
+    for done, future in enumerate(as_completed(futures), 1):
+        shard = futures[future]
+        try:
+            _, worker, seconds = future.result()
+            print(f"[{done}/{len(shards)}] {shard} done on {worker} ({seconds:.1f} s)", flush=True)
+        except Exception as error:  # ShardFailed, KilledWorker, ...
+            failures.append((shard, f"{type(error).__name__}: {error}"))
+            print(f"[{done}/{len(shards)}] {shard} FAILED: {error}", flush=True)
+    return failures
+
+
 def run(args):
     """Runs the pending shards on the cluster and merges; returns the exit status."""
-    from distributed import Client, LocalCluster, as_completed
     cli = find_cli(args.placegrasp)
     args.config, args.out = os.path.abspath(args.config), os.path.abspath(args.out)
     shards = pending_shards(cli, args)
     print(f"{len(shards)} shards to run", flush=True)
     failures = []
     if shards:
-        if args.scheduler or args.scheduler_file:
-            client = Client(args.scheduler, scheduler_file=args.scheduler_file)
-        else:
-            client = Client(LocalCluster(n_workers=args.workers, threads_per_worker=1,
-                                         processes=True, dashboard_address=None))
-        with client:
-            # pure=False: a shard is work to do, not a value to cache; a worker death makes the
-            # scheduler run the task again elsewhere (distributed.scheduler.allowed-failures).
-            futures = {client.submit(run_shard,
-                                     experiment_command(cli, args, "--shard", s, "--quiet"), s,
-                                     key=f"shard-{s}", pure=False): s for s in shards}
-            for done, future in enumerate(as_completed(futures), 1):
-                shard = futures[future]
-                try:
-                    _, worker, seconds = future.result()
-                    print(f"[{done}/{len(shards)}] {shard} done on {worker} ({seconds:.1f} s)",
-                          flush=True)
-                except Exception as error:  # ShardFailed, KilledWorker, ...
-                    failures.append((shard, f"{type(error).__name__}: {error}"))
-                    print(f"[{done}/{len(shards)}] {shard} FAILED: {error}", flush=True)
+        try:
+            with connect(args) as client:
+                failures = run_on(client, cli, args, shards)
+        except (OSError, TimeoutError) as error:
+            where = args.scheduler or args.scheduler_file or "a LocalCluster"
+            raise SystemExit(f"placegrasp.distributed: error: cannot reach {where} ({error}): "
+                             "check that the scheduler runs and its address")
     if failures:
         print(f"placegrasp.distributed: error: {len(failures)} of {len(shards)} shards failed, "
               "so nothing was merged; the other shards' files are kept, and a rerun runs only "

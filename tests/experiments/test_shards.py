@@ -87,11 +87,13 @@ def test_jobs_and_dask_merge_to_the_serial_tables(serial, tmp_path):
     assert tables(tmp_path / "dask") == expected
 
 
-def test_a_killed_run_resumes_and_ends_identical(serial, tmp_path):
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_a_killed_run_resumes_and_ends_identical(serial, tmp_path, jobs):
     root, expected = serial
     out = tmp_path / "out"
     run = subprocess.Popen([cli(), "experiment", str(root / "c.yaml"), "--out", str(out),
-                            "--quiet"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                            "--quiet", "--jobs", jobs],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     while run.poll() is None and not (out / "shards").is_dir():
         time.sleep(0.05)
     while run.poll() is None and not os.listdir(out / "shards"):
@@ -99,6 +101,8 @@ def test_a_killed_run_resumes_and_ends_identical(serial, tmp_path):
     run.send_signal(signal.SIGINT)
     run.wait(timeout=60)
     assert run.returncode == -signal.SIGINT, "the run ended before it could be interrupted"
+    time.sleep(1)  # with --jobs, the children end on their parent's death
+    assert not shard_processes(root / "c.yaml")
     assert no_temporaries(out)
     kept = len([f for f in os.listdir(out / "shards") if f.endswith(".json")])
     assert 1 <= kept < len(SHARDS)
@@ -162,13 +166,13 @@ def test_an_edited_config_makes_the_old_shards_refuse(serial, tmp_path):
     assert driver.returncode != 0 and "stale shard" in err
 
 
-@pytest.mark.parametrize("engine", ["serial", "dask"])
+@pytest.mark.parametrize("engine", ["serial", "jobs", "dask"])
 def test_a_failing_shard_is_reported_and_the_others_finish(serial, tmp_path, engine):
     root, _ = serial
     out = tmp_path / "out"
     os.makedirs(out / "shards" / "mug-placing.procedural.0.json")  # its file cannot be written
-    if engine == "serial":
-        run = experiment(root / "c.yaml", out)
+    if engine != "dask":
+        run = experiment(root / "c.yaml", out, "--jobs", "2" if engine == "jobs" else "1")
         code, err = run.returncode, run.stderr
     else:
         driver = dask(root / "c.yaml", out)
@@ -179,3 +183,13 @@ def test_a_failing_shard_is_reported_and_the_others_finish(serial, tmp_path, eng
     written = sorted(f for f in os.listdir(out / "shards") if f.endswith(".json"))
     assert written == [s + ".json" for s in SHARDS]  # three files and the directory
     assert not (out / "success.csv").exists()
+
+
+def test_two_shards_with_one_id_are_refused(tmp_path):
+    config = tmp_path / "c.yaml"
+    config.write_text(CONFIG.replace("[mug-hanging, mug-placing]", "[mug-hanging, mug-hanging]"))
+    run = experiment(config, tmp_path / "out")
+    assert run.returncode == 2
+    assert run.stderr == (f"placegrasp: error: {config}: two shards share the ID "
+                          "'mug-hanging.procedural.0': list each task, scene and setting once\n")
+    assert not (tmp_path / "out").exists()
