@@ -6,7 +6,6 @@
 #include <fstream>
 #include <set>
 #include <stdexcept>
-#include <thread>
 
 #include "core/io/atomic_file.h"
 #include "core/util/progress_bar.h"
@@ -45,6 +44,14 @@ std::vector<std::string> UniqueShards(const ShardedExperiment& experiment) {
   return ids;
 }
 
+// Runs shard `id` and writes its file with the shard's wall time.
+void RunAndWrite(const ShardedExperiment& experiment, const ShardStore& store,
+                 const std::string& id, ProgressBar& log) {
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json result = experiment.RunShard(id, log);
+  store.Write(id, result, SecondsSince(start));
+}
+
 }  // namespace
 
 std::vector<std::string> ListShards(const ShardedExperiment& experiment,
@@ -73,9 +80,7 @@ bool RunOneShard(const ShardedExperiment& experiment, const std::string& id,
     return false;
   }
   ProgressBar log(id, 0, false);
-  const auto start = std::chrono::steady_clock::now();
-  const nlohmann::json result = experiment.RunShard(id, log);
-  store.Write(id, result, SecondsSince(start));
+  RunAndWrite(experiment, store, id, log);
   return true;
 }
 
@@ -151,8 +156,7 @@ std::vector<std::string> RunAllShards(const ShardedExperiment& experiment,
     const ShardStore store = StoreOf(experiment, options);
     for (const std::string& id : pending) {
       try {
-        const auto start = std::chrono::steady_clock::now();
-        store.Write(id, experiment.RunShard(id, bar), SecondsSince(start));
+        RunAndWrite(experiment, store, id, bar);
       } catch (const std::exception& e) {
         failures.push_back(id + ": " + e.what());
         bar.Print("shard %s failed: %s\n", id.c_str(), e.what());
