@@ -92,9 +92,13 @@ TEST(OutputFiles, RemovePendingTemporariesLeavesCommittedFiles) {
   committed.Commit();
   OutputFiles pending;
   pending.AddText(dir.File("b.txt"), "beta");
-  ASSERT_TRUE(std::filesystem::exists(dir.File("b.txt") + ".tmp." + std::to_string(getpid())));
+  char host[64] = {};
+  ::gethostname(host, sizeof host - 1);
+  const std::string temporary =
+      dir.File("b.txt") + ".tmp." + host + "." + std::to_string(::getpid());
+  ASSERT_TRUE(std::filesystem::exists(temporary));
   RemovePendingTemporaries();
-  EXPECT_FALSE(std::filesystem::exists(dir.File("b.txt") + ".tmp." + std::to_string(getpid())));
+  EXPECT_FALSE(std::filesystem::exists(temporary));
   EXPECT_EQ(Read(dir.File("a.txt")), "alpha");
 }
 
