@@ -11,6 +11,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/util/host_name.h"
+
 namespace placegrasp {
 namespace {
 
@@ -85,9 +87,7 @@ OutputFiles::~OutputFiles() {
 
 void OutputFiles::Add(const std::string& path, const FileWriter& write) {
   // The host too: processes on two machines writing to shared storage may share a PID.
-  char host[64] = {};
-  ::gethostname(host, sizeof host - 1);
-  const std::string temporary = path + ".tmp." + host + "." + std::to_string(::getpid());
+  const std::string temporary = path + ".tmp." + HostName() + "." + std::to_string(::getpid());
   const int slot = Register(temporary);  // before the first byte, so a signal removes it
   try {
     write(temporary);

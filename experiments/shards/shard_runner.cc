@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -52,47 +53,22 @@ void RunAndWrite(const ShardedExperiment& experiment, const ShardStore& store,
   store.Write(id, result, SecondsSince(start));
 }
 
-}  // namespace
-
-std::vector<std::string> ListShards(const ShardedExperiment& experiment,
-                                    const ShardRunOptions& options, bool pending_only) {
-  const ShardStore store = StoreOf(experiment, options);
-  std::vector<std::string> ids = UniqueShards(experiment);
-  store.Check(ids);
-  if (pending_only) {
-    ids.erase(std::remove_if(ids.begin(), ids.end(),
-                             [&store](const std::string& id) { return store.Done(id); }),
-              ids.end());
-  }
-  return ids;
-}
-
-bool RunOneShard(const ShardedExperiment& experiment, const std::string& id,
-                 const ShardRunOptions& options) {
-  const std::vector<std::string> ids = UniqueShards(experiment);
-  if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
-    throw std::invalid_argument("--shard: '" + id + "' is not a shard of " +
-                                experiment.inputs().front() + " (--list-shards lists them)");
-  }
-  const ShardStore store = StoreOf(experiment, options);
-  if (store.Done(id)) {
-    (void)store.Read(id);  // refuses a stale file
-    return false;
-  }
-  ProgressBar log(id, 0, false);
-  RunAndWrite(experiment, store, id, log);
-  return true;
-}
-
-std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
-                                     const ShardRunOptions& options) {
-  const ShardStore store = StoreOf(experiment, options);
-  const std::vector<std::string> ids = UniqueShards(experiment);
-  store.Check(ids);
+// The IDs of `ids` that have no file among `files`.
+std::vector<std::string> Missing(const std::vector<std::string>& ids,
+                                 const std::map<std::string, nlohmann::json>& files) {
   std::vector<std::string> missing;
   for (const std::string& id : ids) {
-    if (!store.Done(id)) missing.push_back(id);
+    if (!files.count(id)) missing.push_back(id);
   }
+  return missing;
+}
+
+// The tables from every shard file of `ids` in `store`.
+std::vector<std::string> Merge(const ShardedExperiment& experiment, const ShardStore& store,
+                               const std::vector<std::string>& ids,
+                               const ShardRunOptions& options) {
+  std::map<std::string, nlohmann::json> files = store.ReadAll(ids);
+  const std::vector<std::string> missing = Missing(ids, files);
   if (!missing.empty()) {
     throw std::invalid_argument("--merge: " + std::to_string(missing.size()) + " of " +
                                 std::to_string(ids.size()) + " shards have no file in " +
@@ -103,7 +79,7 @@ std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
   std::set<std::string> hosts;
   double shard_seconds = 0;
   for (const std::string& id : ids) {
-    nlohmann::json file = store.Read(id);
+    nlohmann::json& file = files.at(id);
     hosts.insert(file["host"].get<std::string>());
     shard_seconds += file["seconds"].get<double>();
     results.push_back(std::move(file["result"]));
@@ -141,10 +117,42 @@ std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
   return names;
 }
 
+}  // namespace
+
+std::vector<std::string> ListShards(const ShardedExperiment& experiment,
+                                    const ShardRunOptions& options, bool pending_only) {
+  const std::vector<std::string> ids = UniqueShards(experiment);
+  const std::map<std::string, nlohmann::json> files = StoreOf(experiment, options).ReadAll(ids);
+  return pending_only ? Missing(ids, files) : ids;
+}
+
+bool RunOneShard(const ShardedExperiment& experiment, const std::string& id,
+                 const ShardRunOptions& options) {
+  const std::vector<std::string> ids = UniqueShards(experiment);
+  if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
+    throw std::invalid_argument("--shard: '" + id + "' is not a shard of " +
+                                experiment.inputs().front() + " (--list-shards lists them)");
+  }
+  const ShardStore store = StoreOf(experiment, options);
+  if (store.Done(id)) {
+    (void)store.Read(id);  // refuses a stale file
+    return false;
+  }
+  ProgressBar log(id, 0, false);
+  RunAndWrite(experiment, store, id, log);
+  return true;
+}
+
+std::vector<std::string> MergeShards(const ShardedExperiment& experiment,
+                                     const ShardRunOptions& options) {
+  return Merge(experiment, StoreOf(experiment, options), UniqueShards(experiment), options);
+}
+
 std::vector<std::string> RunAllShards(const ShardedExperiment& experiment,
                                       const ShardRunOptions& options) {
   const std::vector<std::string> all = UniqueShards(experiment);
-  const std::vector<std::string> pending = ListShards(experiment, options, true);
+  const ShardStore store = StoreOf(experiment, options);
+  const std::vector<std::string> pending = Missing(all, store.ReadAll(all));
   ProgressBar bar(experiment.kind() + " (shards)", static_cast<long>(all.size()), options.progress);
   if (pending.size() < all.size()) {
     bar.Print("%zu of %zu shards are done already (%s/shards): skipping them\n",
@@ -153,7 +161,6 @@ std::vector<std::string> RunAllShards(const ShardedExperiment& experiment,
   }
   std::vector<std::string> failures;
   if (options.jobs <= 1) {
-    const ShardStore store = StoreOf(experiment, options);
     for (const std::string& id : pending) {
       try {
         RunAndWrite(experiment, store, id, bar);
@@ -189,7 +196,7 @@ std::vector<std::string> RunAllShards(const ShardedExperiment& experiment,
     for (const std::string& f : failures) text += "\n  " + f;
     throw std::runtime_error(text);
   }
-  return MergeShards(experiment, options);
+  return Merge(experiment, store, all, options);
 }
 
 }  // namespace placegrasp

@@ -20,7 +20,7 @@ struct ShardRunOptions {
 };
 
 /// The shard IDs, all or only those without a file yet. @throws std::invalid_argument when the
-/// shard folder holds a stale or foreign file (ShardStore::Check).
+/// shard folder holds a stale or foreign file (ShardStore::ReadAll).
 std::vector<std::string> ListShards(const ShardedExperiment& experiment,
                                     const ShardRunOptions& options, bool pending_only);
 

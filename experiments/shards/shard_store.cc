@@ -1,7 +1,5 @@
 #include "experiments/shards/shard_store.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +9,7 @@
 #include <thread>
 
 #include "core/io/atomic_file.h"
+#include "core/util/host_name.h"
 
 namespace placegrasp {
 namespace {
@@ -21,11 +20,6 @@ std::string ReadText(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument("cannot read " + what + " '" + path + "'");
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-std::string HostName() {
-  char name[256] = {};
-  return ::gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
 }
 
 }  // namespace
@@ -79,8 +73,10 @@ void ShardStore::CheckFile(const std::string& path, const nlohmann::json& file) 
                               "commit and config that wrote it");
 }
 
-void ShardStore::Check(const std::vector<std::string>& ids) const {
-  if (!std::filesystem::is_directory(directory_)) return;
+std::map<std::string, nlohmann::json> ShardStore::ReadAll(
+    const std::vector<std::string>& ids) const {
+  std::map<std::string, nlohmann::json> files;
+  if (!std::filesystem::is_directory(directory_)) return files;
   std::vector<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator(directory_)) {
     if (entry.is_regular_file() && entry.path().extension() == ".json") {
@@ -90,13 +86,15 @@ void ShardStore::Check(const std::vector<std::string>& ids) const {
   std::sort(names.begin(), names.end());
   for (const std::string& path : names) {
     const std::string id = std::filesystem::path(path).stem().string();
-    (void)Read(id);  // refuses a broken or stale file
+    nlohmann::json file = Read(id);  // refuses a broken or stale file
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
       throw std::invalid_argument(path +
                                   ": not a shard of this config (its shards are listed by "
                                   "--list-shards): remove it, or choose another --out");
     }
+    files.emplace(id, std::move(file));
   }
+  return files;
 }
 
 void ShardStore::Write(const std::string& id, const nlohmann::json& result, double seconds) const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ std::string ConfigHash(const std::string& kind, const std::vector<std::string>& 
 /// The shard files of one run: DIR/shards/ID.json, each written atomically with the kind, the
 /// commit and the config hash of the run that wrote it, the host, its hardware threads and the
 /// shard's wall time.
-/// Every file in DIR/shards must belong to this run: Check() refuses a stale or foreign one
+/// Every file in DIR/shards must belong to this run: ReadAll() refuses a stale or foreign one
 /// with a sentence naming it, what wrote it and what to do.
 class ShardStore {
  public:
@@ -27,13 +28,15 @@ class ShardStore {
 
   /// Whether shard `id` has its file.
   bool Done(const std::string& id) const;
-  /// Refuses every file in the shard folder written by another commit, config or experiment,
-  /// or not a shard of `ids` at all. @throws std::invalid_argument.
-  void Check(const std::vector<std::string>& ids) const;
+  /// Every shard file in the folder, by ID, each read as Read() does. Refuses a file written by
+  /// another commit, config or experiment, or not a shard of `ids` at all.
+  /// @throws std::invalid_argument.
+  std::map<std::string, nlohmann::json> ReadAll(const std::vector<std::string>& ids) const;
   /// Writes shard `id`'s file atomically (creating the folder).
   void Write(const std::string& id, const nlohmann::json& result, double seconds) const;
-  /// The whole file of shard `id` (its "result", "seconds", "host", ...), checked as Check()
-  /// does. @throws std::invalid_argument when it is missing, unreadable or stale.
+  /// The whole file of shard `id` (its "result", "seconds", "host", ...), checked for its
+  /// format, kind, commit and config hash. @throws std::invalid_argument when it is missing,
+  /// unreadable or stale.
   nlohmann::json Read(const std::string& id) const;
 
  private:

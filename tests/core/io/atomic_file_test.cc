@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/util/host_name.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -92,10 +93,8 @@ TEST(OutputFiles, RemovePendingTemporariesLeavesCommittedFiles) {
   committed.Commit();
   OutputFiles pending;
   pending.AddText(dir.File("b.txt"), "beta");
-  char host[64] = {};
-  ::gethostname(host, sizeof host - 1);
   const std::string temporary =
-      dir.File("b.txt") + ".tmp." + host + "." + std::to_string(::getpid());
+      dir.File("b.txt") + ".tmp." + HostName() + "." + std::to_string(::getpid());
   ASSERT_TRUE(std::filesystem::exists(temporary));
   RemovePendingTemporaries();
   EXPECT_FALSE(std::filesystem::exists(temporary));

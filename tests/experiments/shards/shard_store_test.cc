@@ -41,17 +41,17 @@ TEST(ShardStore, WritesReadsAndRefusesWhatAnotherRunWrote) {
   test::TemporaryDirectory dir;
   const ShardStore store(dir.File("out"), "paper_tables", "abc", "0123");
   EXPECT_FALSE(store.Done("a.0"));
-  store.Check({"a.0"});  // no folder yet
+  EXPECT_TRUE(store.ReadAll({"a.0"}).empty());  // no folder yet
   store.Write("a.0", {{"rows", "x,1\n"}}, 1.5);
   ASSERT_TRUE(store.Done("a.0"));
   const nlohmann::json file = store.Read("a.0");
   EXPECT_EQ(file["result"]["rows"], "x,1\n");
   EXPECT_EQ(file["seconds"], 1.5);
   EXPECT_EQ(file["commit"], "abc");
-  store.Check({"a.0", "a.1"});
+  EXPECT_EQ(store.ReadAll({"a.0", "a.1"}).size(), 1u);
 
   const auto refusal = [&](const ShardStore& other) {
-    return ErrorOf([&] { other.Check({"a.0"}); });
+    return ErrorOf([&] { other.ReadAll({"a.0"}); });
   };
   EXPECT_NE(refusal(ShardStore(dir.File("out"), "paper_tables", "def", "0123"))
                 .find("stale shard: it was written by commit abc, and this run is commit def"),
@@ -62,12 +62,12 @@ TEST(ShardStore, WritesReadsAndRefusesWhatAnotherRunWrote) {
   EXPECT_NE(refusal(ShardStore(dir.File("out"), "sweep", "abc", "0123"))
                 .find("it belongs to a paper_tables run, and this run is sweep"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] { store.Check({"b.0"}); }).find("a.0.json: not a shard of this config"),
+  EXPECT_NE(ErrorOf([&] { store.ReadAll({"b.0"}); }).find("a.0.json: not a shard of this config"),
             std::string::npos);
 
   std::ofstream(dir.File("out/shards/a.1.json")) << "{\"rows\":";
   EXPECT_NE(ErrorOf([&] {
-              store.Check({"a.0", "a.1"});
+              store.ReadAll({"a.0", "a.1"});
             }).find("a.1.json: not a shard file"),
             std::string::npos);
   std::ofstream(dir.File("out/shards/a.1.json")) << "{\"shard\": \"a.1\"}";
