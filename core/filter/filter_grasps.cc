@@ -10,17 +10,16 @@
 namespace placegrasp {
 namespace {
 
-GraspDecision DecideGrasp(const Grasp& grasp, const Eigen::Isometry3d& X_WO0,
-                          const ClearanceChecker& checker, const PlacementSearch& search,
-                          const MotionChecker* motions) {
+// The pick part of a decision, on a prepared gripper: kOk when it clears.
+GraspDecision DecidePick(const Grasp& grasp, const ClearanceChecker& checker,
+                         const PreparedGripper& gripper, const MotionChecker* motions) {
   GraspDecision decision;
-  const PreparedGripper gripper = checker.Prepare(grasp.width);
+  decision.verdict = GraspVerdict::kOk;
   decision.pick_clearance = checker.Clearance(gripper, grasp.X_WG, &decision.pick_queries);
   if (decision.pick_clearance < checker.d_safe()) {
     decision.verdict = GraspVerdict::kPickCollision;
     return decision;
   }
-  std::optional<PreparedGripper> released;
   if (motions) {
     decision.approach = motions->Approach(gripper, grasp.X_WG);
     decision.pick_queries += decision.approach->queries;
@@ -30,12 +29,19 @@ GraspDecision DecideGrasp(const Grasp& grasp, const Eigen::Isometry3d& X_WO0,
     }
     decision.lift = motions->Lift(gripper, grasp.X_WG);
     decision.pick_queries += decision.lift->queries;
-    if (!decision.lift->clear) {
-      decision.verdict = GraspVerdict::kLiftCollision;
-      return decision;
-    }
-    released = motions->Released(grasp.width);
+    if (!decision.lift->clear) decision.verdict = GraspVerdict::kLiftCollision;
   }
+  return decision;
+}
+
+GraspDecision DecideGrasp(const Grasp& grasp, const Eigen::Isometry3d& X_WO0,
+                          const ClearanceChecker& checker, const PlacementSearch& search,
+                          const MotionChecker* motions) {
+  const PreparedGripper gripper = checker.Prepare(grasp.width);
+  GraspDecision decision = DecidePick(grasp, checker, gripper, motions);
+  if (decision.verdict != GraspVerdict::kOk) return decision;
+  std::optional<PreparedGripper> released;
+  if (motions) released = motions->Released(grasp.width);
   const auto start = std::chrono::steady_clock::now();
   decision.search = search.Search(
       PickedGrasp{grasp, X_WO0, checker, gripper, motions, released ? &*released : nullptr});
@@ -54,6 +60,11 @@ GraspDecision DecideGrasp(const Grasp& grasp, const Eigen::Isometry3d& X_WO0,
 }
 
 }  // namespace
+
+GraspDecision DecidePick(const Grasp& grasp, const ClearanceChecker& checker,
+                         const MotionChecker* motions) {
+  return DecidePick(grasp, checker, checker.Prepare(grasp.width), motions);
+}
 
 std::vector<long> FilterResult::VerdictCounts() const {
   std::vector<long> counts(std::size(kGraspVerdictNames), 0);

@@ -66,6 +66,12 @@ FilterResult FilterGrasps(const std::vector<Grasp>& grasps, const Eigen::Isometr
                           const ClearanceChecker& checker, const PlacementSearch& search,
                           const MotionChecker* motions = nullptr, ProgressBar* progress = nullptr);
 
+/// Eq. 1c alone (the paper's Vanilla: "only considering the picking condition"): the pick
+/// clearance at g0 and, with `motions`, the approach and the lift. The verdict is kOk when they
+/// clear; nothing is searched.
+GraspDecision DecidePick(const Grasp& grasp, const ClearanceChecker& checker,
+                         const MotionChecker* motions = nullptr);
+
 /// Eq. 1a: the index of the feasible grasp of largest quality, ties to the lower index; −1 when
 /// none is feasible.
 int SelectMaxQuality(const std::vector<Grasp>& grasps, const std::vector<GraspDecision>& decisions);

@@ -1,5 +1,6 @@
 #include "core/geometry/triangle_mesh.h"
 
+#include <cmath>
 #include <map>
 #include <tuple>
 
@@ -28,6 +29,24 @@ double TriangleMesh::Area() const {
   double area = 0;
   for (int f = 0; f < static_cast<int>(faces.size()); ++f) area += FaceArea(f);
   return area;
+}
+
+Eigen::Vector3d TriangleMesh::CentreOfMass() const {
+  double volume = 0, area = 0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero(), area_moment = Eigen::Vector3d::Zero();
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+    const Eigen::Vector3d &a = vertices[faces[f][0]], &b = vertices[faces[f][1]],
+                          &c = vertices[faces[f][2]];
+    const double v = a.dot(b.cross(c)) / 6;  // the signed tetrahedron with the origin
+    volume += v;
+    moment += v * (a + b + c) / 4;
+    area += FaceArea(f);
+    area_moment += FaceArea(f) * (a + b + c) / 3;
+  }
+  // Relative to the mesh's size, so a millimetre-scale mesh is not taken as flat.
+  const double extent = Bounds().sizes().maxCoeff();
+  if (std::abs(volume) > 1e-9 * extent * extent * extent) return moment / volume;
+  return area > 0 ? Eigen::Vector3d(area_moment / area) : Eigen::Vector3d::Zero();
 }
 
 void TriangleMesh::Append(const TriangleMesh& other) {

@@ -15,6 +15,9 @@ struct TriangleMesh {
   bool empty() const { return faces.empty(); }
   Eigen::AlignedBox3d Bounds() const;
   double Area() const;
+  /// The centre of mass at uniform density (divergence theorem over the faces); the area
+  /// centroid when the enclosed volume is zero (an open or flat mesh).
+  Eigen::Vector3d CentreOfMass() const;
   Eigen::Vector3d FaceNormal(int face) const;  ///< unit; zero for a degenerate face
   double FaceArea(int face) const;
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/grasps/antipodal_check.h"
+#include "core/grasps/grasp_quality.h"
 #include "core/sdf/mesh_sdf.h"
 
 namespace placegrasp {
@@ -48,6 +49,7 @@ std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen
     cumulative_area.push_back(total += mesh.FaceArea(f));
   }
   const double cos_cone = std::cos(std::atan(options.friction));
+  const AntipodalQuality quality_of(mesh, options.friction);
   AntipodalCheckOptions check;
   check.friction = options.friction;
   std::mt19937_64 rng(options.seed);
@@ -95,8 +97,7 @@ std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen
         // without the fingertips running into the body.
         const double depth = 0.4 * geometry.finger_length * uniform(rng);
         X_OG.translation() = 0.5 * (p + hit->point) - depth * z;
-        const double quality = (alignment - cos_cone) / (1 - cos_cone);
-        candidates.push_back({X_OG, width, std::clamp(quality, 0.0, 1.0)});
+        candidates.push_back({X_OG, width, quality_of(alignment, p, hit->point)});
       }
     }
     std::vector<char> accepted(candidates.size(), 0);

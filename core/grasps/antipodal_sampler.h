@@ -30,8 +30,9 @@ struct AntipodalOptions {
 /// friction cone, approach directions about the axis p→q, a random grasp depth (contacts between
 /// the TCP and 80% of the way to the fingertips); kept when the whole gripper passes
 /// CheckAntipodal (no penetration, both pads first touch within the friction cone) and does not
-/// reach under the support (AntipodalOptions::reject_below_support). Quality is q's friction-cone
-/// alignment mapped to [0, 1]. The same seed gives the same grasps. Returns fewer
+/// reach under the support (AntipodalOptions::reject_below_support). Quality is AntipodalQuality:
+/// q's friction-cone alignment and the grasp axis's distance from the centre of mass. The same
+/// seed gives the same grasps. Returns fewer
 /// than `count` when the object offers fewer (attempts are capped).
 std::vector<Grasp> SampleAntipodalGrasps(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X_WO0,
                                          const GripperGeometry& gripper,

@@ -1,6 +1,8 @@
 #include "experiments/evaluation/clearance_oracle.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 
@@ -115,6 +117,28 @@ PlaceTruth ClearanceOracle::Place(const Grasp& grasp) const {
     return truth;
   }
   return truth;
+}
+
+std::vector<int> ClearanceOracle::AchievingPlacements(const Grasp& grasp, int count) const {
+  const size_t n = placements_.size();
+  if (count < 1 || n == 0) return {};
+  size_t stride = std::max<size_t>(1, static_cast<size_t>(0.618 * n));
+  while (std::gcd(stride, n) != 1) ++stride;
+  const HeldGrasp held(scenario_.scene.object.X_WO0, grasp.X_WG);
+  std::vector<std::pair<double, int>> found;  // (−clearance, index)
+  for (size_t k = 0, i = 0; k < n && found.size() < 4 * static_cast<size_t>(count);
+       ++k, i = (i + stride) % n) {
+    const Eigen::Isometry3d X_WGf = held.GripperAt(placements_[i].X_WOf);
+    if (environment_.GripperCollides(gripper_, grasp.width, X_WGf)) continue;
+    if (!ObjectFits(static_cast<int>(i)) || !GripperApproachFree(grasp, X_WGf)) continue;
+    found.emplace_back(-environment_.Distance(gripper_, grasp.width, X_WGf), static_cast<int>(i));
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<int> best;
+  for (size_t k = 0; k < found.size() && static_cast<int>(k) < count; ++k) {
+    best.push_back(found[k].second);
+  }
+  return best;
 }
 
 int ClearanceOracle::NoiseSuccesses(const PlaceTruth& truth, double sigma_translation,

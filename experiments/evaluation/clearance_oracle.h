@@ -64,6 +64,11 @@ class ClearanceOracle {
 
   PickTruth Pick(const Grasp& grasp) const;
   PlaceTruth Place(const Grasp& grasp) const;
+  /// Up to `count` achieving placements of the grasp (indices into placements()), the gripper's
+  /// best clearance at g_f first: the first 4·count that achieve in a walk over the placements
+  /// in a stride coprime to their number (so they spread over the set), ranked by FCL's
+  /// exact distance. Empty when none achieves.
+  std::vector<int> AchievingPlacements(const Grasp& grasp, int count) const;
   /// For an achievable grasp: how many of `draws` in-hand errors (the object at x_f·δ, δ a
   /// translation of σ_translation per axis and a rotation vector of σ_rotation per axis in the
   /// object frame) leave the object and its last leg free at the achieving placement.

@@ -5,6 +5,7 @@
 #include "core/io/yaml_reader.h"
 #include "core/util/enum_names.h"
 #include "experiments/runners/paper_experiment.h"
+#include "experiments/runners/paper_trials.h"
 #include "experiments/runners/sensing_experiment.h"
 #include "experiments/runners/solver_experiment.h"
 #include "experiments/shards/shard_runner.h"
@@ -12,9 +13,10 @@
 namespace placegrasp {
 namespace {
 
-enum class ExperimentKind { kPaperTables, kSolverComparison, kSensing };
+enum class ExperimentKind { kPaperTables, kPaperTrials, kSolverComparison, kSensing };
 constexpr EnumName<ExperimentKind> kExperimentKindNames[] = {
     {ExperimentKind::kPaperTables, "paper_tables"},
+    {ExperimentKind::kPaperTrials, "paper_trials"},
     {ExperimentKind::kSolverComparison, "solver_comparison"},
     {ExperimentKind::kSensing, "sensing"}};
 
@@ -37,6 +39,9 @@ std::unique_ptr<ShardedExperiment> LoadExperiment(const std::string& config, boo
       const PaperExperimentConfig paper = LoadPaperExperimentConfig(config);
       return sweep ? SweepExperiment(paper) : PaperExperiment(paper);
     }
+    case ExperimentKind::kPaperTrials:
+      if (!sweep) return PaperTrialsExperiment(LoadPaperExperimentConfig(config));
+      break;
     case ExperimentKind::kSensing:
       if (!sweep) return SensingExperiment(LoadSensingExperimentConfig(config));
       break;

@@ -1,6 +1,8 @@
 #include "experiments/runners/paper_config.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -32,16 +34,88 @@ std::vector<std::string> ReadNames(const YamlReader& in, const YAML::Node& node,
   return names;
 }
 
+PoseError ReadPoseError(const YamlReader& in, const YAML::Node& node, const std::string& key,
+                        PoseError error) {
+  in.ExpectMap(node, key, {"sigma_translation", "sigma_rotation"});
+  if (node["sigma_translation"]) {
+    error.sigma_translation = in.NonNegative(node["sigma_translation"], key + ".sigma_translation");
+  }
+  if (node["sigma_rotation"]) {
+    error.sigma_rotation = in.NonNegative(node["sigma_rotation"], key + ".sigma_rotation");
+  }
+  return error;
+}
+
+void ReadTrials(const YamlReader& in, const YAML::Node& t, TrialProtocol* p) {
+  in.ExpectMap(t, "trials",
+               {"grasp_seeds", "placements", "perception", "object_error", "target_error",
+                "sensing", "in_hand_noise", "bootstrap"});
+  if (t["grasp_seeds"]) p->grasp_seeds = in.Integer(t["grasp_seeds"], "trials.grasp_seeds", 1, 100);
+  if (t["placements"]) p->placements = in.Integer(t["placements"], "trials.placements", 1, 100);
+  if (t["perception"]) {
+    std::vector<std::string> names;
+    for (const auto& entry : kPerceptionNames) names.push_back(entry.name);
+    p->perception.clear();
+    for (const std::string& name :
+         ReadNames(in, t["perception"], "trials.perception", names, "perception")) {
+      p->perception.push_back(*FindValue(kPerceptionNames, name));
+    }
+  }
+  if (t["object_error"]) {
+    p->settings.object =
+        ReadPoseError(in, t["object_error"], "trials.object_error", p->settings.object);
+  }
+  if (t["target_error"]) {
+    p->settings.target =
+        ReadPoseError(in, t["target_error"], "trials.target_error", p->settings.target);
+  }
+  if (const YAML::Node s = t["sensing"]) {
+    in.ExpectMap(s, "trials.sensing", {"cameras", "noise", "voxel"});
+    if (s["cameras"])
+      p->settings.sense.cameras = in.Integer(s["cameras"], "trials.sensing.cameras", 1, 16);
+    if (s["noise"])
+      p->settings.sense.noise.level = in.NonNegative(s["noise"], "trials.sensing.noise");
+    if (s["voxel"])
+      p->settings.sensing.tsdf.voxel = in.Positive(s["voxel"], "trials.sensing.voxel");
+  }
+  if (const YAML::Node n = t["in_hand_noise"]) {
+    in.ExpectMap(n, "trials.in_hand_noise", {"tasks", "sigma_translation"});
+    if (n["tasks"]) {
+      p->noise_tasks =
+          ReadNames(in, n["tasks"], "trials.in_hand_noise.tasks", PaperTaskNames(), "task");
+    }
+    if (const YAML::Node list = n["sigma_translation"]) {
+      const std::string key = "trials.in_hand_noise.sigma_translation";
+      if (!list.IsSequence() || list.size() == 0) in.Fail(list, key, "expected a non-empty list");
+      p->in_hand_noise.clear();
+      for (size_t i = 0; i < list.size(); ++i) {
+        p->in_hand_noise.push_back(in.NonNegative(list[i], key + "[" + std::to_string(i) + "]"));
+      }
+    }
+  }
+  if (const YAML::Node b = t["bootstrap"]) {
+    in.ExpectMap(b, "trials.bootstrap", {"resamples", "seed"});
+    if (b["resamples"])
+      p->resamples = in.Integer(b["resamples"], "trials.bootstrap.resamples", 1, 1000000);
+    if (b["seed"]) p->bootstrap_seed = in.Seed(b["seed"], "trials.bootstrap.seed");
+  }
+}
+
 PaperExperimentConfig ReadConfig(const YamlReader& in) {
   const YAML::Node& root = in.root();
   in.ExpectMap(root, "",
                {"experiment", "tasks", "meshes", "data", "real_hanging_scene", "scenarios", "seed",
                 "grasps", "top_k", "methods", "max_seconds", "ablation_tasks", "ablation_sets",
-                "oracle", "noise", "sweep"});
-  if (in.String(in.Required(root, "experiment", ""), "experiment") != "paper_tables") {
-    in.Fail(root["experiment"], "experiment", "must be paper_tables");
-  }
+                "oracle", "noise", "sweep", "trials"});
   PaperExperimentConfig c;
+  c.kind = in.String(in.Required(root, "experiment", ""), "experiment");
+  if (c.kind != "paper_tables" && c.kind != "paper_trials") {
+    in.Fail(root["experiment"], "experiment", "must be paper_tables or paper_trials");
+  }
+  if (root["trials"] && c.kind != "paper_trials") {
+    in.Fail(root["trials"], "trials", "belongs to `experiment: paper_trials`");
+  }
+  if (const YAML::Node t = root["trials"]) ReadTrials(in, t, &c.trials);
   c.path = in.file();
   c.methods = DefaultMethods();
   const std::vector<std::string> tasks = PaperTaskNames(), meshes = {"procedural", "real"};
@@ -127,6 +201,31 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
 }
 
 }  // namespace
+
+TrialProtocol::TrialProtocol() {
+  constexpr double kDegree = M_PI / 180;
+  settings.object = {0.002, kDegree};
+  settings.target = {0.002, kDegree};
+}
+
+std::vector<std::pair<std::string, std::string>> PaperVariants(const PaperExperimentConfig& c,
+                                                               nlohmann::json* skipped) {
+  std::vector<std::pair<std::string, std::string>> variants;
+  for (const std::string& meshes : c.meshes) {
+    if (meshes == "real") {
+      for (const std::string& file : {c.real.hanging_scene, c.real.data_dir + "/meshes"}) {
+        if (!std::filesystem::exists(file)) {
+          (*skipped)["real"] = "'" + file + "' does not exist";
+          std::fprintf(stderr, "skipping the real-mesh variants: '%s' does not exist\n",
+                       file.c_str());
+        }
+      }
+      if (skipped->contains("real")) continue;
+    }
+    for (const std::string& task : c.tasks) variants.emplace_back(task, meshes);
+  }
+  return variants;
+}
 
 PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path) {
   const YamlReader in(path, "experiment");

@@ -1,22 +1,45 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/util/enum_names.h"
 #include "experiments/evaluation/clearance_oracle.h"
+#include "experiments/fixtures/perceived_task.h"
 #include "experiments/fixtures/task_scenarios.h"
+#include "experiments/runners/method_runs.h"
+#include "sim/physics_settings.h"
 
 namespace placegrasp {
 
-/// The paper's baselines, which decide without a placement search: Vanilla (every candidate)
-/// and the rule-based stand-in for SODG (SodgFeasible). FindValue(kBaselineNames, method) tells
-/// a baseline from a placement method.
-enum class Baseline { kVanilla, kSodg };
-inline constexpr EnumName<Baseline> kBaselineNames[] = {{Baseline::kVanilla, "vanilla"},
-                                                        {Baseline::kSodg, "sodg"}};
+/// The paper's protocol on physics trials (`experiment: paper_trials`; README "The paper's
+/// protocol on trials"), its `trials:` block:
+///
+///   trials:
+///     grasp_seeds: 3          # candidate sets per scenario (the scenario's grasp seed + k)
+///     placements: 3           # K: the exact search's placements a candidate is tried at
+///     perception: [perfect, sensed]
+///     object_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}  # x0's estimate [m, rad]
+///     target_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}  # the target frame's
+///     sensing: {cameras: 2, noise: 1, voxel: 0.004}                     # the TSDF of `sensed`
+///     in_hand_noise: {tasks: [connector-insertion], sigma_translation: [0, 0.0005, 0.001, 0.002]}
+///     bootstrap: {resamples: 2000, seed: 1}
+struct TrialProtocol {
+  int grasp_seeds = 3;
+  int placements = 3;
+  std::vector<Perception> perception = {Perception::kPerfect, Perception::kSensed};
+  PerceptionSettings settings;  ///< defaults: ArTag-like 2 mm and 1°, two cameras, 4 mm TSDF
+  std::vector<std::string> noise_tasks = {"connector-insertion"};
+  std::vector<double> in_hand_noise = {0, 0.0005, 0.001, 0.002};  ///< x0's σ [m], alone
+  int resamples = 2000;
+  std::uint64_t bootstrap_seed = 1;
+  PhysicsSettings physics;
+  TrialProtocol();
+};
 
 /// The paper's experiment (experiments/configs/paper.yaml); every key is optional:
 ///
@@ -39,6 +62,7 @@ inline constexpr EnumName<Baseline> kBaselineNames[] = {{Baseline::kVanilla, "va
 ///           methods: [discrete, hybrid], meshes: [procedural]}
 struct PaperExperimentConfig {
   std::string path;
+  std::string kind = "paper_tables";  ///< or paper_trials
   std::vector<std::string> tasks = PaperTaskNames();
   std::vector<std::string> meshes = {"procedural"};
   RealMeshSources real;  ///< defaults: ../../../shared/data and ycb_mug_ndf_rack.yaml beside it
@@ -59,9 +83,15 @@ struct PaperExperimentConfig {
   std::vector<double> sweep_step_scales = {0.5, 1, 2};
   std::vector<std::string> sweep_methods = {"discrete", "hybrid"};
   std::vector<std::string> sweep_meshes = {"procedural"};
+  TrialProtocol trials;  ///< paper_trials only
 };
 
 /// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong" for anything wrong.
 PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path);
+
+/// The task × meshes combinations the config asks for; the real ones only when their files are
+/// there (else `skipped["real"]` says which file is missing, and a line on stderr says so).
+std::vector<std::pair<std::string, std::string>> PaperVariants(const PaperExperimentConfig& c,
+                                                               nlohmann::json* skipped);
 
 }  // namespace placegrasp

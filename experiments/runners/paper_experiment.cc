@@ -17,6 +17,7 @@
 #include "core/util/progress_bar.h"
 #include "core/util/wall_clock.h"
 #include "experiments/evaluation/paper_metrics.h"
+#include "experiments/runners/method_runs.h"
 #include "experiments/shards/sharded_experiment.h"
 #include "solvers/filter_request.h"
 #include "solvers/placement_methods.h"
@@ -38,27 +39,6 @@ struct ScenarioTruth {
   double seconds = 0;
 };
 
-// The task × meshes combinations the config asks for; the real ones only when their files are
-// there (else `skipped` says which file is missing, and a line says so).
-std::vector<std::pair<std::string, std::string>> Variants(const PaperExperimentConfig& c,
-                                                          nlohmann::json* skipped) {
-  std::vector<std::pair<std::string, std::string>> variants;
-  for (const std::string& meshes : c.meshes) {
-    if (meshes == "real") {
-      for (const std::string& file : {c.real.hanging_scene, c.real.data_dir + "/meshes"}) {
-        if (!std::filesystem::exists(file)) {
-          (*skipped)["real"] = "'" + file + "' does not exist";
-          std::fprintf(stderr, "skipping the real-mesh variants: '%s' does not exist\n",
-                       file.c_str());
-        }
-      }
-      if (skipped->contains("real")) continue;
-    }
-    for (const std::string& task : c.tasks) variants.emplace_back(task, meshes);
-  }
-  return variants;
-}
-
 ScenarioTruth GroundTruth(const std::string& task, const std::string& meshes, int index,
                           const PaperExperimentConfig& c) {
   const auto start = Clock::now();
@@ -79,44 +59,6 @@ ScenarioTruth GroundTruth(const std::string& task, const std::string& meshes, in
   });
   t.seconds = SecondsSince(start);
   return t;
-}
-
-struct MethodRun {
-  std::vector<char> feasible;
-  double seconds = 0;
-  std::string skipped;  ///< why the method did not run, or empty
-};
-
-// The method's feasibility of every candidate of `scene` (whose placing set may be any kind).
-// `prepared` is the scene's PrepareFilter over the candidates, shared by the methods (its grid
-// build is not in their times).
-MethodRun RunMethod(const std::string& method, const std::string& task, const Scene& scene,
-                    const FilterRun& prepared, double max_seconds) {
-  const std::vector<Grasp>& grasps = prepared.grasps;
-  MethodRun run;
-  const auto start = Clock::now();
-  run.feasible.assign(grasps.size(), 0);
-  if (const auto baseline = FindValue(kBaselineNames, method)) {
-    for (size_t i = 0; i < grasps.size(); ++i) {
-      run.feasible[i] = *baseline == Baseline::kVanilla || SodgFeasible(task, grasps[i].part);
-    }
-    run.seconds = SecondsSince(start);
-    return run;
-  }
-  run.skipped = UnavailableReason(method);
-  if (!run.skipped.empty()) return run;
-  if (KindOf(method) == MethodKind::kContinuous && !scene.placing_set.parametrised()) {
-    run.skipped = "a continuous solver needs a parametrised placing set";
-    return run;
-  }
-  MethodSettings settings;
-  settings.solver.max_seconds = max_seconds;
-  const auto search = MakePlacementSearch(method, scene, prepared, settings);
-  const FilterResult result =
-      FilterGrasps(grasps, scene.object.X_WO0, *prepared.checker, *search, prepared.motions.get());
-  for (size_t i = 0; i < grasps.size(); ++i) run.feasible[i] = result.decisions[i].feasible();
-  run.seconds = SecondsSince(start);
-  return run;
 }
 
 std::string Rate(long hits, long total) {
@@ -188,7 +130,7 @@ class ScenarioShards : public ShardedExperiment {
     PaperExperimentConfig chosen = c_;
     if (sweep) chosen.meshes = c_.sweep_meshes;
     meshes_ = chosen.meshes;
-    for (const auto& [task, kind] : Variants(chosen, &skipped_)) {
+    for (const auto& [task, kind] : PaperVariants(chosen, &skipped_)) {
       for (int index = 0; index < c_.scenarios; ++index) units_.push_back({task, kind, index});
     }
   }
@@ -500,12 +442,6 @@ MergedTables Sweep::Merge(const std::vector<nlohmann::json>& results) const {
 }
 
 }  // namespace
-
-bool SodgFeasible(const std::string& task, const std::string& part) {
-  if (task == "mug-hanging") return part != "handle";
-  if (task == "mug-placing") return part != "body";
-  return part == "top";
-}
 
 std::unique_ptr<ShardedExperiment> PaperExperiment(const PaperExperimentConfig& config) {
   return std::make_unique<PaperTables>(config);

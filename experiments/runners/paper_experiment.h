@@ -9,11 +9,6 @@
 
 namespace placegrasp {
 
-/// Whether `method` calls the grasp feasible by the rule-based stand-in for SODG (the paper's
-/// semantic rules): hanging needs a grasp off the handle, placing one off the body, insertion a
-/// top-down one.
-bool SodgFeasible(const std::string& task, const std::string& part);
-
 /// Tables I–III of the paper, measured, as shards of task × meshes × scenario: per scenario,
 /// the ground truth of every candidate (ClearanceOracle), every method's feasibility and
 /// executed top-k, and the ablation over placing sets. Its tables: success.csv (Table I: task

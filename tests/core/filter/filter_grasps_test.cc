@@ -92,6 +92,18 @@ TEST_F(HandMadeTask, KnownVerdictsInEveryModeAndField) {
   }
 }
 
+// Vanilla's check (Eq. 1c alone): A, whose placements all fail, still picks; C does not.
+TEST_F(HandMadeTask, ThePickCheckAloneIgnoresThePlacements) {
+  const FilterResult r = Run(ClearanceMode::kConservative, false, false);
+  for (size_t i = 0; i < grasps_.size(); ++i) {
+    const GraspDecision pick = DecidePick(grasps_[i], *checker_);
+    EXPECT_EQ(pick.feasible(), i != 2) << i;
+    EXPECT_FALSE(pick.searched);
+    EXPECT_EQ(pick.pick_clearance, r.decisions[i].pick_clearance);
+  }
+  EXPECT_EQ(DecidePick(grasps_[2], *checker_).verdict, GraspVerdict::kPickCollision);
+}
+
 TEST_F(HandMadeTask, AllPlacementsCountsTheFeasibleInterval) {
   const FilterResult r = Run(ClearanceMode::kNominal, false, true);
   // Samples θ = −0.2 + 0.005 k; feasible for θ ≥ 0.0675 → k ≥ 54, of 81 samples: 27.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/geometry/procedural_meshes.h"
 #include "core/sdf/mesh_sdf.h"
 #include "test_utilities/scene_builders.h"
@@ -43,17 +45,22 @@ TEST(AntipodalSampler, GraspsABoxAcrossItsGraspableWidth) {
   ASSERT_EQ(grasps.size(), 40u);
   const MeshSdf sdf(box.Transformed(X_WO0), "box");
   const GripperModel model(gripper, 0.002);
+  double lowest = 1, highest = 0;
   for (const Grasp& g : grasps) {
     EXPECT_NEAR(g.width, 0.03 + 2 * options.finger_margin, 1e-9);
     EXPECT_LE(g.width, gripper.max_opening);
     EXPECT_NEAR(std::abs(g.X_WG.linear().col(1).y()), 1.0, 1e-9);  // closing axis along y
-    EXPECT_NEAR(g.quality, 1.0, 1e-9);                             // parallel faces
+    // Parallel faces: full alignment; the centring varies with the contacts' place.
+    EXPECT_GE(g.quality, 0.5);
+    EXPECT_LE(g.quality, 1.0);
+    lowest = std::min(lowest, g.quality), highest = std::max(highest, g.quality);
     EXPECT_NEAR(g.X_WG.linear().col(2).dot(g.X_WG.linear().col(1)), 0.0, 1e-12);
     for (const auto& p : model.SurfaceSamples(g.width)) {
       ASSERT_GE(sdf.Distance(g.X_WG * p), -1e-4);
     }
     EXPECT_EQ(g.source, "antipodal");
   }
+  EXPECT_GT(highest - lowest, 0.05);  // Eq. 1a has something to choose by
 }
 
 TEST(AntipodalSampler, ObjectsWiderThanTheOpeningGetNoGrasps) {

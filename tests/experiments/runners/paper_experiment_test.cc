@@ -43,6 +43,26 @@ TEST(PaperExperimentConfig, DefaultsAndEveryKey) {
       LoadPaperExperimentConfig(WriteConfig("paper_config_min.yaml", "experiment: paper_tables\n"));
   EXPECT_EQ(d.tasks.size(), 3u);
   EXPECT_EQ(d.methods.front(), "vanilla");
+  const PaperExperimentConfig t = LoadPaperExperimentConfig(WriteConfig(
+      "paper_trials_config.yaml",
+      "experiment: paper_trials\ntrials:\n  grasp_seeds: 2\n  placements: 4\n"
+      "  perception: [sensed]\n  object_error: {sigma_translation: 0.001}\n"
+      "  target_error: {sigma_rotation: 0.03}\n  sensing: {cameras: 3, noise: 0, voxel: 0.005}\n"
+      "  in_hand_noise: {tasks: [mug-placing], sigma_translation: [0, 0.001]}\n"
+      "  bootstrap: {resamples: 100, seed: 9}\n"));
+  EXPECT_EQ(t.kind, "paper_trials");
+  EXPECT_EQ(t.trials.grasp_seeds, 2);
+  EXPECT_EQ(t.trials.placements, 4);
+  EXPECT_EQ(t.trials.perception, std::vector<Perception>{Perception::kSensed});
+  EXPECT_EQ(t.trials.settings.object.sigma_translation, 0.001);
+  EXPECT_NEAR(t.trials.settings.object.sigma_rotation, M_PI / 180, 1e-15);  // the default
+  EXPECT_EQ(t.trials.settings.target.sigma_rotation, 0.03);
+  EXPECT_EQ(t.trials.settings.sense.cameras, 3);
+  EXPECT_EQ(t.trials.settings.sensing.tsdf.voxel, 0.005);
+  EXPECT_EQ(t.trials.noise_tasks, std::vector<std::string>{"mug-placing"});
+  EXPECT_EQ(t.trials.in_hand_noise, (std::vector<double>{0, 0.001}));
+  EXPECT_EQ(t.trials.resamples, 100);
+  EXPECT_EQ(t.trials.bootstrap_seed, 9u);
 }
 
 TEST(PaperExperimentConfig, MalformedConfigsNameLineAndKey) {
@@ -56,12 +76,25 @@ TEST(PaperExperimentConfig, MalformedConfigsNameLineAndKey) {
   EXPECT_EQ(ErrorOf("experiment: paper_tables\nscenarios: 0\n"),
             "2: scenarios: expected a whole number in [1, 1000], got 0");
   EXPECT_EQ(ErrorOf("experiment: paper_tables\nablation_sets: [LR]\n"),
-            "2: ablation_sets: unknown placing set 'LR'; use L, R, LxR or demo");
+            "2: ablation_sets: unknown placing set 'LR'; use L, R, LxR, demo or ndf");
   EXPECT_EQ(ErrorOf("experiment: paper_tables\noracle: {refinement: 0.5}\n"),
             "2: oracle: oracle refinement must be 1 or more");
   EXPECT_EQ(ErrorOf("experiment: paper_tables\nsweep: {d_safe: [-1]}\n"),
             "2: sweep.d_safe[0]: must be a non-negative length in metres, got -1");
-  EXPECT_EQ(ErrorOf("experiment: solver_comparison\n"), "1: experiment: must be paper_tables");
+  EXPECT_EQ(ErrorOf("experiment: solver_comparison\n"),
+            "1: experiment: must be paper_tables or paper_trials");
+  // The protocol on trials: its block, only there, and each key checked.
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\ntrials: {placements: 2}\n"),
+            "2: trials: belongs to `experiment: paper_trials`");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ntrials: {perception: [xray]}\n"),
+            "2: trials.perception: unknown perception 'xray'; use perfect or sensed");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ntrials:\n  placements: 0\n"),
+            "3: trials.placements: expected a whole number in [1, 100], got 0");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ntrials:\n  object_error: {sigma_rotation: -1}\n"),
+            "3: trials.object_error.sigma_rotation: must be ≥ 0, got -1");
+  EXPECT_EQ(
+      ErrorOf("experiment: paper_trials\ntrials:\n  in_hand_noise: {sigma_translation: []}\n"),
+      "3: trials.in_hand_noise.sigma_translation: expected a non-empty list");
   EXPECT_NE(ErrorOf("experiment: paper_tables\nmethods: [simplex]\n")
                 .find("unknown method 'simplex'; use vanilla, sodg, discrete"),
             std::string::npos);

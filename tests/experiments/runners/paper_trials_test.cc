@@ -1,0 +1,94 @@
+#include "experiments/runners/paper_trials.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "experiments/runners/experiment_runner.h"
+#include "test_utilities/test_data.h"
+
+namespace placegrasp {
+namespace {
+
+// Two scenarios of one grasp seed, two methods, perfect and sensed perception, the in-hand
+// noise at two σ and the ablation on two sets: every path of a shard, small.
+const char* const kConfig =
+    "experiment: paper_trials\ntasks: [mug-hanging]\nmeshes: [procedural]\nscenarios: 2\n"
+    "grasps: 16\ntop_k: 3\nmethods: [vanilla, discrete]\nablation_tasks: [mug-hanging]\n"
+    "ablation_sets: [LxR, ndf]\n"
+    "trials:\n  grasp_seeds: 1\n  placements: 2\n  perception: [perfect, sensed]\n"
+    "  sensing: {voxel: 0.008}\n"
+    "  in_hand_noise: {tasks: [mug-hanging], sigma_translation: [0, 0.002]}\n"
+    "  bootstrap: {resamples: 200}\n";
+
+using Table = std::vector<std::map<std::string, std::string>>;
+
+Table ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream head(line);
+  for (std::string cell; std::getline(head, cell, ',');) header.push_back(cell);
+  Table rows;
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::stringstream cells(line);
+    std::string cell;
+    for (size_t k = 0; k < header.size() && std::getline(cells, cell, ','); ++k) {
+      if (!row.count(header[k])) row[header[k]] = cell;  // the first of repeated names
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The tables agree with the trials they count: each method's executed grasps and successes in
+// success.csv are its rows in trials.csv; recall's totals are the achievable candidates of
+// per_grasp.csv; an achievable candidate had a successful truth trial.
+TEST(PaperTrials, TheProtocolOnATinyConfigEndToEnd) {
+  test::TemporaryDirectory dir;
+  std::ofstream(dir.File("c.yaml")) << kConfig;
+  RunExperiment(dir.File("c.yaml"), dir.File("out"), "test", false);
+  const Table trials = ReadCsv(dir.File("out/trials.csv"));
+  std::map<std::string, std::pair<int, int>> executed;  // perception/method → (trials, successes)
+  for (const auto& t : trials) {
+    auto& [count, successes] = executed[t.at("perception") + "/" + t.at("method")];
+    ++count, successes += std::stoi(t.at("success"));
+    if (t.at("success") == "1") EXPECT_EQ(t.at("stage"), "done");
+  }
+  const Table success = ReadCsv(dir.File("out/success.csv"));
+  ASSERT_EQ(success.size(), 4u);  // 2 perceptions × 2 methods
+  for (const auto& row : success) {
+    const auto& [count, successes] = executed.at(row.at("perception") + "/" + row.at("method"));
+    EXPECT_EQ(std::stoi(row.at("executed")), count);
+    EXPECT_EQ(std::stoi(row.at("successes")), successes);
+    EXPECT_LE(count, 2 * 3);  // top_k per scenario
+    EXPECT_LE(std::stod(row.at("ci_low")), std::stod(row.at("success_rate")));
+    EXPECT_GE(std::stod(row.at("ci_high")), std::stod(row.at("success_rate")));
+    EXPECT_FALSE(row.at("paper").empty());
+  }
+  long achievable = 0;
+  for (const auto& g : ReadCsv(dir.File("out/per_grasp.csv"))) {
+    achievable += std::stoi(g.at("achievable"));
+    if (g.at("achievable") == "1") EXPECT_GE(std::stoi(g.at("truth_trials")), 1);
+    if (g.at("pick_ok") == "0") EXPECT_EQ(g.at("truth_trials"), "0");
+  }
+  for (const auto& row : ReadCsv(dir.File("out/recall.csv"))) {
+    EXPECT_EQ(std::stol(row.at("achievable")), achievable) << row.at("method");
+  }
+  const Table noise = ReadCsv(dir.File("out/in_hand_noise.csv"));
+  ASSERT_EQ(noise.size(), 4u);  // 2 σ × 2 methods
+  EXPECT_EQ(noise[0].at("sigma_translation"), "0");
+  EXPECT_EQ(noise[2].at("sigma_translation"), "0.002");
+  const Table ablation = ReadCsv(dir.File("out/ablation.csv"));
+  ASSERT_EQ(ablation.size(), 4u);  // 2 perceptions × 2 sets
+  EXPECT_EQ(ablation[1].at("placing_set"), "ndf");
+  EXPECT_EQ(ReadCsv(dir.File("out/quality.csv")).size(), 5u);
+  EXPECT_TRUE(std::filesystem::exists(dir.File("out/manifest.json")));
+}
+
+}  // namespace
+}  // namespace placegrasp
