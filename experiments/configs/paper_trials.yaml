@@ -1,0 +1,27 @@
+# The paper's protocol on physics trials (issue 21; README "The paper's protocol on trials"):
+#   placegrasp experiment experiments/configs/paper_trials.yaml --out notebooks_data/paper_trials
+# Each method's top 12 grasps are executed in MuJoCo with its witness x_f; a candidate is
+# achievable when a trial at one of K exact-search placements of the true LxR succeeds. The
+# methods see the scene perfectly and as the paper's robot did (two depth cameras, pose
+# estimates); the physics sees the truth. Shards: task × meshes × scenario × grasp seed.
+experiment: paper_trials
+tasks: [mug-hanging, mug-placing, connector-insertion]
+meshes: [procedural, real]
+scenarios: 20
+seed: 1
+grasps: 100
+top_k: 12
+methods: [vanilla, sodg, discrete, hybrid]
+max_seconds: 0.25
+ablation_tasks: [mug-hanging, mug-placing]
+ablation_sets: [L, R, LxR, ndf]
+oracle: {refinement: 10, motion_step: 0.002, pregrasp_distance: 0.1, friction: 0.5}
+trials:
+  grasp_seeds: 3
+  placements: 3
+  perception: [perfect, sensed]
+  object_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}   # ArTag-like: 2 mm, 1°
+  target_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}
+  sensing: {cameras: 2, noise: 1, voxel: 0.004}
+  in_hand_noise: {tasks: [connector-insertion], sigma_translation: [0, 0.0005, 0.001, 0.002]}
+  bootstrap: {resamples: 2000, seed: 1}
