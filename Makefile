@@ -8,7 +8,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DPython3_EXECUTABLE=/usr/bin/python3
 
 .PHONY: deps configure build python demo test sanitize clean format experiment-solvers \
-	experiment-paper experiment-sensing bench fuzz
+	experiment-paper experiment-trials experiment-sensing bench fuzz
 
 deps:
 	@scripts/install-deps
@@ -91,6 +91,15 @@ experiment-paper: build
 	$(BUILD_DIR)/cli/placegrasp sweep experiments/configs/paper.yaml \
 	  --out notebooks_data/sweeps --commit $$(git rev-parse --short HEAD) --jobs $(EXPERIMENT_JOBS)
 	/usr/bin/python3 paper/make_paper.py
+
+# The paper's protocol on physics trials (notebooks_data/paper_trials; README "The paper's
+# protocol on trials"): 360 shards of about 2 core-minutes each, so hours; it resumes.
+# TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml runs the 12-shard pilot.
+TRIALS_CONFIG ?= experiments/configs/paper_trials.yaml
+experiment-trials: build
+	$(BUILD_DIR)/cli/placegrasp experiment $(TRIALS_CONFIG) \
+	  --out notebooks_data/paper_trials --commit $$(git rev-parse --short HEAD) \
+	  --jobs $(EXPERIMENT_JOBS)
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')
