@@ -174,10 +174,25 @@ void PrepareObjectClearance(const Scene& scene, const ObjectClearanceSettings& s
 
 }  // namespace
 
+void RequireCertifiable(const std::vector<EnvironmentPart>& environment, ClearanceMode mode) {
+  if (mode != ClearanceMode::kConservative) return;
+  for (const EnvironmentPart& part : environment) {
+    if (part.sensed && part.shape == EnvironmentPart::Shape::kMesh) {
+      throw std::invalid_argument(
+          "conservative mode cannot certify clearance against '" + part.name +
+          "': it is a Poisson reconstruction, a smooth surface fitted between the measured "
+          "points that may pass inside thin or unseen geometry, so no bound on its distances "
+          "holds; filter with --mode nominal, or build the environment with sensing method "
+          "tsdf, whose unobserved space counts as occupied");
+    }
+  }
+}
+
 FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
                         const FilterSettings& settings) {
   settings.Validate();
   scene.sdf.Validate();
+  RequireCertifiable(scene.environment, settings.mode);
   const auto start = std::chrono::steady_clock::now();
   FilterRun run;
   run.grasps = std::move(grasps);

@@ -81,12 +81,20 @@ Eigen::AlignedBox3d GripperReach(const std::vector<Grasp>& grasps,
 /// `except` unset resolved to the task's support parts (left unset without a task).
 ObjectClearanceSettings ObjectClearanceFor(const Scene& scene, const FilterSettings& settings);
 
+/// Conservative mode promises that a grasp it keeps clears the true environment. It cannot
+/// promise that against a Poisson reconstruction: the surface is fitted smoothly between the
+/// measured points and may pass inside thin or unseen geometry (on the paper's rack it smooths
+/// the pegs away), so no bound on its distances holds.
+/// @throws std::invalid_argument naming the part and what to do instead.
+void RequireCertifiable(const std::vector<EnvironmentPart>& environment, ClearanceMode mode);
+
 /// Everything but the search: the sampled placements, the environment field and its grid over
 /// the gripper's reach (clipped to the environment's bounds plus the padding), the checker,
 /// and with object clearance on, the object's checker and its verdict on every placement.
 /// `run.filter` is left empty for FilterGrasps to fill.
-/// @throws std::invalid_argument for invalid settings, a grid over the memory cap, or an
-/// `object_clearance.except` that names no part or every part.
+/// @throws std::invalid_argument for invalid settings, a grid over the memory cap, an
+/// `object_clearance.except` that names no part or every part, or conservative mode on an
+/// environment part reconstructed by Poisson (RequireCertifiable).
 FilterRun PrepareFilter(const Scene& scene, std::vector<Grasp> grasps,
                         const FilterSettings& settings);
 

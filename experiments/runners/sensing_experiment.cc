@@ -206,6 +206,15 @@ nlohmann::json SensingShards::RunShard(const std::string& id, ProgressBar& log) 
     FilterRequest mode;
     mode.settings.mode = ClearanceModeFromString(mode_name);
     const FilterResult truth = RunFilter(scene, grasps, mode).filter;
+    try {
+      RequireCertifiable(sensed.environment, mode.settings.mode);
+    } catch (const std::invalid_argument& e) {  // the refusal is the result
+      rows << settings.str() << ',' << mode_name << ',' << grasps.size() << ",,,,,,,,refused,"
+           << report.occupied_voxels << ',' << report.unobserved_voxels << ','
+           << report.poisson.used_points << ',' << report.triangles << '\n';
+      log.Print("%s %-12s: refused: %s\n", id.c_str(), mode_name.c_str(), e.what());
+      continue;
+    }
     const FilterRun run = RunFilter(sensed, grasps, mode);
     const Agreement a = Compare(truth, run.filter);
     const double agreement = grasps.empty() ? 1.0 : double(a.agree) / grasps.size();

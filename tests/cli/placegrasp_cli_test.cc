@@ -430,7 +430,15 @@ TEST(PlacegraspCli, SenseWritesASensorOnlySceneThatFilterRuns) {
   std::string poisson = yaml;
   poisson.replace(poisson.find("method: tsdf"), 12, "method: poisson");
   std::ofstream(out + "/poisson.yaml") << poisson;
-  const CliRun again = Cli("filter " + out + "/poisson.yaml --out " + dir.File("p.json"), dir);
+  // Conservative mode (the default) cannot be certified on a Poisson surface: refused, no file.
+  const CliRun refused = Cli("filter " + out + "/poisson.yaml --out " + dir.File("p.json"), dir);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("conservative mode cannot certify clearance against"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(Exists(dir.File("p.json")));
+  const CliRun again =
+      Cli("filter " + out + "/poisson.yaml --mode nominal --out " + dir.File("p.json"), dir);
   ASSERT_EQ(again.exit_code, 0) << again.err;
   // The multi-view detector reads the object's own masked images.
   std::string multiview = yaml;
