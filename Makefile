@@ -94,7 +94,7 @@ experiment-paper: build
 
 # The paper's protocol on physics trials (notebooks_data/paper_trials; README "The paper's
 # protocol on trials"): 360 shards of about 2 core-minutes each, so hours; it resumes.
-# TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml runs the 12-shard pilot.
+# TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml runs the 30-shard pilot.
 TRIALS_CONFIG ?= experiments/configs/paper_trials.yaml
 experiment-trials: build
 	$(BUILD_DIR)/cli/placegrasp experiment $(TRIALS_CONFIG) \

@@ -1,7 +1,11 @@
+# The pilot of the paper's protocol on trials (notebooks_data/paper_trials): the procedural
+# scenes, 10 scenarios per task, one grasp seed (30 shards);
+#   make experiment-trials TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml
+# The full protocol is paper_trials.yaml.
 experiment: paper_trials
 tasks: [mug-hanging, mug-placing, connector-insertion]
 meshes: [procedural]
-scenarios: 4
+scenarios: 10
 seed: 1
 grasps: 100
 top_k: 12
