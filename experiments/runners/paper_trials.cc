@@ -438,7 +438,8 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
       "task,meshes,perception,method,executed,successes,success_rate,ci_low,ci_high,paper\n";
   std::string recall =
       "task,meshes,perception,method,vanilla_achievable,recall_vanilla_hits,recall_vanilla,"
-      "ci_low,ci_high,achievable,recall_all_hits,recall_all,ci_low,ci_high,paper\n";
+      "recall_vanilla_low,recall_vanilla_high,achievable,recall_all_hits,recall_all,"
+      "recall_all_low,recall_all_high,paper\n";
   std::string noise =
       "task,meshes,sigma_translation,method,executed,successes,success_rate,ci_low,ci_high\n";
   for (const Key& key : method_order) {
@@ -464,7 +465,7 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
   }
   std::string ablation_csv =
       "task,meshes,perception,placing_set,executed,successes,success_rate,ci_low,ci_high,"
-      "achievable,recall_all_hits,recall_all,ci_low,ci_high,paper\n";
+      "achievable,recall_all_hits,recall_all,recall_all_low,recall_all_high,paper\n";
   for (const Key& key : ablation_order) {
     const auto& by = ablation.at(key);
     const RateInterval s = interval(by, &TrialCounts::successes, &TrialCounts::executed);

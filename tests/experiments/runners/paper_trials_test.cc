@@ -38,7 +38,8 @@ Table ReadCsv(const std::string& path) {
     std::stringstream cells(line);
     std::string cell;
     for (size_t k = 0; k < header.size() && std::getline(cells, cell, ','); ++k) {
-      if (!row.count(header[k])) row[header[k]] = cell;  // the first of repeated names
+      EXPECT_FALSE(row.count(header[k])) << path << ": column " << header[k] << " twice";
+      row[header[k]] = cell;
     }
     rows.push_back(row);
   }
