@@ -220,6 +220,10 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
   const auto time = [&timings](const std::string& stage, Clock::time_point start) {
     timings.push_back({stage, SecondsSince(start)});
   };
+  // A method's own decision time, apart from its trials (for comparing methods at equal time).
+  const auto decided = [&timings](const std::string& stage, double seconds) {
+    timings.push_back({stage + " decisions", seconds});
+  };
   auto start = Clock::now();
   TaskScenario scenario = MakeTaskScenario(u.task, u.index, c_.seed, c_.grasps,
                                            u.meshes == "real" ? &c_.real : nullptr);
@@ -318,6 +322,7 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
         methods.push_back({variant.name, method, {{"skipped", run.skipped}}});
         continue;
       }
+      decided(variant.name + " " + method, run.seconds);
       const std::vector<int> executed = ExecutedGrasps(grasps, run.feasible, c_.top_k);
       if (method == "vanilla") vanilla = executed;
       const long successes = execute(variant.name, method, executed, run, seen);
