@@ -167,6 +167,13 @@ std::string PaperFigure(const std::string& table, const std::string& task,
   return row == rows.end() || t >= 3 ? "" : row->second[t];
 }
 
+// A CSV field in double quotes (RFC 4180): a trial's reason may hold commas.
+std::string Quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 std::string Rate(const RateInterval& r) {
   if (r.total == 0) return ",,,";
   char text[96];
@@ -278,7 +285,7 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
       std::snprintf(row, sizeof row, "%s,%s,%d,%d,%s,%s,%d,%.4f,%d,%d,%s,%s,%.4f\n", u.task.c_str(),
                     u.meshes.c_str(), u.index, u.grasp_seed, perception.c_str(), method.c_str(),
                     executed[k], grasps[executed[k]].quality, achievable[executed[k]], t.success,
-                    ToString(t.stage), t.reason.c_str(), t.position_error);
+                    ToString(t.stage), Quoted(t.reason).c_str(), t.position_error);
       executed_rows += row;
     }
     return successes;

@@ -4,7 +4,6 @@
 
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "experiments/runners/experiment_runner.h"
 #include "test_utilities/test_data.h"
@@ -25,21 +24,38 @@ const char* const kConfig =
 
 using Table = std::vector<std::map<std::string, std::string>>;
 
+// The fields of one CSV line, a field in double quotes possibly holding commas.
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"', ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
 Table ReadCsv(const std::string& path) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream head(line);
-  for (std::string cell; std::getline(head, cell, ',');) header.push_back(cell);
+  const std::vector<std::string> header = Fields(line);
   Table rows;
   while (std::getline(in, line)) {
+    const std::vector<std::string> cells = Fields(line);
+    EXPECT_EQ(cells.size(), header.size()) << path << ": " << line;
     std::map<std::string, std::string> row;
-    std::stringstream cells(line);
-    std::string cell;
-    for (size_t k = 0; k < header.size() && std::getline(cells, cell, ','); ++k) {
+    for (size_t k = 0; k < header.size() && k < cells.size(); ++k) {
       EXPECT_FALSE(row.count(header[k])) << path << ": column " << header[k] << " twice";
-      row[header[k]] = cell;
+      row[header[k]] = cells[k];
     }
     rows.push_back(row);
   }
