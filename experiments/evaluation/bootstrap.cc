@@ -39,7 +39,8 @@ RateInterval ClusteredBootstrap(const std::vector<std::pair<long, long>>& cluste
   }
   std::sort(ratios.begin(), ratios.end());
   const auto rank = [&](double q) {
-    const long k = static_cast<long>(std::ceil(q * resamples)) - 1;
+    // Nearest rank ⌈q·R⌉; q = 0.025 is 0.025000000000000022 in floating point, hence the slack.
+    const long k = static_cast<long>(std::ceil(q * resamples - 1e-9)) - 1;
     return ratios[std::clamp<long>(k, 0, resamples - 1)];
   };
   r.low = rank(0.5 * (1 - level));

@@ -69,6 +69,12 @@ std::vector<PerceptionVariant> VariantsOf(const std::string& task, const TrialPr
   return variants;
 }
 
+// The task's position among the paper's three (a seed part).
+long TaskIndex(const std::string& task) {
+  const std::vector<std::string> tasks = PaperTaskNames();
+  return std::find(tasks.begin(), tasks.end(), task) - tasks.begin();
+}
+
 // One seed from small parts (seed_seq mixes them; the same parts give the same seed).
 std::uint64_t MixedSeed(std::initializer_list<std::uint32_t> parts) {
   std::seed_seq sequence(parts);
@@ -87,12 +93,14 @@ class TrialCache {
   struct Request {
     int grasp;
     Eigen::Isometry3d X_WOf;
+    Eigen::Vector3d place_direction;  ///< the robot's last leg, as it perceives the target
   };
   // The outcomes of `requests`, in order, running those not run before.
   std::vector<const TrialOutcome*> Run(const std::vector<Request>& requests) {
     std::vector<Key> keys;
     std::vector<size_t> fresh;
     for (const Request& r : requests) {
+      SceneAlong(r.place_direction);  // made here, before the parallel loop reads it
       keys.push_back(KeyOf(r));
       if (!outcomes_.count(keys.back())) {
         outcomes_[keys.back()];
@@ -104,7 +112,7 @@ class TrialCache {
       std::unique_ptr<PhysicsState>& state = states_.local();
       if (!state) state = std::make_unique<PhysicsState>(model_);
       const Request& r = requests[fresh[k]];
-      ran[k] = RunTrial(truth_, *state, grasps_[r.grasp], r.X_WOf);
+      ran[k] = RunTrial(SceneAlong(r.place_direction), *state, grasps_[r.grasp], r.X_WOf);
     });
     for (size_t k = 0; k < fresh.size(); ++k) outcomes_[keys[fresh[k]]] = std::move(ran[k]);
     std::vector<const TrialOutcome*> out;
@@ -114,17 +122,30 @@ class TrialCache {
   size_t size() const { return outcomes_.size(); }
 
  private:
-  using Key = std::pair<int, std::array<double, 12>>;
+  using Key = std::pair<int, std::array<double, 15>>;
   static Key KeyOf(const Request& r) {
     Key key{r.grasp, {}};
     for (int i = 0; i < 12; ++i) key.second[i] = r.X_WOf.matrix()(i % 3, i / 3);
+    for (int i = 0; i < 3; ++i) key.second[12 + i] = r.place_direction[i];
     return key;
+  }
+  // The truth with the robot's place-leg direction (the physics is the truth's either way).
+  const Scene& SceneAlong(const Eigen::Vector3d& direction) {
+    const std::array<double, 3> key = {direction.x(), direction.y(), direction.z()};
+    auto found = scenes_.find(key);
+    if (found == scenes_.end()) {
+      Scene scene = truth_;
+      scene.motion.place_direction = direction;
+      found = scenes_.emplace(key, std::move(scene)).first;
+    }
+    return found->second;
   }
   const Scene& truth_;
   const std::vector<Grasp>& grasps_;
   const PhysicsModel model_;
   tbb::enumerable_thread_specific<std::unique_ptr<PhysicsState>> states_;
   std::map<Key, TrialOutcome> outcomes_;
+  std::map<std::array<double, 3>, Scene> scenes_;
 };
 
 // A method's counts in one shard (summed over shards of one scenario index, they are the
@@ -256,7 +277,8 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     std::vector<int> of;
     for (size_t i = 0; i < n; ++i) {
       if (achievable[i] || round >= static_cast<int>(placements[i].size())) continue;
-      requests.push_back({static_cast<int>(i), oracle.placements()[placements[i][round]].X_WOf});
+      requests.push_back({static_cast<int>(i), oracle.placements()[placements[i][round]].X_WOf,
+                          scenario.scene.motion.place_direction});
       of.push_back(static_cast<int>(i));
     }
     const auto outcomes = trials.Run(requests);
@@ -275,7 +297,10 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     const PlacingSet& set = seen.scene.placing_set;
     const Eigen::Isometry3d nominal = set.parametrised() ? set.nominal() : set.poses().front();
     std::vector<TrialCache::Request> requests;
-    for (int i : executed) requests.push_back({i, seen.Executed(run.witness[i].value_or(nominal))});
+    for (int i : executed) {
+      requests.push_back(
+          {i, seen.Executed(run.witness[i].value_or(nominal)), seen.scene.motion.place_direction});
+    }
     const auto outcomes = trials.Run(requests);
     long successes = 0;
     for (size_t k = 0; k < executed.size(); ++k) {
@@ -284,8 +309,8 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
       char row[512];
       std::snprintf(row, sizeof row, "%s,%s,%d,%d,%s,%s,%d,%.4f,%d,%d,%s,%s,%.4f\n", u.task.c_str(),
                     u.meshes.c_str(), u.index, u.grasp_seed, perception.c_str(), method.c_str(),
-                    executed[k], grasps[executed[k]].quality, achievable[executed[k]], t.success,
-                    ToString(t.stage), Quoted(t.reason).c_str(), t.position_error);
+                    grasps[executed[k]].id, grasps[executed[k]].quality, achievable[executed[k]],
+                    t.success, ToString(t.stage), Quoted(t.reason).c_str(), t.position_error);
       executed_rows += row;
     }
     return successes;
@@ -315,13 +340,18 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     const PerceptionVariant& variant = variants[v];
     start = Clock::now();
     const std::uint64_t seed =
-        MixedSeed({static_cast<std::uint32_t>(c_.seed), static_cast<std::uint32_t>(u.index),
-                   static_cast<std::uint32_t>(u.grasp_seed), static_cast<std::uint32_t>(v)});
+        MixedSeed({static_cast<std::uint32_t>(c_.seed), static_cast<std::uint32_t>(c_.seed >> 32),
+                   static_cast<std::uint32_t>(TaskIndex(u.task)), u.meshes == "real" ? 1u : 0u,
+                   static_cast<std::uint32_t>(u.index), static_cast<std::uint32_t>(u.grasp_seed),
+                   static_cast<std::uint32_t>(v)});
     PerceivedTask seen =
         Perceive(scenario, PlacingSetKind::kProduct, variant.perception, variant.settings, seed);
     time(variant.name + " perception", start);
     const FilterRun prepared = PrepareFilter(seen.scene, grasps, {});
-    std::vector<int> vanilla;
+    // Vanilla's executed grasps, for the paper's recall of every method (listed or not).
+    const std::vector<int> vanilla = ExecutedGrasps(
+        grasps, RunMethod("vanilla", u.task, seen.scene, prepared, c_.max_seconds).feasible,
+        c_.top_k);
     for (const std::string& method : c_.methods) {
       start = Clock::now();
       const MethodRun run = RunMethod(method, u.task, seen.scene, prepared, c_.max_seconds);
@@ -331,7 +361,6 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
       }
       decided(variant.name + " " + method, run.seconds);
       const std::vector<int> executed = ExecutedGrasps(grasps, run.feasible, c_.top_k);
-      if (method == "vanilla") vanilla = executed;
       const long successes = execute(variant.name, method, executed, run, seen);
       methods.push_back({variant.name, method, count(run, executed, successes, vanilla)});
       time(variant.name + " " + method, start);
@@ -343,6 +372,10 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
       const FilterRun prepared_set = PrepareFilter(seen.scene, grasps, {});
       const MethodRun run =
           RunMethod(kDiscreteMethod, u.task, seen.scene, prepared_set, c_.max_seconds);
+      if (!run.skipped.empty()) {
+        ablation.push_back({variant.name, ToString(set), {{"skipped", run.skipped}}});
+        continue;
+      }
       const std::vector<int> executed = ExecutedGrasps(grasps, run.feasible, c_.top_k);
       const long successes =
           execute(variant.name, std::string("ablation ") + ToString(set), executed, run, seen);
