@@ -8,6 +8,7 @@
 
 #include "core/grasps/antipodal_check.h"
 #include "core/grasps/held_grasp.h"
+#include "experiments/fixtures/pose_error.h"
 
 namespace placegrasp {
 namespace {
@@ -104,14 +105,18 @@ bool ClearanceOracle::GripperApproachFree(const Grasp& grasp,
   });
 }
 
+bool ClearanceOracle::Achieves(const Grasp& grasp, const Eigen::Isometry3d& X_WGf,
+                               int placement) const {
+  return !environment_.GripperCollides(gripper_, grasp.width, X_WGf) && ObjectFits(placement) &&
+         GripperApproachFree(grasp, X_WGf);
+}
+
 PlaceTruth ClearanceOracle::Place(const Grasp& grasp) const {
   PlaceTruth truth;
   const HeldGrasp held(scenario_.scene.object.X_WO0, grasp.X_WG);
   for (size_t i = 0; i < placements_.size(); ++i) {
     ++truth.checked;
-    const Eigen::Isometry3d X_WGf = held.GripperAt(placements_[i].X_WOf);
-    if (environment_.GripperCollides(gripper_, grasp.width, X_WGf)) continue;
-    if (!ObjectFits(static_cast<int>(i)) || !GripperApproachFree(grasp, X_WGf)) continue;
+    if (!Achieves(grasp, held.GripperAt(placements_[i].X_WOf), static_cast<int>(i))) continue;
     truth.achievable = true;
     truth.placement = static_cast<int>(i);
     return truth;
@@ -129,8 +134,7 @@ std::vector<int> ClearanceOracle::AchievingPlacements(const Grasp& grasp, int co
   for (size_t k = 0, i = 0; k < n && found.size() < 4 * static_cast<size_t>(count);
        ++k, i = (i + stride) % n) {
     const Eigen::Isometry3d X_WGf = held.GripperAt(placements_[i].X_WOf);
-    if (environment_.GripperCollides(gripper_, grasp.width, X_WGf)) continue;
-    if (!ObjectFits(static_cast<int>(i)) || !GripperApproachFree(grasp, X_WGf)) continue;
+    if (!Achieves(grasp, X_WGf, static_cast<int>(i))) continue;
     found.emplace_back(-environment_.Distance(gripper_, grasp.width, X_WGf), static_cast<int>(i));
   }
   std::sort(found.begin(), found.end());
@@ -145,16 +149,10 @@ int ClearanceOracle::NoiseSuccesses(const PlaceTruth& truth, double sigma_transl
                                     double sigma_rotation, int draws, std::uint64_t seed) const {
   if (!truth.achievable) return 0;
   std::mt19937_64 engine(seed);
-  std::normal_distribution<double> normal;
+  const PoseError error{sigma_translation, sigma_rotation};
   int successes = 0;
   for (int n = 0; n < draws; ++n) {
-    const Eigen::Vector3d t(normal(engine), normal(engine), normal(engine));
-    const Eigen::Vector3d r(normal(engine), normal(engine), normal(engine));
-    Eigen::Isometry3d error = Shift(sigma_translation * t);
-    if (r.norm() > 0) {
-      error.linear() = Eigen::AngleAxisd(sigma_rotation * r.norm(), r.normalized()).matrix();
-    }
-    successes += ObjectFitsAt(placements_[truth.placement].X_WOf * error);
+    successes += ObjectFitsAt(placements_[truth.placement].X_WOf * error.Draw(engine));
   }
   return successes;
 }

@@ -81,6 +81,9 @@ class ClearanceOracle {
 
  private:
   bool ObjectFitsAt(const Eigen::Isometry3d& X_WOf) const;
+  // Whether the grasp, its gripper at X_WGf, achieves the task at placement `placement`:
+  // gripper free there, object free there, and their last leg free.
+  bool Achieves(const Grasp& grasp, const Eigen::Isometry3d& X_WGf, int placement) const;
   // The gripper's last leg into g_f (the pose itself included).
   bool GripperApproachFree(const Grasp& grasp, const Eigen::Isometry3d& X_WGf) const;
 

@@ -349,12 +349,13 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     time(variant.name + " perception", start);
     const FilterRun prepared = PrepareFilter(seen.scene, grasps, {});
     // Vanilla's executed grasps, for the paper's recall of every method (listed or not).
-    const std::vector<int> vanilla = ExecutedGrasps(
-        grasps, RunMethod("vanilla", u.task, seen.scene, prepared, c_.max_seconds).feasible,
-        c_.top_k);
+    const MethodRun vanilla_run = RunMethod("vanilla", u.task, seen.scene, prepared, 0);
+    const std::vector<int> vanilla = ExecutedGrasps(grasps, vanilla_run.feasible, c_.top_k);
     for (const std::string& method : c_.methods) {
       start = Clock::now();
-      const MethodRun run = RunMethod(method, u.task, seen.scene, prepared, c_.max_seconds);
+      const MethodRun run = method == "vanilla"
+                                ? vanilla_run
+                                : RunMethod(method, u.task, seen.scene, prepared, c_.max_seconds);
       if (!run.skipped.empty()) {
         methods.push_back({variant.name, method, {{"skipped", run.skipped}}});
         continue;
