@@ -21,7 +21,7 @@ bool Supports(const TaskSpec& task, const Scene& scene, int part) {
 TaskVerdict Hanging(const TaskSpec& task, const Scene& scene, const PhysicsState& state) {
   const Eigen::Vector3d centre = state.ObjectCentreOfMass();
   bool borne = false;
-  double lowest = INFINITY;
+  double highest = -INFINITY;
   for (const PhysicsState::Contact& c : state.Contacts()) {
     if (!c.Involves(GeomRole::Kind::kObject)) continue;
     const int part = c.EnvironmentPart();
@@ -29,12 +29,13 @@ TaskVerdict Hanging(const TaskSpec& task, const Scene& scene, const PhysicsState
       return {false, "fell: rests on " + scene.environment[part].name};
     }
     borne = true;
-    lowest = std::min(lowest, c.point.z() - centre.z());
+    highest = std::max(highest, c.point.z() - centre.z());
   }
   if (!borne) return {false, "fell: touches no support"};
-  if (lowest <= 0) {
-    return {false, Sentence("not hanging: a support contact is %.1f mm below the centre of mass",
-                            -1e3 * lowest)};
+  if (highest <= 0) {
+    return {false, Sentence("not hanging: every support contact is below the centre of mass, "
+                            "the highest by %.1f mm",
+                            -1e3 * highest)};
   }
   return {true, "ok"};
 }

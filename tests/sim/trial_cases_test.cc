@@ -52,7 +52,6 @@ HangingCase Hanging() {
   // The peg through the middle of the handle's hole, 3 mm above where the mug comes to rest:
   // a robot threads the hole with room to spare and lets go.
   c.x_f = HangingPose(*c.scene.object.procedural_mug, root, axis, 0.006, 0.08);
-  c.x_f.translation().z() += 0.003;
   TaskSpec task;
   task.type = TaskSpec::Type::kHanging;
   task.support = {"peg", "post"};
