@@ -134,7 +134,17 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
   }
   if (root["scenarios"]) c.scenarios = in.Integer(root["scenarios"], "scenarios", 1, 1000);
   if (root["seed"]) c.seed = in.Seed(root["seed"], "seed");
-  if (root["grasps"]) c.grasps = in.Integer(root["grasps"], "grasps", 1, 100000);
+  if (const YAML::Node g = root["grasps"]) {
+    if (g.IsMap()) {
+      const std::vector<std::string> tasks = PaperTaskNames();
+      in.ExpectMap(g, "grasps", {tasks.begin(), tasks.end()});
+      for (const std::string& task : PaperTaskNames()) {
+        if (g[task]) c.task_grasps[task] = in.Integer(g[task], "grasps." + task, 1, 100000);
+      }
+    } else {
+      c.grasps = in.Integer(g, "grasps", 1, 100000);
+    }
+  }
   if (root["top_k"]) c.top_k = in.Integer(root["top_k"], "top_k", 1, 100000);
   if (root["max_seconds"]) c.max_seconds = in.Positive(root["max_seconds"], "max_seconds");
   if (root["methods"]) {
@@ -201,6 +211,12 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
 }
 
 }  // namespace
+
+nlohmann::json GraspCounts(const PaperExperimentConfig& c) {
+  nlohmann::json counts = nlohmann::json::object();
+  for (const std::string& task : c.tasks) counts[task] = c.GraspsFor(task);
+  return counts;
+}
 
 TrialProtocol::TrialProtocol() {
   constexpr double kDegree = M_PI / 180;

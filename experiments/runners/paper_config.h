@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -50,7 +51,8 @@ struct TrialProtocol {
 ///   real_hanging_scene: ycb_mug_ndf_rack.yaml
 ///   scenarios: 5            # per task
 ///   seed: 1                 # scenarios and grasps derive from it
-///   grasps: 100             # antipodal candidates per scenario
+///   grasps: 100             # antipodal candidates per scenario, or per task:
+///                           # {connector-insertion: 300} (the others keep 100)
 ///   top_k: 12               # grasps each method executes per scenario
 ///   methods: [vanilla, sodg, discrete, ipopt, ..., hybrid]
 ///   max_seconds: 0.25       # continuous solvers, per grasp
@@ -69,6 +71,11 @@ struct PaperExperimentConfig {
   int scenarios = 5;
   std::uint64_t seed = 1;
   int grasps = 100;
+  std::map<std::string, int> task_grasps;  ///< a task's own count, where `grasps` names it
+  int GraspsFor(const std::string& task) const {
+    const auto it = task_grasps.find(task);
+    return it == task_grasps.end() ? grasps : it->second;
+  }
   int top_k = 12;
   std::vector<std::string> methods;  ///< default: vanilla, sodg, then every solver name
   double max_seconds = 0.25;
@@ -85,6 +92,9 @@ struct PaperExperimentConfig {
   std::vector<std::string> sweep_meshes = {"procedural"};
   TrialProtocol trials;  ///< paper_trials only
 };
+
+/// Each of the config's tasks with its candidates per scenario, for manifests.
+nlohmann::json GraspCounts(const PaperExperimentConfig& c);
 
 /// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong" for anything wrong.
 PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path);

@@ -43,8 +43,8 @@ ScenarioTruth GroundTruth(const std::string& task, const std::string& meshes, in
                           const PaperExperimentConfig& c) {
   const auto start = Clock::now();
   ScenarioTruth t;
-  t.scenario =
-      MakeTaskScenario(task, index, c.seed, c.grasps, meshes == "real" ? &c.real : nullptr);
+  t.scenario = MakeTaskScenario(task, index, c.seed, c.GraspsFor(task),
+                                meshes == "real" ? &c.real : nullptr);
   t.grasps = CandidateGrasps(t.scenario.scene);
   t.oracle = std::make_unique<ClearanceOracle>(t.scenario, c.oracle);
   const ClearanceOracle& oracle = *t.oracle;
@@ -96,7 +96,7 @@ nlohmann::json CommonManifest(const PaperExperimentConfig& c, const nlohmann::js
           {"scenarios_per_task", c.scenarios},
           {"real_meshes", {{"data", c.real.data_dir}, {"hanging_scene", c.real.hanging_scene}}},
           {"variants_not_run", skipped},
-          {"grasps_per_scenario", c.grasps},
+          {"grasps_per_scenario", GraspCounts(c)},
           {"grasp_detector", "antipodal (seeded per scenario)"},
           {"top_k", c.top_k},
           {"oracle",

@@ -253,7 +253,7 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     timings.push_back({stage + " decisions", seconds});
   };
   auto start = Clock::now();
-  TaskScenario scenario = MakeTaskScenario(u.task, u.index, c_.seed, c_.grasps,
+  TaskScenario scenario = MakeTaskScenario(u.task, u.index, c_.seed, c_.GraspsFor(u.task),
                                            u.meshes == "real" ? &c_.real : nullptr);
   scenario.scene.grasps.seed += static_cast<std::uint64_t>(u.grasp_seed);
   const std::vector<Grasp> grasps = CandidateGrasps(scenario.scene);
@@ -545,7 +545,7 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
       {"seed", c_.seed},
       {"scenarios_per_task", c_.scenarios},
       {"grasp_seeds", p.grasp_seeds},
-      {"grasps_per_scenario", c_.grasps},
+      {"grasps_per_scenario", GraspCounts(c_)},
       {"top_k", c_.top_k},
       {"methods", c_.methods},
       {"methods_not_run", skipped},

@@ -51,6 +51,13 @@ TEST(PaperExperimentConfig, DefaultsAndEveryKey) {
       "  in_hand_noise: {tasks: [mug-placing], sigma_translation: [0, 0.001]}\n"
       "  bootstrap: {resamples: 100, seed: 9}\n"));
   EXPECT_EQ(t.kind, "paper_trials");
+  const PaperExperimentConfig g = LoadPaperExperimentConfig(
+      WriteConfig("paper_grasps_config.yaml",
+                  "experiment: paper_trials\ngrasps: {connector-insertion: 300}\n"));
+  EXPECT_EQ(g.GraspsFor("connector-insertion"), 300);
+  EXPECT_EQ(g.GraspsFor("mug-hanging"), 100);
+  EXPECT_EQ(GraspCounts(g).dump(),
+            R"({"connector-insertion":300,"mug-hanging":100,"mug-placing":100})");
   EXPECT_EQ(t.trials.grasp_seeds, 2);
   EXPECT_EQ(t.trials.placements, 4);
   EXPECT_EQ(t.trials.perception, std::vector<Perception>{Perception::kSensed});
@@ -81,6 +88,10 @@ TEST(PaperExperimentConfig, MalformedConfigsNameLineAndKey) {
             "2: oracle: oracle refinement must be 1 or more");
   EXPECT_EQ(ErrorOf("experiment: paper_tables\nsweep: {d_safe: [-1]}\n"),
             "2: sweep.d_safe[0]: must be a non-negative length in metres, got -1");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ngrasps:\n  mug-placing: 0\n"),
+            "3: grasps.mug-placing: expected a whole number in [1, 100000], got 0");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ngrasps: {mug-juggling: 5}\n").substr(0, 35),
+            "2: grasps.mug-juggling: unknown key");
   EXPECT_EQ(ErrorOf("experiment: solver_comparison\n"),
             "1: experiment: must be paper_tables or paper_trials");
   // The protocol on trials: its block, only there, and each key checked.
