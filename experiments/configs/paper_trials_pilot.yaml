@@ -7,7 +7,7 @@ tasks: [mug-hanging, mug-placing, connector-insertion]
 meshes: [procedural]
 scenarios: 10
 seed: 1
-grasps: 100
+grasps: {mug-hanging: 100, mug-placing: 100, connector-insertion: 300}   # candidates per scenario
 top_k: 12
 methods: [vanilla, sodg, discrete, hybrid]
 max_seconds: 0.25
