@@ -94,11 +94,13 @@ experiment-paper: build
 
 # The paper's protocol on physics trials (notebooks_data/paper_trials; README "The paper's
 # protocol on trials"): 360 shards of about 2 core-minutes each, so hours; it resumes.
-# TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml runs the 30-shard pilot.
+# TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml runs the 30-shard pilot; TRIALS_OUT
+# names the output folder (solver_trials.yaml goes to notebooks_data/solver_trials).
 TRIALS_CONFIG ?= experiments/configs/paper_trials.yaml
+TRIALS_OUT ?= notebooks_data/paper_trials
 experiment-trials: build
 	$(BUILD_DIR)/cli/placegrasp experiment $(TRIALS_CONFIG) \
-	  --out notebooks_data/paper_trials --commit $$(git rev-parse --short HEAD) \
+	  --out $(TRIALS_OUT) --commit $$(git rev-parse --short HEAD) \
 	  --jobs $(EXPERIMENT_JOBS)
 
 format:

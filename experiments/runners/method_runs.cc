@@ -14,7 +14,7 @@ bool SodgFeasible(const std::string& task, const std::string& part) {
 }
 
 MethodRun RunMethod(const std::string& method, const std::string& task, const Scene& scene,
-                    const FilterRun& prepared, double max_seconds) {
+                    const FilterRun& prepared, double max_seconds, double step_scale) {
   const std::vector<Grasp>& grasps = prepared.grasps;
   MethodRun run;
   const auto start = std::chrono::steady_clock::now();
@@ -38,6 +38,10 @@ MethodRun RunMethod(const std::string& method, const std::string& task, const Sc
   }
   MethodSettings settings;
   settings.solver.max_seconds = max_seconds;
+  if (step_scale != 1) {
+    for (const double step : prepared.steps)
+      settings.solver.discrete_steps.push_back(step_scale * step);
+  }
   const auto search = MakePlacementSearch(method, scene, prepared, settings);
   const FilterResult result =
       FilterGrasps(grasps, scene.object.X_WO0, *prepared.checker, *search, prepared.motions.get());

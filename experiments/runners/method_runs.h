@@ -35,8 +35,9 @@ struct MethodRun {
 
 /// The method's decisions on the candidates of `prepared` (PrepareFilter of `scene`, whose
 /// placing set may be any kind; the methods share it, so its grid build is not in their
-/// times). Continuous solvers are capped at `max_seconds` per grasp.
+/// times). Continuous solvers are capped at `max_seconds` per grasp. A `step_scale` other than
+/// 1 has the discrete search sample the set at that multiple of the run's steps.
 MethodRun RunMethod(const std::string& method, const std::string& task, const Scene& scene,
-                    const FilterRun& prepared, double max_seconds);
+                    const FilterRun& prepared, double max_seconds, double step_scale = 1);
 
 }  // namespace placegrasp

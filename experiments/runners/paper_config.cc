@@ -22,9 +22,11 @@ std::vector<std::string> DefaultMethods() {
 }
 
 // A list of names, each one of `known`.
+// `none_allowed`: an empty list reads as none (of the tasks to ablate, say).
 std::vector<std::string> ReadNames(const YamlReader& in, const YAML::Node& node,
                                    const std::string& key, const std::vector<std::string>& known,
-                                   const std::string& what) {
+                                   const std::string& what, bool none_allowed = false) {
+  if (none_allowed && node.IsSequence() && node.size() == 0) return {};
   const std::vector<std::string> names = in.StringList(node, key);
   for (const std::string& name : names) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
@@ -49,7 +51,11 @@ PoseError ReadPoseError(const YamlReader& in, const YAML::Node& node, const std:
 void ReadTrials(const YamlReader& in, const YAML::Node& t, TrialProtocol* p) {
   in.ExpectMap(t, "trials",
                {"grasp_seeds", "placements", "perception", "object_error", "target_error",
-                "sensing", "in_hand_noise", "bootstrap"});
+                "sensing", "in_hand_noise", "discrete_step_scales", "bootstrap"});
+  if (t["discrete_step_scales"]) {
+    p->discrete_step_scales =
+        in.PositiveList(t["discrete_step_scales"], "trials.discrete_step_scales");
+  }
   if (t["grasp_seeds"]) p->grasp_seeds = in.Integer(t["grasp_seeds"], "trials.grasp_seeds", 1, 100);
   if (t["placements"]) p->placements = in.Integer(t["placements"], "trials.placements", 1, 100);
   if (t["perception"]) {
@@ -82,7 +88,7 @@ void ReadTrials(const YamlReader& in, const YAML::Node& t, TrialProtocol* p) {
     in.ExpectMap(n, "trials.in_hand_noise", {"tasks", "sigma_translation"});
     if (n["tasks"]) {
       p->noise_tasks =
-          ReadNames(in, n["tasks"], "trials.in_hand_noise.tasks", PaperTaskNames(), "task");
+          ReadNames(in, n["tasks"], "trials.in_hand_noise.tasks", PaperTaskNames(), "task", true);
     }
     if (const YAML::Node list = n["sigma_translation"]) {
       const std::string key = "trials.in_hand_noise.sigma_translation";
@@ -130,7 +136,7 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
   }
   if (root["meshes"]) c.meshes = ReadNames(in, root["meshes"], "meshes", meshes, "meshes");
   if (root["ablation_tasks"]) {
-    c.ablation_tasks = ReadNames(in, root["ablation_tasks"], "ablation_tasks", tasks, "task");
+    c.ablation_tasks = ReadNames(in, root["ablation_tasks"], "ablation_tasks", tasks, "task", true);
   }
   if (root["scenarios"]) c.scenarios = in.Integer(root["scenarios"], "scenarios", 1, 1000);
   if (root["seed"]) c.seed = in.Seed(root["seed"], "seed");

@@ -28,6 +28,8 @@ namespace placegrasp {
 ///     target_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}  # the target frame's
 ///     sensing: {cameras: 2, noise: 1, voxel: 0.004}                     # the TSDF of `sensed`
 ///     in_hand_noise: {tasks: [connector-insertion], sigma_translation: [0, 0.0005, 0.001, 0.002]}
+///                             # tasks: [] for none; likewise ablation_tasks: []
+///     discrete_step_scales: [0.5, 2]  # more rows: the discrete search at other steps (none)
 ///     bootstrap: {resamples: 2000, seed: 1}
 struct TrialProtocol {
   int grasp_seeds = 3;
@@ -36,6 +38,9 @@ struct TrialProtocol {
   PerceptionSettings settings;  ///< defaults: ArTag-like 2 mm and 1°, two cameras, 4 mm TSDF
   std::vector<std::string> noise_tasks = {"connector-insertion"};
   std::vector<double> in_hand_noise = {0, 0.0005, 0.001, 0.002};  ///< x0's σ [m], alone
+  /// The discrete search again at these multiples of the set's steps, each its own method row
+  /// ("discrete step_x2"): the solvers against the discrete search at several costs.
+  std::vector<double> discrete_step_scales;
   int resamples = 2000;
   std::uint64_t bootstrap_seed = 1;
   PhysicsSettings physics;

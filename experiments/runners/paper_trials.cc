@@ -154,15 +154,19 @@ struct TrialCounts {
   long executed = 0, successes = 0;
   long vanilla_achievable = 0, recall_vanilla_hits = 0;  // over Vanilla's executed grasps
   long achievable = 0, recall_all_hits = 0;              // over every candidate
+  long candidates = 0;
+  double decision_seconds = 0;  // the method's own time over the candidates, without trials
   TrialCounts& operator+=(const TrialCounts& o) {
     executed += o.executed, successes += o.successes;
     vanilla_achievable += o.vanilla_achievable, recall_vanilla_hits += o.recall_vanilla_hits;
     achievable += o.achievable, recall_all_hits += o.recall_all_hits;
+    candidates += o.candidates, decision_seconds += o.decision_seconds;
     return *this;
   }
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialCounts, executed, successes, vanilla_achievable,
-                                   recall_vanilla_hits, achievable, recall_all_hits)
+                                   recall_vanilla_hits, achievable, recall_all_hits, candidates,
+                                   decision_seconds)
 
 // The paper's robot figures (Tables I–III) beside ours: ours is the paper's method, whatever
 // the search.
@@ -235,6 +239,20 @@ class PaperTrials : public ShardedExperiment {
     }
     throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
   }
+
+  // The rows of the methods' tables: each listed method at the set's steps, then the discrete
+  // search at each of trials.discrete_step_scales ("discrete step_x2"), with the scale.
+  std::vector<std::pair<std::string, double>> MethodRows() const {
+    std::vector<std::pair<std::string, double>> rows;
+    for (const std::string& method : c_.methods) rows.emplace_back(method, 1.0);
+    for (const double scale : c_.trials.discrete_step_scales) {
+      char name[48];
+      std::snprintf(name, sizeof name, "%s step_x%g", kDiscreteMethod, scale);
+      rows.emplace_back(name, scale);
+    }
+    return rows;
+  }
+  static std::string RunName(const std::string& row) { return row.substr(0, row.find(' ')); }
 
   PaperExperimentConfig c_;
   json skipped_ = json::object();
@@ -318,6 +336,8 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
   const auto count = [&](const MethodRun& run, const std::vector<int>& executed, long successes,
                          const std::vector<int>& vanilla) {
     TrialCounts counts;
+    counts.candidates = static_cast<long>(n);
+    counts.decision_seconds = run.seconds;
     counts.executed = static_cast<long>(executed.size());
     counts.successes = successes;
     for (int i : vanilla) {
@@ -351,11 +371,11 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     // Vanilla's executed grasps, for the paper's recall of every method (listed or not).
     const MethodRun vanilla_run = RunMethod("vanilla", u.task, seen.scene, prepared, 0);
     const std::vector<int> vanilla = ExecutedGrasps(grasps, vanilla_run.feasible, c_.top_k);
-    for (const std::string& method : c_.methods) {
+    for (const auto& [method, step_scale] : MethodRows()) {
       start = Clock::now();
-      const MethodRun run = method == "vanilla"
-                                ? vanilla_run
-                                : RunMethod(method, u.task, seen.scene, prepared, c_.max_seconds);
+      const MethodRun run = method == "vanilla" ? vanilla_run
+                                                : RunMethod(RunName(method), u.task, seen.scene,
+                                                            prepared, c_.max_seconds, step_scale);
       if (!run.skipped.empty()) {
         methods.push_back({variant.name, method, {{"skipped", run.skipped}}});
         continue;
@@ -481,7 +501,8 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
     return ClusteredBootstrap(clusters, c_.trials.resamples, c_.trials.bootstrap_seed);
   };
   std::string success =
-      "task,meshes,perception,method,executed,successes,success_rate,ci_low,ci_high,paper\n";
+      "task,meshes,perception,method,executed,successes,success_rate,ci_low,ci_high,"
+      "seconds_per_grasp,paper\n";
   std::string recall =
       "task,meshes,perception,method,vanilla_achievable,recall_vanilla_hits,recall_vanilla,"
       "recall_vanilla_low,recall_vanilla_high,achievable,recall_all_hits,recall_all,"
@@ -500,8 +521,13 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
           head + sigma_text + "," + key[3] + "," + std::to_string(s.total) + "," + Rate(s) + "\n";
       continue;
     }
+    TrialCounts all;
+    for (const auto& [index, counts] : by) all += counts;
+    char per_grasp_time[32];
+    std::snprintf(per_grasp_time, sizeof per_grasp_time, "%.6f",
+                  all.candidates ? all.decision_seconds / all.candidates : 0.0);
     success += head + key[2] + "," + key[3] + "," + std::to_string(s.total) + "," + Rate(s) + "," +
-               PaperFigure("success", key[0], key[3]) + "\n";
+               per_grasp_time + "," + PaperFigure("success", key[0], key[3]) + "\n";
     const RateInterval rv =
         interval(by, &TrialCounts::recall_vanilla_hits, &TrialCounts::vanilla_achievable);
     const RateInterval ra = interval(by, &TrialCounts::recall_all_hits, &TrialCounts::achievable);
@@ -568,6 +594,7 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
         {"noise", p.settings.sense.noise.level},
         {"voxel", p.settings.sensing.tsdf.voxel}}},
       {"in_hand_noise", {{"tasks", p.noise_tasks}, {"sigma_translation", p.in_hand_noise}}},
+      {"discrete_step_scales", p.discrete_step_scales},
       {"bootstrap",
        {{"resamples", p.resamples},
         {"seed", p.bootstrap_seed},

@@ -11,8 +11,9 @@
 namespace placegrasp {
 namespace {
 
-// Two scenarios of one grasp seed, two methods, perfect and sensed perception, the in-hand
-// noise at two σ and the ablation on two sets: every path of a shard, small.
+// Two scenarios of one grasp seed, two methods and the discrete search at twice the steps,
+// perfect and sensed perception, the in-hand noise at two σ and the ablation on two sets: every
+// path of a shard, small.
 const char* const kConfig =
     "experiment: paper_trials\ntasks: [mug-hanging]\nmeshes: [procedural]\nscenarios: 2\n"
     "grasps: 16\ntop_k: 3\nmethods: [vanilla, discrete]\nablation_tasks: [mug-hanging]\n"
@@ -20,6 +21,7 @@ const char* const kConfig =
     "trials:\n  grasp_seeds: 1\n  placements: 2\n  perception: [perfect, sensed]\n"
     "  sensing: {voxel: 0.008}\n"
     "  in_hand_noise: {tasks: [mug-hanging], sigma_translation: [0, 0.002]}\n"
+    "  discrete_step_scales: [2]\n"
     "  bootstrap: {resamples: 200}\n";
 
 using Table = std::vector<std::map<std::string, std::string>>;
@@ -74,10 +76,13 @@ TEST(PaperTrials, TheProtocolOnATinyConfigEndToEnd) {
   for (const auto& t : trials) {
     auto& [count, successes] = executed[t.at("perception") + "/" + t.at("method")];
     ++count, successes += std::stoi(t.at("success"));
-    if (t.at("success") == "1") EXPECT_EQ(t.at("stage"), "done");
+    if (t.at("success") == "1") {
+      EXPECT_EQ(t.at("stage"), "done");
+    }
   }
   const Table success = ReadCsv(dir.File("out/success.csv"));
-  ASSERT_EQ(success.size(), 4u);  // 2 perceptions × 2 methods
+  ASSERT_EQ(success.size(), 6u);  // 2 perceptions × 3 method rows
+  EXPECT_EQ(success[2].at("method"), "discrete step_x2");
   for (const auto& row : success) {
     const auto& [count, successes] = executed.at(row.at("perception") + "/" + row.at("method"));
     EXPECT_EQ(std::stoi(row.at("executed")), count);
@@ -86,20 +91,27 @@ TEST(PaperTrials, TheProtocolOnATinyConfigEndToEnd) {
     EXPECT_LE(std::stod(row.at("ci_low")), std::stod(row.at("success_rate")));
     EXPECT_GE(std::stod(row.at("ci_high")), std::stod(row.at("success_rate")));
     EXPECT_FALSE(row.at("paper").empty());
+    if (row.at("method").rfind("discrete", 0) == 0) {  // a search takes time
+      EXPECT_GT(std::stod(row.at("seconds_per_grasp")), 0) << row.at("method");
+    }
   }
   long achievable = 0;
   for (const auto& g : ReadCsv(dir.File("out/per_grasp.csv"))) {
     achievable += std::stoi(g.at("achievable"));
-    if (g.at("achievable") == "1") EXPECT_GE(std::stoi(g.at("truth_trials")), 1);
-    if (g.at("pick_ok") == "0") EXPECT_EQ(g.at("truth_trials"), "0");
+    if (g.at("achievable") == "1") {
+      EXPECT_GE(std::stoi(g.at("truth_trials")), 1);
+    }
+    if (g.at("pick_ok") == "0") {
+      EXPECT_EQ(g.at("truth_trials"), "0");
+    }
   }
   for (const auto& row : ReadCsv(dir.File("out/recall.csv"))) {
     EXPECT_EQ(std::stol(row.at("achievable")), achievable) << row.at("method");
   }
   const Table noise = ReadCsv(dir.File("out/in_hand_noise.csv"));
-  ASSERT_EQ(noise.size(), 4u);  // 2 σ × 2 methods
+  ASSERT_EQ(noise.size(), 6u);  // 2 σ × 3 method rows
   EXPECT_EQ(noise[0].at("sigma_translation"), "0");
-  EXPECT_EQ(noise[2].at("sigma_translation"), "0.002");
+  EXPECT_EQ(noise[3].at("sigma_translation"), "0.002");
   const Table ablation = ReadCsv(dir.File("out/ablation.csv"));
   ASSERT_EQ(ablation.size(), 4u);  // 2 perceptions × 2 sets
   EXPECT_EQ(ablation[1].at("placing_set"), "ndf");
