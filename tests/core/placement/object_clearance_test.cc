@@ -105,23 +105,25 @@ TEST(ObjectClearance, CertifiedClearPlacementsAreExactlyClearForTheRealMugOnTheN
   EXPECT_GT(s.clear, 50);
 }
 
-// The built-in task's nominal placement hangs the mug 1 mm from the peg: the peg excepted it
-// clears, the peg included it does not; a box across the leg blocks the leg, not x_f.
+// The built-in task's nominal placement threads the peg 4 mm from the handle, so at a 5 mm
+// margin: the peg excepted the mug clears, the peg included it does not; a box across the leg
+// blocks the leg, not x_f.
 TEST(ObjectClearance, ExceptsTheSupportAndBlocksALegThatCrossesAPart) {
+  constexpr double kMargin = 0.005;
   const Scene task = MugHangingTask();
   const Eigen::Isometry3d X_WOf = task.placing_set.nominal();
   const Eigen::Vector3d leg_W = task.motion.place_leg * task.motion.place_direction;
   const auto check = [&](const std::vector<EnvironmentPart>& parts) {
     const Environment environment(parts);
     return ObjectClearanceChecker(environment.field(), environment.representative_points(),
-                                  task.object.mesh_O, {true, 0.0005, 0.002, {}},
+                                  task.object.mesh_O, {true, kMargin, 0.002, {}},
                                   ClearanceMode::kConservative, leg_W)
         .Check(X_WOf);
   };
   const std::vector<EnvironmentPart> besides_peg = WithoutPart(task.environment, "rack_peg");
   const ObjectClearance excepted = check(besides_peg);
   EXPECT_TRUE(excepted.clear);
-  EXPECT_GE(excepted.along_leg, 0.0005);
+  EXPECT_GE(excepted.along_leg, kMargin);
   EXPECT_FALSE(check(task.environment).clear);
 
   // A 2 cm cube where the object's centre is halfway along the leg.
@@ -131,8 +133,8 @@ TEST(ObjectClearance, ExceptsTheSupportAndBlocksALegThatCrossesAPart) {
       test::BoxPart("bar", {0.02, 0.02, 0.02}, Translation(centre.x(), centre.y(), centre.z())));
   const ObjectClearance crossing = check(blocked);
   EXPECT_FALSE(crossing.clear);
-  EXPECT_GE(crossing.at_place, 0.0005);
-  EXPECT_LT(crossing.along_leg, 0.0005);
+  EXPECT_GE(crossing.at_place, kMargin);
+  EXPECT_LT(crossing.along_leg, kMargin);
 }
 
 // A small ball wholly inside the mug's base is far from every surface sample; only part (b),
