@@ -8,22 +8,11 @@
 
 #include "core/grasps/antipodal_check.h"
 #include "core/grasps/held_grasp.h"
+#include "core/placement/straight_motion.h"
 #include "experiments/fixtures/pose_error.h"
 
 namespace placegrasp {
 namespace {
-
-// Whether `free_distance(s)` stays positive for s ∈ [0, length], by sphere tracing: where the
-// distance is d > 0 no pose within d of the current one (a pure translation) can touch.
-template <typename Distance>
-bool StraightMotionFree(double length, double step, const Distance& free_distance) {
-  for (double s = 0;;) {
-    const double d = free_distance(s);
-    if (!(d > 0)) return false;
-    if (s >= length) return true;
-    s = std::min(length, s + std::max(d, step));
-  }
-}
 
 Eigen::Isometry3d Shift(const Eigen::Vector3d& t) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -75,7 +64,7 @@ PickTruth ClearanceOracle::Pick(const Grasp& grasp) const {
   }
   const Eigen::Vector3d back = -grasp.X_WG.linear().col(2);  // the approach runs along +z_G
   const bool free =
-      StraightMotionFree(options_.pregrasp_distance, options_.motion_step, [&](double s) {
+      StraightMotionKeeps(options_.pregrasp_distance, options_.motion_step, 0, [&](double s) {
         return environment_.Distance(gripper_, grasp.width, Shift(s * back) * grasp.X_WG);
       });
   return free ? PickTruth{true, "ok"} : PickTruth{false, "collision_on_approach"};
@@ -83,7 +72,7 @@ PickTruth ClearanceOracle::Pick(const Grasp& grasp) const {
 
 bool ClearanceOracle::ObjectFitsAt(const Eigen::Isometry3d& X_WOf) const {
   const Eigen::Vector3d back = -scenario_.approach_W;
-  return StraightMotionFree(scenario_.approach_distance, options_.motion_step, [&](double s) {
+  return StraightMotionKeeps(scenario_.approach_distance, options_.motion_step, 0, [&](double s) {
     return environment_.BodyDistance(object_, Shift(s * back) * X_WOf);
   });
 }
@@ -100,7 +89,7 @@ bool ClearanceOracle::ObjectFits(int index) const {
 bool ClearanceOracle::GripperApproachFree(const Grasp& grasp,
                                           const Eigen::Isometry3d& X_WGf) const {
   const Eigen::Vector3d back = -scenario_.approach_W;
-  return StraightMotionFree(scenario_.approach_distance, options_.motion_step, [&](double s) {
+  return StraightMotionKeeps(scenario_.approach_distance, options_.motion_step, 0, [&](double s) {
     return environment_.Distance(gripper_, grasp.width, Shift(s * back) * X_WGf);
   });
 }

@@ -144,7 +144,7 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
     if (g.IsMap()) {
       const std::vector<std::string> tasks = PaperTaskNames();
       in.ExpectMap(g, "grasps", {tasks.begin(), tasks.end()});
-      for (const std::string& task : PaperTaskNames()) {
+      for (const std::string& task : tasks) {
         if (g[task]) c.task_grasps[task] = in.Integer(g[task], "grasps." + task, 1, 100000);
       }
     } else {

@@ -240,19 +240,24 @@ class PaperTrials : public ShardedExperiment {
     throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
   }
 
-  // The rows of the methods' tables: each listed method at the set's steps, then the discrete
-  // search at each of trials.discrete_step_scales ("discrete step_x2"), with the scale.
-  std::vector<std::pair<std::string, double>> MethodRows() const {
-    std::vector<std::pair<std::string, double>> rows;
-    for (const std::string& method : c_.methods) rows.emplace_back(method, 1.0);
+  // A row of the methods' tables: its name there, the method it runs and at what multiple of
+  // the set's steps.
+  struct MethodRow {
+    std::string name, method;
+    double step_scale = 1;
+  };
+  // Each listed method at the set's steps, then the discrete search at each of
+  // trials.discrete_step_scales ("discrete step_x2").
+  std::vector<MethodRow> MethodRows() const {
+    std::vector<MethodRow> rows;
+    for (const std::string& method : c_.methods) rows.push_back({method, method, 1});
     for (const double scale : c_.trials.discrete_step_scales) {
       char name[48];
       std::snprintf(name, sizeof name, "%s step_x%g", kDiscreteMethod, scale);
-      rows.emplace_back(name, scale);
+      rows.push_back({name, kDiscreteMethod, scale});
     }
     return rows;
   }
-  static std::string RunName(const std::string& row) { return row.substr(0, row.find(' ')); }
 
   PaperExperimentConfig c_;
   json skipped_ = json::object();
@@ -371,11 +376,11 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     // Vanilla's executed grasps, for the paper's recall of every method (listed or not).
     const MethodRun vanilla_run = RunMethod("vanilla", u.task, seen.scene, prepared, 0);
     const std::vector<int> vanilla = ExecutedGrasps(grasps, vanilla_run.feasible, c_.top_k);
-    for (const auto& [method, step_scale] : MethodRows()) {
+    for (const auto& [method, runs, step_scale] : MethodRows()) {
       start = Clock::now();
-      const MethodRun run = method == "vanilla" ? vanilla_run
-                                                : RunMethod(RunName(method), u.task, seen.scene,
-                                                            prepared, c_.max_seconds, step_scale);
+      const MethodRun run = runs == "vanilla" ? vanilla_run
+                                              : RunMethod(runs, u.task, seen.scene, prepared,
+                                                          c_.max_seconds, step_scale);
       if (!run.skipped.empty()) {
         methods.push_back({variant.name, method, {{"skipped", run.skipped}}});
         continue;
