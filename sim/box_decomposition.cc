@@ -64,8 +64,8 @@ class CellGrid {
 
 // The solid cells of `grid` as boxes: the first cell not yet taken (in the order's sweep) grows
 // along order[0] as far as cells are solid and free, then that run along order[1], then that
-// rectangle along order[2].
-std::vector<BoxPiece> MergeCells(const CellGrid& grid, const Eigen::Vector3i& order) {
+// rectangle along order[2], each by at most `longest` cells.
+std::vector<BoxPiece> MergeCells(const CellGrid& grid, const Eigen::Vector3i& order, int longest) {
   const Eigen::Vector3i n = grid.n();
   std::vector<std::uint8_t> taken(static_cast<size_t>(n.prod()), 0);
   const auto free = [&](const Eigen::Vector3i& c) { return grid.at(c) && !taken[grid.Index(c)]; };
@@ -89,7 +89,7 @@ std::vector<BoxPiece> MergeCells(const CellGrid& grid, const Eigen::Vector3i& or
         if (!free(cell)) continue;
         Eigen::Vector3i hi = cell + Eigen::Vector3i::Ones();
         for (int axis : {a, b, c}) {
-          while (hi[axis] < n[axis]) {
+          while (hi[axis] < n[axis] && hi[axis] - cell[axis] < longest) {
             Eigen::Vector3i lo = cell;
             lo[axis] = hi[axis];
             Eigen::Vector3i top = hi;
@@ -116,6 +116,7 @@ std::vector<BoxPiece> MergeCells(const CellGrid& grid, const Eigen::Vector3i& or
 void DecompositionOptions::Validate() const {
   RequirePositive(voxel, "voxel");
   if (max_cells < 1) throw InvalidField("max_cells", "must be 1 or more");
+  RequirePositive(max_box_side, "max_box_side");
 }
 
 std::vector<BoxPiece> DecomposeIntoBoxes(const TriangleMesh& mesh, const std::string& what,
@@ -160,12 +161,13 @@ std::vector<BoxPiece> DecomposeIntoBoxes(const TriangleMesh& mesh, const std::st
     }
   });
   // Greedy merge, in each of the six axis orders; the fewest boxes win (a mug's wall merges
-  // into columns along its axis, a shelf board into one slab).
+  // into columns along its axis, a shelf board into slabs).
+  const int longest = std::max(1, static_cast<int>(std::floor(options.max_box_side / h + 1e-9)));
   std::vector<BoxPiece> boxes;
   for (const Eigen::Vector3i& order :
        {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 1), Eigen::Vector3i(1, 0, 2),
         Eigen::Vector3i(1, 2, 0), Eigen::Vector3i(2, 0, 1), Eigen::Vector3i(2, 1, 0)}) {
-    std::vector<BoxPiece> merged = MergeCells(grid, order);
+    std::vector<BoxPiece> merged = MergeCells(grid, order, longest);
     if (boxes.empty() || merged.size() < boxes.size()) boxes = std::move(merged);
   }
   if (boxes.empty()) {

@@ -12,7 +12,7 @@ namespace placegrasp {
 /// distance (the exact MeshSdf): a grid of cells of side h in the mesh's frame, a cell solid
 /// when its centre is inside the mesh, and the solid cells merged greedily into boxes (runs
 /// along one axis, then rows along the second, then slabs along the third; of the six axis
-/// orders the one giving the fewest boxes).
+/// orders the one giving the fewest boxes), no box longer than `max_box_side`.
 ///
 /// Bound, by construction: every point of a box lies within h·√3/2 of the mesh's solid (it is
 /// within that of its cell's centre, which is inside). The other way, a feature thinner than a
@@ -22,6 +22,11 @@ namespace placegrasp {
 struct DecompositionOptions {
   double voxel = 0.001;       ///< h [m]
   long max_cells = 50000000;  ///< the grid's cell count cap (memory: one byte per cell)
+  /// The longest side of a box [m] (at least one cell). Long slabs have bounding spheres that
+  /// pass MuJoCo's sphere test against most pieces near them, so every step tests those pairs
+  /// again; shorter boxes of the same cells cost fewer tests (the real hanging trials ran 1.5×
+  /// faster at 25 mm than uncapped; README "Physics trials"). The union is the same.
+  double max_box_side = 0.025;
   /// @throws InvalidField naming the first field out of range.
   void Validate() const;
 };

@@ -42,6 +42,29 @@ TEST(BoxDecomposition, StaysWithinItsBoundAndKeepsHolesOpen) {
   }
 }
 
+// The cap on a box's side splits boxes without changing what they cover: the same cells,
+// so the same volume, and no side beyond the cap.
+TEST(BoxDecomposition, CappedBoxesCoverTheSameCells) {
+  const TriangleMesh washer = Washer();
+  DecompositionOptions uncapped, capped;
+  uncapped.voxel = capped.voxel = 0.001;
+  uncapped.max_box_side = 1.0, capped.max_box_side = 0.0055;
+  const std::vector<BoxPiece> long_boxes = DecomposeIntoBoxes(washer, "the washer", uncapped);
+  const std::vector<BoxPiece> short_boxes = DecomposeIntoBoxes(washer, "the washer", capped);
+  const auto volume = [](const std::vector<BoxPiece>& boxes) {
+    double v = 0;
+    for (const BoxPiece& box : boxes) v += box.size.prod();
+    return v;
+  };
+  double longest = 0;
+  for (const BoxPiece& box : short_boxes) longest = std::max(longest, box.size.maxCoeff());
+  EXPECT_GT(short_boxes.size(), long_boxes.size());
+  EXPECT_NEAR(volume(short_boxes), volume(long_boxes), 1e-12);
+  EXPECT_LE(longest, 0.005 + 1e-12);  // 5 whole cells of 1 mm
+  capped.max_box_side = 0;
+  EXPECT_THROW(DecomposeIntoBoxes(washer, "the washer", capped), std::invalid_argument);
+}
+
 TEST(BoxDecomposition, ProceduralMugKeepsItsHandleHoleOpen) {
   const MugParameters mug;
   DecompositionOptions options;
