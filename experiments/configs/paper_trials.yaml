@@ -2,8 +2,9 @@
 #   placegrasp experiment experiments/configs/paper_trials.yaml --out notebooks_data/paper_trials
 # Each method's top 12 grasps are executed in MuJoCo with its witness x_f; a candidate is
 # achievable when a trial at one of K exact-search placements of the true LxR succeeds. The
-# methods see the scene perfectly and as the paper's robot did (two depth cameras, pose
-# estimates); the physics sees the truth. Shards: task × meshes × scenario × grasp seed.
+# methods see the scene perfectly and through depth cameras and pose estimates (eight cameras:
+# the paper's robot had two, which leave ours no grasp on the rack); the physics sees the truth.
+# Shards: task × meshes × scenario × grasp seed.
 experiment: paper_trials
 tasks: [mug-hanging, mug-placing, connector-insertion]
 meshes: [procedural, real]
@@ -22,6 +23,6 @@ trials:
   perception: [perfect, sensed]
   object_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}   # ArTag-like: 2 mm, 1°
   target_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}
-  sensing: {cameras: 2, noise: 1, voxel: 0.004}
+  sensing: {cameras: 8, noise: 1, voxel: 0.002}   # notebooks_data/sensing_views_real
   in_hand_noise: {tasks: [connector-insertion], sigma_translation: [0, 0.0005, 0.001, 0.002]}
   bootstrap: {resamples: 2000, seed: 1}
