@@ -127,8 +127,7 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
   const std::vector<std::string> tasks = PaperTaskNames(), meshes = {"procedural", "real"};
   if (root["tasks"]) c.tasks = ReadNames(in, root["tasks"], "tasks", tasks, "task");
   const std::filesystem::path folder = std::filesystem::path(in.file()).parent_path();
-  c.real.data_dir = (folder / "../../../shared/data").lexically_normal().string();
-  c.real.hanging_scene = (folder / "ycb_mug_ndf_rack.yaml").lexically_normal().string();
+  c.real = RealMeshSourcesBeside(in.file());
   if (root["data"]) c.real.data_dir = (folder / in.String(root["data"], "data")).string();
   if (root["real_hanging_scene"]) {
     c.real.hanging_scene =
@@ -252,6 +251,12 @@ std::vector<std::pair<std::string, std::string>> PaperVariants(const PaperExperi
 PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path) {
   const YamlReader in(path, "experiment");
   return in.Guarded("Experiments", [](const YamlReader& reader) { return ReadConfig(reader); });
+}
+
+RealMeshSources RealMeshSourcesBeside(const std::string& config_file) {
+  const std::filesystem::path folder = std::filesystem::path(config_file).parent_path();
+  return {(folder / "../../../shared/data").lexically_normal().string(),
+          (folder / "ycb_mug_ndf_rack.yaml").lexically_normal().string()};
 }
 
 }  // namespace placegrasp

@@ -104,6 +104,10 @@ nlohmann::json GraspCounts(const PaperExperimentConfig& c);
 /// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong" for anything wrong.
 PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path);
 
+/// The shared meshes' defaults for a config file: `../../../shared/data` and
+/// `ycb_mug_ndf_rack.yaml`, both beside it.
+RealMeshSources RealMeshSourcesBeside(const std::string& config_file);
+
 /// The task × meshes combinations the config asks for; the real ones only when their files are
 /// there (else `skipped["real"]` says which file is missing, and a line on stderr says so).
 std::vector<std::pair<std::string, std::string>> PaperVariants(const PaperExperimentConfig& c,

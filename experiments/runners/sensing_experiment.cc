@@ -16,6 +16,7 @@
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/fixtures/scene_sensing.h"
 #include "experiments/fixtures/task_scenarios.h"
+#include "experiments/runners/paper_config.h"
 #include "experiments/shards/sharded_experiment.h"
 #include "solvers/filter_request.h"
 
@@ -33,8 +34,11 @@ bool IsTsdf(const std::string& method) {
   return ValueOf(kSensingVariantNames, method, "method") == SensingVariant::kTsdf;
 }
 
-Scene TaskScene(const std::string& task, int grasps) {
+Scene TaskScene(const std::string& task, int grasps, const RealMeshSources& real) {
   if (task.rfind("paper:", 0) == 0) return MakeTaskScenario(task.substr(6), 0, 1, grasps).scene;
+  if (task.rfind("real:", 0) == 0) {
+    return MakeTaskScenario(task.substr(5), 0, 1, grasps, &real).scene;
+  }
   Scene scene = DefaultTask(task);
   scene.grasps.count = grasps;
   return scene;
@@ -72,6 +76,7 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
                   "methods", "modes", "grasps", "seed"});
     SensingExperimentConfig c;
     c.path = in.file();
+    c.real = RealMeshSourcesBeside(in.file());
     c.tasks = in.StringList(in.Required(root, "tasks", ""), "tasks");
     const YAML::Node levels = in.Required(root, "noise_levels", "");
     if (!levels.IsSequence() || levels.size() == 0) {
@@ -172,7 +177,7 @@ nlohmann::json SensingShards::RunShard(const std::string& id, ProgressBar& log) 
   if (unit == units_.end())
     throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
   const SensingShard& u = *unit;
-  const Scene scene = TaskScene(u.task, c_.grasps);
+  const Scene scene = TaskScene(u.task, c_.grasps, c_.real);
   const std::vector<Grasp> grasps = CandidateGrasps(scene);
   SenseOptions sense;
   sense.cameras = u.cameras;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/fixtures/task_scenarios.h"
 #include "experiments/shards/sharded_experiment.h"
 
 namespace placegrasp {
@@ -11,8 +12,10 @@ namespace placegrasp {
 /// The sensing experiment's config (experiments/configs/sensing.yaml, `experiment: sensing`).
 struct SensingExperimentConfig {
   std::string path;
-  /// Built-in tasks and paper tasks' first scenarios ("mug-hanging", "paper:mug-placing", ...).
+  /// Built-in tasks and paper tasks' first scenarios, procedural or on the shared meshes
+  /// ("mug-hanging", "paper:mug-placing", "real:mug-hanging", ...).
   std::vector<std::string> tasks;
+  RealMeshSources real;  ///< for "real:" tasks: RealMeshSourcesBeside the config
   std::vector<double> noise_levels;
   std::vector<double> voxels;         ///< TSDF voxels [m]
   std::vector<double> poisson_cells;  ///< Poisson cells [m]; default: the voxels
