@@ -73,10 +73,15 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
     const YAML::Node& root = in.root();
     in.ExpectMap(root, "",
                  {"experiment", "tasks", "noise_levels", "voxels", "poisson_cells", "cameras",
-                  "methods", "modes", "grasps", "seed"});
+                  "methods", "modes", "grasps", "seed", "data"});
     SensingExperimentConfig c;
     c.path = in.file();
     c.real = RealMeshSourcesBeside(in.file());
+    if (root["data"]) {
+      c.real.data_dir =
+          (std::filesystem::path(in.file()).parent_path() / in.String(root["data"], "data"))
+              .string();
+    }
     c.tasks = in.StringList(in.Required(root, "tasks", ""), "tasks");
     const YAML::Node levels = in.Required(root, "noise_levels", "");
     if (!levels.IsSequence() || levels.size() == 0) {

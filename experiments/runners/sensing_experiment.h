@@ -15,7 +15,9 @@ struct SensingExperimentConfig {
   /// Built-in tasks and paper tasks' first scenarios, procedural or on the shared meshes
   /// ("mug-hanging", "paper:mug-placing", "real:mug-hanging", ...).
   std::vector<std::string> tasks;
-  RealMeshSources real;  ///< for "real:" tasks: RealMeshSourcesBeside the config
+  /// For "real:" tasks: RealMeshSourcesBeside the config; `data:` (relative to the config)
+  /// replaces the shared data folder.
+  RealMeshSources real;
   std::vector<double> noise_levels;
   std::vector<double> voxels;         ///< TSDF voxels [m]
   std::vector<double> poisson_cells;  ///< Poisson cells [m]; default: the voxels

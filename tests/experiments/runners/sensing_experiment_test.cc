@@ -77,5 +77,21 @@ TEST(SensingExperiment, WritesOneConsistentRowPerRun) {
   EXPECT_TRUE(std::filesystem::exists(dir.File("out/timings.csv")));
 }
 
+// A paper task's real-mesh scenario, its meshes from `data:`.
+TEST(SensingExperiment, RunsARealMeshScenario) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  test::TemporaryDirectory dir;
+  std::ofstream(dir.File("c.yaml"))
+      << "experiment: sensing\ntasks: [\"real:connector-insertion\"]\nnoise_levels: [0]\n"
+      << "voxels: [0.008]\ncameras: [2]\nmethods: [tsdf]\ngrasps: 12\ndata: " << data << "\n";
+  RunExperiment(dir.File("c.yaml"), dir.File("out"), "test", false);
+  std::ifstream csv(dir.File("out/sensing.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line.rfind("real:connector-insertion,2,", 0), 0u) << line;
+  EXPECT_FALSE(std::getline(csv, line)) << "one row expected";
+}
+
 }  // namespace
 }  // namespace placegrasp
