@@ -27,7 +27,7 @@ core_part(sensing USES placegrasp_sdf CGAL surface_reconstruction.cc
 # grasps: grasps and their files, the gripper, detectors, the antipodal test, part labels.
 core_part(grasps USES placegrasp_sensing PRIVATE_LINK TBB::tbb)
 # placement: placing sets, clearance (Eq. 1c/1d), the exact check, the placement problem, the
-# PlacementSearch interface and the discrete search.
+# PlacementSearch interface, the discrete search and the bounds over a cell of parameters.
 core_part(placement USES placegrasp_grasps PRIVATE_LINK fcl TBB::tbb)
 # scene: the scene aggregate, its reader and writer, building its sensed parts, its grasps.
 core_part(scene USES placegrasp_placement PRIVATE_LINK TBB::tbb)
