@@ -57,7 +57,35 @@ double NodeTerm(const ClearanceChecker& checker, const SampleTree& tree, int ind
   return std::max(own, below);
 }
 
+// (K4) over a subtree: some sample's upper bound plus its reach is under the threshold. A
+// node's samples lie within its radius ρ of its centre m, so each has U ≥ d* ≥ LowerBound(m) − ρ;
+// a node where that reaches the threshold holds none and is skipped. Children nearest the
+// environment first, where such a sample is likeliest.
+bool SomeSampleBelow(const SignedDistanceField& field, const SampleTree& tree, int index,
+                     const CellReach& reach, const Eigen::Isometry3d& X_WG, double threshold) {
+  const SampleTree::Node& node = tree.nodes()[index];
+  if (field.LowerBound(X_WG * node.centre) - node.radius >= threshold) return false;
+  if (node.leaf()) {
+    for (int i = node.begin; i < node.end; ++i) {
+      const Eigen::Vector3d p_W = X_WG * tree.samples()[i];
+      if (field.UpperBound(p_W) + reach.Reach(p_W, 0) < threshold) return true;
+    }
+    return false;
+  }
+  const int left = node.left, right = node.right;
+  const bool left_first = field.Distance(X_WG * tree.nodes()[left].centre) <=
+                          field.Distance(X_WG * tree.nodes()[right].centre);
+  return SomeSampleBelow(field, tree, left_first ? left : right, reach, X_WG, threshold) ||
+         SomeSampleBelow(field, tree, left_first ? right : left, reach, X_WG, threshold);
+}
+
 }  // namespace
+
+bool CellCannotClear(const SignedDistanceField& field, const PreparedGripper& gripper,
+                     const CellReach& reach, const Eigen::Isometry3d& X_OG, double threshold) {
+  if (gripper.tree.nodes().empty()) return false;
+  return SomeSampleBelow(field, gripper.tree, 0, reach, reach.centre_pose() * X_OG, threshold);
+}
 
 double CellClearanceLowerBound(const ClearanceChecker& checker, const PreparedGripper& gripper,
                                const CellReach& reach, const Eigen::Isometry3d& X_OG) {

@@ -44,6 +44,14 @@ struct ParameterCell {
 /// enter or leave the gripper within C. If none is inside at the centre (EnvironmentInside),
 /// none is anywhere in C, and φ(g(θ)) ≥ K for every θ ∈ C. In conservative mode this is a
 /// certificate, as bound C is at one pose. In nominal mode it is the same arithmetic on raw values.
+///
+/// (K4) An upper bound of the best clearance over the cell. A pose clears only when the gripper
+/// and the environment are disjoint, and then φ is at most the distance of any gripper surface
+/// point from the environment. So for every sample p and every θ ∈ C,
+///     φ(g(θ)) ≤ max(d*(p(θ)), 0) ≤ max(U(p(c)) + R(p, 0), 0),
+/// with U the field's UpperBound (signed_distance_field.h). When min over p of U(p(c)) + R(p, 0)
+/// is below d_safe, no θ ∈ C clears: the cell is rejected for the continuous set, not only at
+/// samples. Fields without an upper bound (U = +∞, sensed ones) reject nothing.
 class CellReach {
  public:
   /// @pre set.parametrised(), cell sizes equal set.dimension(), half widths ≥ 0.
@@ -71,5 +79,11 @@ class CellReach {
 /// piece lies inside the gripper at the centre, since (K3) then proves nothing.
 double CellClearanceLowerBound(const ClearanceChecker& checker, const PreparedGripper& gripper,
                                const CellReach& reach, const Eigen::Isometry3d& X_OG);
+
+/// Whether (K4) proves that no θ in the reach's cell clears `threshold` (d_safe): some sample's
+/// U(p(c)) + R(p, 0) is below it. Stops at the first such sample, visiting the tree's nodes
+/// nearest the environment first.
+bool CellCannotClear(const SignedDistanceField& field, const PreparedGripper& gripper,
+                     const CellReach& reach, const Eigen::Isometry3d& X_OG, double threshold);
 
 }  // namespace placegrasp

@@ -1,5 +1,6 @@
 #include "core/sdf/composite_sdf.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -48,6 +49,17 @@ double UnionSdf::ErrorBound(const Eigen::Vector3d& p) const {
   double e = 0;
   for (const auto& part : parts_) e = std::max(e, part->ErrorBound(p));
   return e;
+}
+
+bool UnionSdf::DistanceIsUpperBound() const {
+  return std::all_of(parts_.begin(), parts_.end(),
+                     [](const auto& part) { return part->DistanceIsUpperBound(); });
+}
+
+double UnionSdf::UpperBound(const Eigen::Vector3d& p) const {
+  double u = std::numeric_limits<double>::infinity();
+  for (const auto& part : parts_) u = std::min(u, part->UpperBound(p));
+  return u;
 }
 
 double UnionSdf::Distance(const Eigen::Vector3d& p) const {

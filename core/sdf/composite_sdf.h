@@ -19,6 +19,10 @@ class PosedSdf final : public SignedDistanceField {
     return field_->ErrorBound(X_SW_ * p_W);
   }
   double MaxErrorBound() const override { return field_->MaxErrorBound(); }
+  bool DistanceIsUpperBound() const override { return field_->DistanceIsUpperBound(); }
+  double UpperBound(const Eigen::Vector3d& p_W) const override {
+    return field_->UpperBound(X_SW_ * p_W);
+  }
 
  private:
   std::shared_ptr<const SignedDistanceField> field_;
@@ -39,6 +43,10 @@ class UnionSdf final : public SignedDistanceField {
   /// The largest of the parts' bounds: min_i d_i ≤ min_i (f_i + e_i) ≤ min_i f_i + max_i e_i.
   double ErrorBound(const Eigen::Vector3d& p) const override;
   double MaxErrorBound() const override { return max_error_bound_; }
+  /// The true distance to the union is at most each part's, so at most the least of their
+  /// upper bounds.
+  bool DistanceIsUpperBound() const override;
+  double UpperBound(const Eigen::Vector3d& p) const override;
   /// Node-wise minimum of the parts' own lattice samples, so each part uses its fast path.
   void SampleLattice(const GridLattice& lattice, double band, std::vector<float>* values,
                      const ProgressCallback& progress = {}) const override;

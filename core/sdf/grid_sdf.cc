@@ -1,5 +1,6 @@
 #include "core/sdf/grid_sdf.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -64,6 +65,24 @@ double GridSdf::Interpolate(const Eigen::Vector3d& p, Eigen::Vector3d* gradient)
 
 double GridSdf::Distance(const Eigen::Vector3d& p) const {
   return Contains(p) ? Interpolate(p, nullptr) : source_->Distance(p);
+}
+
+double GridSdf::UpperBound(const Eigen::Vector3d& p) const {
+  if (!Contains(p) || !source_->DistanceIsUpperBound()) return source_->UpperBound(p);
+  // The cell Trilinear interpolates in.
+  const Eigen::Vector3d u = (p - lattice_.origin) * inverse_voxel_;
+  int i[3];
+  for (int a = 0; a < 3; ++a) i[a] = std::min(static_cast<int>(u[a]), lattice_.dims[a] - 2);
+  for (int dz = 0; dz < 2; ++dz) {
+    for (int dy = 0; dy < 2; ++dy) {
+      for (int dx = 0; dx < 2; ++dx) {
+        const float v = values_[lattice_.Index(i[0] + dx, i[1] + dy, i[2] + dz)];
+        if (!(std::abs(v) < exact_band_)) return source_->UpperBound(p);
+      }
+    }
+  }
+  const double float_step = std::ldexp(exact_band_, -23);  // of any |v| < band
+  return Interpolate(p, nullptr) + interpolation_bound_ + float_step;
 }
 
 double GridSdf::DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {

@@ -59,6 +59,7 @@ struct MeshSdf::Impl {
   Tree tree;
   std::vector<Eigen::Vector3d> face_normals, vertex_normals;
   std::vector<std::array<Eigen::Vector3d, 3>> edge_normals;  // per face, edge (k, k+1)
+  bool closed = false;                                       // and consistently oriented
 
   Eigen::Vector3d Pseudonormal(int face, int feature) const {
     if (feature == kFace) return face_normals[face];
@@ -95,6 +96,7 @@ MeshSdf::MeshSdf(const TriangleMesh& mesh_W, const std::string& what) : impl_(ne
     throw std::invalid_argument(what + " has no triangle of positive area");
   }
   const MeshReport report = AnalyseMesh(m.mesh);
+  m.closed = report.closed && report.inconsistent_edges == 0;
   if (report.closed && report.inconsistent_edges == 0 && report.volume < 0) {
     throw std::invalid_argument(what + " is closed but its faces point inward (volume " +
                                 std::to_string(report.volume) +
@@ -139,6 +141,8 @@ MeshSdf::MeshSdf(const TriangleMesh& mesh_W, const std::string& what) : impl_(ne
 }
 
 MeshSdf::~MeshSdf() = default;
+
+bool MeshSdf::DistanceIsUpperBound() const { return impl_->closed; }
 
 double MeshSdf::Distance(const Eigen::Vector3d& p) const {
   Eigen::Vector3d closest, normal;

@@ -28,6 +28,9 @@ class MeshSdf final : public SignedDistanceField {
 
   double Distance(const Eigen::Vector3d& p) const override;
   double DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const override;
+  /// On a closed, consistently oriented mesh the pseudonormal sign is provably right, so the
+  /// distance is exact; on any other it may be wrong.
+  bool DistanceIsUpperBound() const override;
   Eigen::AlignedBox3d Bounds() const override;
 
   /// Unsigned distance and the closest surface point.

@@ -19,6 +19,7 @@ class BoxSdf final : public SignedDistanceField {
   double Distance(const Eigen::Vector3d& p) const override;
   double DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const override;
   Eigen::AlignedBox3d Bounds() const override { return {-half_, half_}; }
+  bool DistanceIsUpperBound() const override { return true; }  // exact
   const Eigen::Vector3d& half_size() const { return half_; }
 
  private:
@@ -32,6 +33,7 @@ class SphereSdf final : public SignedDistanceField {
   double Distance(const Eigen::Vector3d& p) const override;
   double DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const override;
   Eigen::AlignedBox3d Bounds() const override;
+  bool DistanceIsUpperBound() const override { return true; }  // exact
 
  private:
   double radius_;
@@ -45,6 +47,7 @@ class CylinderSdf final : public SignedDistanceField {
   double Distance(const Eigen::Vector3d& p) const override;
   double DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const override;
   Eigen::AlignedBox3d Bounds() const override;
+  bool DistanceIsUpperBound() const override { return true; }  // exact
 
  private:
   double radius_, half_length_;
@@ -58,6 +61,7 @@ class CapsuleSdf final : public SignedDistanceField {
   double Distance(const Eigen::Vector3d& p) const override;
   double DistanceAndGradient(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const override;
   Eigen::AlignedBox3d Bounds() const override;
+  bool DistanceIsUpperBound() const override { return true; }  // exact
 
  private:
   double radius_, half_length_;

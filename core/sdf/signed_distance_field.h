@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
 #include "core/sdf/grid_lattice.h"
@@ -35,6 +36,16 @@ class SignedDistanceField {
   /// Distance(p) − ErrorBound(p), a lower bound of the true distance, in one call (the
   /// conservative checker's hot loop asks for nothing else).
   virtual double LowerBound(const Eigen::Vector3d& p) const { return Distance(p) - ErrorBound(p); }
+
+  /// Whether Distance(p) never falls below the true signed distance: exact fields, and unions
+  /// of them (exact outside, above the truth inside overlaps). Fields built from sensor data
+  /// are not; nor is a mesh that is not closed, whose sign may be wrong.
+  virtual bool DistanceIsUpperBound() const { return false; }
+  /// An upper bound of the true signed distance at p, or +∞ where the field knows none. Only a
+  /// certified rejection needs it (cell_bound.h, K4).
+  virtual double UpperBound(const Eigen::Vector3d& p) const {
+    return DistanceIsUpperBound() ? Distance(p) : std::numeric_limits<double>::infinity();
+  }
 
   /// Values at every lattice node that never exceed the field (floats rounded toward −∞): exact
   /// at nodes within `band` of the surface (|f| ≤ band), Lipschitz lower bounds f(c) − |n − c|

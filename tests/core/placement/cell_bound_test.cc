@@ -113,6 +113,38 @@ TEST(CellClearanceLowerBound, HoldsAgainstExactClearanceOverDenseCells) {
   EXPECT_GT(certified, 20) << "of " << cells << " cells";
 }
 
+// (K4) on the built-in task, over the grid and over the exact field: no densely sampled θ of a
+// rejected cell has FCL's exact clearance d_safe, and rejections happen.
+TEST(CellCannotClear, RejectedCellsHoldNoClearPose) {
+  const Scene scene = MugHangingTask();
+  const FilterRun run = PrepareFilter(scene, CandidateGrasps(scene), {});
+  const ExactClearance exact(scene.environment);
+  const GripperModel& gripper = run.checker->gripper();
+  ASSERT_TRUE(run.grid && run.exact_field);
+  std::mt19937 rng(13);
+  for (const SignedDistanceField* field :
+       {static_cast<const SignedDistanceField*>(run.grid.get()), run.exact_field.get()}) {
+    int rejected = 0, cells = 0;
+    for (size_t g = 0; g < run.grasps.size() && cells < 300; g += 3) {
+      const Grasp& grasp = run.grasps[g];
+      const PreparedGripper prepared = run.checker->Prepare(grasp.width);
+      const Eigen::Isometry3d X_OG = scene.object.X_WO0.inverse() * grasp.X_WG;
+      for (int c = 0; c < 5; ++c, ++cells) {
+        const ParameterCell cell = RandomCell(scene.placing_set, rng, 0.3);
+        const CellReach reach(scene.placing_set, cell);
+        if (!CellCannotClear(*field, prepared, reach, X_OG, scene.d_safe)) continue;
+        ++rejected;
+        for (const Eigen::VectorXd& theta : DenseThetas(cell, 5)) {
+          const Eigen::Isometry3d X_WG = scene.placing_set.Pose(theta) * X_OG;
+          EXPECT_LT(exact.Distance(gripper, grasp.width, X_WG), scene.d_safe)
+              << "grasp " << grasp.id << " at θ = " << theta.transpose();
+        }
+      }
+    }
+    EXPECT_GT(rejected, 20) << "of " << cells << " cells";
+  }
+}
+
 // A cell of zero size bounds no more than the checker at its one pose; a larger cell, less.
 TEST(CellClearanceLowerBound, ShrinksWithTheCell) {
   const Scene scene = MugHangingTask();

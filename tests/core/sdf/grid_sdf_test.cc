@@ -82,6 +82,30 @@ TEST(GridSdf, LowerBoundsBeyondTheBandKeepTheBound) {
   }
 }
 
+// Bound G the other way (UpperBound): never below the source, which never falls below the
+// truth (a union of exact parts), with a narrow band so that cells beyond it ask the source;
+// within the band, at most a voxel bound and a float above the interpolation.
+TEST(GridSdf, UpperBoundNeverFallsBelowTheSource) {
+  const auto source = TwoBoxes();
+  ASSERT_TRUE(source->DistanceIsUpperBound());
+  const auto grid = GridSdf::Build(source, kRegion, 0.004, kDefaultGridMaxBytes, 0.01);
+  EXPECT_FALSE(grid->DistanceIsUpperBound());  // its values are lower bounds
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0, 1);
+  int in_band = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d p =
+        kRegion.min() + kRegion.sizes().cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    const double upper = grid->UpperBound(p), exact = source->Distance(p);
+    ASSERT_GE(upper, exact) << p.transpose();
+    if (upper != exact) {
+      ++in_band;
+      EXPECT_LE(upper - grid->Distance(p), grid->InterpolationErrorBound() + 1e-8);
+    }
+  }
+  EXPECT_GT(in_band, 1000);
+}
+
 // The constant of bound G: max over a cell of Σ w_k |n_k − p| is (√3/2)h, at the centre.
 TEST(GridSdf, WeightedCornerDistanceIsLargestAtTheCellCentre) {
   std::mt19937 rng(10);

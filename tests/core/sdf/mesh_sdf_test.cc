@@ -35,6 +35,19 @@ TEST(MeshSdf, EqualsTheAnalyticBoxEverywhere) {
   EXPECT_NEAR(mesh.Distance({0.1, 0.05, 0}), 0, 1e-15);
 }
 
+// Only a closed mesh's distance is exact, so only it gives upper bounds (cell_bound.h, K4).
+TEST(MeshSdf, OnlyAClosedMeshGivesUpperBounds) {
+  const TriangleMesh closed = BoxMesh(Eigen::Vector3d(0.2, 0.1, 0.3));
+  TriangleMesh open = closed;
+  open.faces.pop_back();
+  const MeshSdf whole(closed, "box"), holed(open, "open box");
+  const Eigen::Vector3d p(0.3, 0.0, 0.0);
+  EXPECT_TRUE(whole.DistanceIsUpperBound());
+  EXPECT_DOUBLE_EQ(whole.UpperBound(p), whole.Distance(p));
+  EXPECT_FALSE(holed.DistanceIsUpperBound());
+  EXPECT_EQ(holed.UpperBound(p), std::numeric_limits<double>::infinity());
+}
+
 // The tessellated cylinder lies inside the true one; its distances differ from the analytic
 // field by at most the sagitta r(1 − cos(π/n)).
 TEST(MeshSdf, TessellatedCylinderWithinItsSagitta) {
