@@ -42,6 +42,25 @@ ParameterCell RandomCell(const PlacingSet& set, std::mt19937& rng, double shrink
   return cell;
 }
 
+// Calls visit(grasp, its prepared gripper, x0⁻¹·g0, a random cell's reach) for `cells` random
+// cells, five per grasp, every `stride`-th grasp of the run.
+template <class Visit>
+int ForRandomCells(const Scene& scene, const FilterRun& run, unsigned seed, size_t stride,
+                   int cells, const Visit& visit) {
+  std::mt19937 rng(seed);
+  int done = 0;
+  for (size_t g = 0; g < run.grasps.size() && done < cells; g += stride) {
+    const Grasp& grasp = run.grasps[g];
+    const PreparedGripper prepared = run.checker->Prepare(grasp.width);
+    const Eigen::Isometry3d X_OG = scene.object.X_WO0.inverse() * grasp.X_WG;
+    for (int c = 0; c < 5; ++c, ++done) {
+      const ParameterCell cell = RandomCell(scene.placing_set, rng, 0.3);
+      visit(grasp, prepared, X_OG, cell, CellReach(scene.placing_set, cell));
+    }
+  }
+  return done;
+}
+
 // (K1): no point of the object moves farther than its reach over the cell, nor does any point
 // within r of it move farther than R(q, r). Three factors with different axes, so the
 // telescoping runs through a rotation that moves the next one's points.
@@ -90,26 +109,21 @@ TEST(CellClearanceLowerBound, HoldsAgainstExactClearanceOverDenseCells) {
   const FilterRun run = PrepareFilter(scene, CandidateGrasps(scene), {});
   const ExactClearance exact(scene.environment);
   const GripperModel& gripper = run.checker->gripper();
-  std::mt19937 rng(11);
-  int certified = 0, cells = 0;
-  for (size_t g = 0; g < run.grasps.size() && cells < 150; g += 7) {
-    const Grasp& grasp = run.grasps[g];
-    const PreparedGripper prepared = run.checker->Prepare(grasp.width);
-    const Eigen::Isometry3d X_OG = scene.object.X_WO0.inverse() * grasp.X_WG;
-    for (int c = 0; c < 5; ++c, ++cells) {
-      const ParameterCell cell = RandomCell(scene.placing_set, rng, 0.3);
-      const CellReach reach(scene.placing_set, cell);
-      const double bound = CellClearanceLowerBound(*run.checker, prepared, reach, X_OG);
-      if (!std::isfinite(bound)) continue;
-      ++certified;
-      EXPECT_LE(bound, run.checker->Clearance(prepared, reach.centre_pose() * X_OG) + 1e-12);
-      for (const Eigen::VectorXd& theta : DenseThetas(cell, 5)) {
-        const Eigen::Isometry3d X_WG = scene.placing_set.Pose(theta) * X_OG;
-        EXPECT_GE(exact.Distance(gripper, grasp.width, X_WG), bound - 1e-9)
-            << "grasp " << grasp.id << " at θ = " << theta.transpose();
-      }
-    }
-  }
+  int certified = 0;
+  const int cells = ForRandomCells(
+      scene, run, 11, 7, 150,
+      [&](const Grasp& grasp, const PreparedGripper& prepared, const Eigen::Isometry3d& X_OG,
+          const ParameterCell& cell, const CellReach& reach) {
+        const double bound = CellClearanceLowerBound(*run.checker, prepared, reach, X_OG);
+        if (!std::isfinite(bound)) return;
+        ++certified;
+        EXPECT_LE(bound, run.checker->Clearance(prepared, reach.centre_pose() * X_OG) + 1e-12);
+        for (const Eigen::VectorXd& theta : DenseThetas(cell, 5)) {
+          const Eigen::Isometry3d X_WG = scene.placing_set.Pose(theta) * X_OG;
+          EXPECT_GE(exact.Distance(gripper, grasp.width, X_WG), bound - 1e-9)
+              << "grasp " << grasp.id << " at θ = " << theta.transpose();
+        }
+      });
   EXPECT_GT(certified, 20) << "of " << cells << " cells";
 }
 
@@ -121,26 +135,21 @@ TEST(CellCannotClear, RejectedCellsHoldNoClearPose) {
   const ExactClearance exact(scene.environment);
   const GripperModel& gripper = run.checker->gripper();
   ASSERT_TRUE(run.grid && run.exact_field);
-  std::mt19937 rng(13);
   for (const SignedDistanceField* field :
        {static_cast<const SignedDistanceField*>(run.grid.get()), run.exact_field.get()}) {
-    int rejected = 0, cells = 0;
-    for (size_t g = 0; g < run.grasps.size() && cells < 300; g += 3) {
-      const Grasp& grasp = run.grasps[g];
-      const PreparedGripper prepared = run.checker->Prepare(grasp.width);
-      const Eigen::Isometry3d X_OG = scene.object.X_WO0.inverse() * grasp.X_WG;
-      for (int c = 0; c < 5; ++c, ++cells) {
-        const ParameterCell cell = RandomCell(scene.placing_set, rng, 0.3);
-        const CellReach reach(scene.placing_set, cell);
-        if (!CellCannotClear(*field, prepared, reach, X_OG, scene.d_safe)) continue;
-        ++rejected;
-        for (const Eigen::VectorXd& theta : DenseThetas(cell, 5)) {
-          const Eigen::Isometry3d X_WG = scene.placing_set.Pose(theta) * X_OG;
-          EXPECT_LT(exact.Distance(gripper, grasp.width, X_WG), scene.d_safe)
-              << "grasp " << grasp.id << " at θ = " << theta.transpose();
-        }
-      }
-    }
+    int rejected = 0;
+    const int cells = ForRandomCells(
+        scene, run, 13, 3, 300,
+        [&](const Grasp& grasp, const PreparedGripper& prepared, const Eigen::Isometry3d& X_OG,
+            const ParameterCell& cell, const CellReach& reach) {
+          if (!CellCannotClear(*field, prepared, reach, X_OG, scene.d_safe)) return;
+          ++rejected;
+          for (const Eigen::VectorXd& theta : DenseThetas(cell, 5)) {
+            const Eigen::Isometry3d X_WG = scene.placing_set.Pose(theta) * X_OG;
+            EXPECT_LT(exact.Distance(gripper, grasp.width, X_WG), scene.d_safe)
+                << "grasp " << grasp.id << " at θ = " << theta.transpose();
+          }
+        });
     EXPECT_GT(rejected, 20) << "of " << cells << " cells";
   }
 }
