@@ -162,7 +162,9 @@ std::vector<BoxPiece> DecomposeIntoBoxes(const TriangleMesh& mesh, const std::st
   });
   // Greedy merge, in each of the six axis orders; the fewest boxes win (a mug's wall merges
   // into columns along its axis, a shelf board into slabs).
-  const int longest = std::max(1, static_cast<int>(std::floor(options.max_box_side / h + 1e-9)));
+  const double cells_per_box = std::floor(options.max_box_side / h + 1e-9);  // may be huge
+  const int longest =
+      cells_per_box >= (1 << 30) ? (1 << 30) : std::max(1, static_cast<int>(cells_per_box));
   std::vector<BoxPiece> boxes;
   for (const Eigen::Vector3i& order :
        {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 1), Eigen::Vector3i(1, 0, 2),

@@ -51,7 +51,8 @@ struct ParameterCell {
 ///     φ(g(θ)) ≤ max(d*(p(θ)), 0) ≤ max(U(p(c)) + R(p, 0), 0),
 /// with U the field's UpperBound (signed_distance_field.h). When min over p of U(p(c)) + R(p, 0)
 /// is below d_safe, no θ ∈ C clears: the cell is rejected for the continuous set, not only at
-/// samples. Fields without an upper bound (U = +∞, sensed ones) reject nothing.
+/// samples (at d_safe = 0: at every θ a sample lies strictly inside the environment). Fields
+/// without an upper bound (U = +∞, sensed ones) reject nothing.
 class CellReach {
  public:
   /// @pre set.parametrised(), cell sizes equal set.dimension(), half widths ≥ 0.

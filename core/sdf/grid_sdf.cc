@@ -73,15 +73,17 @@ double GridSdf::UpperBound(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d u = (p - lattice_.origin) * inverse_voxel_;
   int i[3];
   for (int a = 0; a < 3; ++a) i[a] = std::min(static_cast<int>(u[a]), lattice_.dims[a] - 2);
+  // A far block's value exceeds the band but may round down to a float step under it, so an
+  // exact node is one a step inside the band.
+  const double float_step = std::ldexp(exact_band_, -23);  // of any |v| ≤ band
   for (int dz = 0; dz < 2; ++dz) {
     for (int dy = 0; dy < 2; ++dy) {
       for (int dx = 0; dx < 2; ++dx) {
         const float v = values_[lattice_.Index(i[0] + dx, i[1] + dy, i[2] + dz)];
-        if (!(std::abs(v) < exact_band_)) return source_->UpperBound(p);
+        if (!(std::abs(v) < exact_band_ - float_step)) return source_->UpperBound(p);
       }
     }
   }
-  const double float_step = std::ldexp(exact_band_, -23);  // of any |v| < band
   return Interpolate(p, nullptr) + interpolation_bound_ + float_step;
 }
 

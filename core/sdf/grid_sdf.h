@@ -60,10 +60,11 @@ class GridSdf final : public SignedDistanceField {
   }
   double MaxErrorBound() const override { return error_bound_; }
   /// Bound G the other way. Node values within the exact band are the source's (rounded down
-  /// by at most a float's step) and a node value v with |v| < band is never a far block's lower
-  /// bound (those exceed the band; SampleLattice). When the source's values never fall below
-  /// the truth, f(p) ≤ Σ w_k (f(n_k) + |n_k − p|) ≤ interpolated(p) + (√3/2)·h + ε wherever all
-  /// eight corners are in the band. Elsewhere, and outside the grid, the source's UpperBound.
+  /// by at most a float's step) and a node value v with |v| < band − a float step is never a far
+  /// block's lower bound (those exceed the band before rounding; SampleLattice). When the source's
+  /// values never fall below the truth, f(p) ≤ Σ w_k (f(n_k) + |n_k − p|) ≤ interpolated(p) +
+  /// (√3/2)·h + ε wherever all eight corners are in the band. Elsewhere, and outside the grid, the
+  /// source's UpperBound.
   double UpperBound(const Eigen::Vector3d& p) const override;
   double LowerBound(const Eigen::Vector3d& p) const override {
     return Contains(p) ? Interpolate(p, nullptr) - error_bound_ : source_->LowerBound(p);

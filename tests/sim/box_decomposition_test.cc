@@ -48,7 +48,7 @@ TEST(BoxDecomposition, CappedBoxesCoverTheSameCells) {
   const TriangleMesh washer = Washer();
   DecompositionOptions uncapped, capped;
   uncapped.voxel = capped.voxel = 0.001;
-  uncapped.max_box_side = 1.0, capped.max_box_side = 0.0055;
+  uncapped.max_box_side = 1e7, capped.max_box_side = 0.0055;  // 1e7 m: 1e10 cells, clamped
   const std::vector<BoxPiece> long_boxes = DecomposeIntoBoxes(washer, "the washer", uncapped);
   const std::vector<BoxPiece> short_boxes = DecomposeIntoBoxes(washer, "the washer", capped);
   const auto volume = [](const std::vector<BoxPiece>& boxes) {

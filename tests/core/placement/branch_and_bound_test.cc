@@ -38,13 +38,11 @@ struct Counts {
 // infeasible has no clear pose on a grid 20 times finer than the set's steps (the checker is
 // conservative, so a clear pose there would contradict the certificate); every witness clears;
 // and grasps whose only clear placements lie between the samples of a grid (none clear at four
-// times the set's steps, some at the steps) are found by the search at that coarse resolution's
-// quarter.
+// times the set's steps, some at the steps) are found by the search at the steps' resolution.
 TEST(BranchAndBoundSearch, CertifiesOnlyWhatNoFinerGridFindsAndFindsBetweenSamples) {
   const Scene scene = MugHangingTask();
   const FilterRun run = PrepareFilter(scene, CandidateGrasps(scene), {});
   const BranchAndBoundSearch at_steps(scene.placing_set, run.grid);
-  const BranchAndBoundSearch finer(scene.placing_set, run.grid, Steps(scene.placing_set, 1));
   Counts n;
   for (const Grasp& grasp : run.grasps) {
     const PreparedGripper gripper = run.checker->Prepare(grasp.width);
@@ -75,7 +73,7 @@ TEST(BranchAndBoundSearch, CertifiesOnlyWhatNoFinerGridFindsAndFindsBetweenSampl
         ClearSamples(scene.placing_set, Steps(scene.placing_set, 1), *run.checker, gripper, held) >
             0) {
       ++n.between_samples;
-      n.between_found += finer.Decide(picked).verdict == BranchAndBoundVerdict::kFeasible;
+      n.between_found += d.verdict == BranchAndBoundVerdict::kFeasible;
     }
   }
   std::cout << n.grasps << " pickable grasps: " << n.feasible << " feasible, " << n.certified
