@@ -97,7 +97,7 @@ MeshSdf::MeshSdf(const TriangleMesh& mesh_W, const std::string& what) : impl_(ne
   }
   const MeshReport report = AnalyseMesh(m.mesh);
   m.closed = report.closed && report.inconsistent_edges == 0;
-  if (report.closed && report.inconsistent_edges == 0 && report.volume < 0) {
+  if (m.closed && report.volume < 0) {
     throw std::invalid_argument(what + " is closed but its faces point inward (volume " +
                                 std::to_string(report.volume) +
                                 " m^3); flip its face orientation in the file");

@@ -127,8 +127,7 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
   const std::vector<std::string> tasks = PaperTaskNames(), meshes = {"procedural", "real"};
   if (root["tasks"]) c.tasks = ReadNames(in, root["tasks"], "tasks", tasks, "task");
   const std::filesystem::path folder = std::filesystem::path(in.file()).parent_path();
-  c.real = RealMeshSourcesBeside(in.file());
-  if (root["data"]) c.real.data_dir = (folder / in.String(root["data"], "data")).string();
+  c.real = ReadRealMeshSources(in);
   if (root["real_hanging_scene"]) {
     c.real.hanging_scene =
         (folder / in.String(root["real_hanging_scene"], "real_hanging_scene")).string();
@@ -253,10 +252,14 @@ PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path) {
   return in.Guarded("Experiments", [](const YamlReader& reader) { return ReadConfig(reader); });
 }
 
-RealMeshSources RealMeshSourcesBeside(const std::string& config_file) {
-  const std::filesystem::path folder = std::filesystem::path(config_file).parent_path();
-  return {(folder / "../../../shared/data").lexically_normal().string(),
-          (folder / "ycb_mug_ndf_rack.yaml").lexically_normal().string()};
+RealMeshSources ReadRealMeshSources(const YamlReader& in) {
+  const std::filesystem::path folder = std::filesystem::path(in.file()).parent_path();
+  RealMeshSources real{(folder / "../../../shared/data").lexically_normal().string(),
+                       (folder / "ycb_mug_ndf_rack.yaml").lexically_normal().string()};
+  if (const YAML::Node data = in.root()["data"]) {
+    real.data_dir = (folder / in.String(data, "data")).string();
+  }
+  return real;
 }
 
 }  // namespace placegrasp

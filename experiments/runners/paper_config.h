@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/io/yaml_reader.h"
 #include "core/util/enum_names.h"
 #include "experiments/evaluation/clearance_oracle.h"
 #include "experiments/fixtures/perceived_task.h"
@@ -104,9 +105,10 @@ nlohmann::json GraspCounts(const PaperExperimentConfig& c);
 /// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong" for anything wrong.
 PaperExperimentConfig LoadPaperExperimentConfig(const std::string& path);
 
-/// The shared meshes' defaults for a config file: `../../../shared/data` and
-/// `ycb_mug_ndf_rack.yaml`, both beside it.
-RealMeshSources RealMeshSourcesBeside(const std::string& config_file);
+/// Where a config's real-mesh scenarios find their files: `../../../shared/data` and
+/// `ycb_mug_ndf_rack.yaml` beside the config, the folder replaced by its `data:` key (relative
+/// to the config).
+RealMeshSources ReadRealMeshSources(const YamlReader& in);
 
 /// The task × meshes combinations the config asks for; the real ones only when their files are
 /// there (else `skipped["real"]` says which file is missing, and a line on stderr says so).

@@ -76,12 +76,7 @@ SensingExperimentConfig LoadSensingExperimentConfig(const std::string& path) {
                   "methods", "modes", "grasps", "seed", "data"});
     SensingExperimentConfig c;
     c.path = in.file();
-    c.real = RealMeshSourcesBeside(in.file());
-    if (root["data"]) {
-      c.real.data_dir =
-          (std::filesystem::path(in.file()).parent_path() / in.String(root["data"], "data"))
-              .string();
-    }
+    c.real = ReadRealMeshSources(in);
     c.tasks = in.StringList(in.Required(root, "tasks", ""), "tasks");
     const YAML::Node levels = in.Required(root, "noise_levels", "");
     if (!levels.IsSequence() || levels.size() == 0) {

@@ -15,8 +15,7 @@ struct SensingExperimentConfig {
   /// Built-in tasks and paper tasks' first scenarios, procedural or on the shared meshes
   /// ("mug-hanging", "paper:mug-placing", "real:mug-hanging", ...).
   std::vector<std::string> tasks;
-  /// For "real:" tasks: RealMeshSourcesBeside the config; `data:` (relative to the config)
-  /// replaces the shared data folder.
+  /// For "real:" tasks: ReadRealMeshSources of the config (its `data:` key).
   RealMeshSources real;
   std::vector<double> noise_levels;
   std::vector<double> voxels;         ///< TSDF voxels [m]
