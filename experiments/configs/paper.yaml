@@ -7,6 +7,7 @@ tasks: [mug-hanging, mug-placing, connector-insertion]
 meshes: [procedural, real]
 scenarios: 5
 seed: 1
+prior_breaking: 0   # as its committed results were made, before the prior-breaking layout
 grasps: 100
 top_k: 12
 methods: [vanilla, sodg, discrete, ipopt, nlopt-slsqp, nlopt-mma, nlopt-ccsaq, nlopt-cobyla,

@@ -10,6 +10,7 @@ tasks: [mug-hanging, mug-placing, connector-insertion]
 meshes: [procedural, real]
 scenarios: 20
 seed: 1
+prior_breaking: 0.25   # share of procedural hanging scenarios that break the human prior
 grasps: {mug-hanging: 100, mug-placing: 100, connector-insertion: 300}   # candidates per scenario
 top_k: 12
 methods: [vanilla, sodg, discrete, hybrid]

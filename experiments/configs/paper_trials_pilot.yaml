@@ -7,6 +7,7 @@ tasks: [mug-hanging, mug-placing, connector-insertion]
 meshes: [procedural]
 scenarios: 10
 seed: 1
+prior_breaking: 0   # as its committed results were made, before the prior-breaking layout
 grasps: {mug-hanging: 100, mug-placing: 100, connector-insertion: 300}   # candidates per scenario
 top_k: 12
 methods: [vanilla, sodg, discrete, hybrid]

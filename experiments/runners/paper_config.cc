@@ -111,8 +111,8 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
   const YAML::Node& root = in.root();
   in.ExpectMap(root, "",
                {"experiment", "tasks", "meshes", "data", "real_hanging_scene", "scenarios", "seed",
-                "grasps", "top_k", "methods", "max_seconds", "ablation_tasks", "ablation_sets",
-                "oracle", "noise", "sweep", "trials"});
+                "prior_breaking", "grasps", "top_k", "methods", "max_seconds", "ablation_tasks",
+                "ablation_sets", "oracle", "noise", "sweep", "trials"});
   PaperExperimentConfig c;
   c.kind = in.String(in.Required(root, "experiment", ""), "experiment");
   if (c.kind != "paper_tables" && c.kind != "paper_trials") {
@@ -138,6 +138,10 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
   }
   if (root["scenarios"]) c.scenarios = in.Integer(root["scenarios"], "scenarios", 1, 1000);
   if (root["seed"]) c.seed = in.Seed(root["seed"], "seed");
+  if (const YAML::Node share = root["prior_breaking"]) {
+    c.prior_breaking = in.NonNegative(share, "prior_breaking");
+    if (c.prior_breaking > 1) in.Fail(share, "prior_breaking", "is a share: use 0 to 1");
+  }
   if (const YAML::Node g = root["grasps"]) {
     if (g.IsMap()) {
       const std::vector<std::string> tasks = PaperTaskNames();

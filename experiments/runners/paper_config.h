@@ -57,6 +57,8 @@ struct TrialProtocol {
 ///   real_hanging_scene: ycb_mug_ndf_rack.yaml
 ///   scenarios: 5            # per task
 ///   seed: 1                 # scenarios and grasps derive from it
+///   prior_breaking: 0.25    # share of procedural hanging scenarios that break the human
+///                           # prior (TaskScenario::breaks_prior)
 ///   grasps: 100             # antipodal candidates per scenario, or per task:
 ///                           # {connector-insertion: 300} (the others keep 100)
 ///   top_k: 12               # grasps each method executes per scenario
@@ -76,6 +78,7 @@ struct PaperExperimentConfig {
   RealMeshSources real;  ///< defaults: ../../../shared/data and ycb_mug_ndf_rack.yaml beside it
   int scenarios = 5;
   std::uint64_t seed = 1;
+  double prior_breaking = 0.25;
   int grasps = 100;
   std::map<std::string, int> task_grasps;  ///< a task's own count, where `grasps` names it
   int GraspsFor(const std::string& task) const {

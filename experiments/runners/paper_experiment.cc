@@ -44,7 +44,7 @@ ScenarioTruth GroundTruth(const std::string& task, const std::string& meshes, in
   const auto start = Clock::now();
   ScenarioTruth t;
   t.scenario = MakeTaskScenario(task, index, c.seed, c.GraspsFor(task),
-                                meshes == "real" ? &c.real : nullptr);
+                                meshes == "real" ? &c.real : nullptr, c.prior_breaking);
   t.grasps = CandidateGrasps(t.scenario.scene);
   t.oracle = std::make_unique<ClearanceOracle>(t.scenario, c.oracle);
   const ClearanceOracle& oracle = *t.oracle;
@@ -80,6 +80,7 @@ nlohmann::json ScenarioManifest(const ScenarioTruth& t) {
                               ? "procedural"
                               : t.scenario.scene.object.mesh_path},
           {"description", t.scenario.description},
+          {"breaks_prior", t.scenario.breaks_prior},
           {"grasp_seed", t.scenario.scene.grasps.seed},
           {"grasps", t.grasps.size()},
           {"environment_parts", t.scenario.scene.environment.size()},

@@ -276,8 +276,9 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     timings.push_back({stage + " decisions", seconds});
   };
   auto start = Clock::now();
-  TaskScenario scenario = MakeTaskScenario(u.task, u.index, c_.seed, c_.GraspsFor(u.task),
-                                           u.meshes == "real" ? &c_.real : nullptr);
+  TaskScenario scenario =
+      MakeTaskScenario(u.task, u.index, c_.seed, c_.GraspsFor(u.task),
+                       u.meshes == "real" ? &c_.real : nullptr, c_.prior_breaking);
   scenario.scene.grasps.seed += static_cast<std::uint64_t>(u.grasp_seed);
   const std::vector<Grasp> grasps = CandidateGrasps(scenario.scene);
   const size_t n = grasps.size();
@@ -430,6 +431,7 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
   return {{"scenario",
            {{"shard", id},
             {"description", scenario.description},
+            {"breaks_prior", scenario.breaks_prior},
             {"grasp_seed", scenario.scene.grasps.seed},
             {"grasps", n},
             {"pick_ok", pickable},

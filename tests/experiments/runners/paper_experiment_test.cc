@@ -82,6 +82,10 @@ TEST(PaperExperimentConfig, MalformedConfigsNameLineAndKey) {
             "connector-insertion");
   EXPECT_EQ(ErrorOf("experiment: paper_tables\nscenarios: 0\n"),
             "2: scenarios: expected a whole number in [1, 1000], got 0");
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\nprior_breaking: 1.5\n"),
+            "2: prior_breaking: is a share: use 0 to 1");
+  EXPECT_EQ(ErrorOf("experiment: paper_tables\nprior_breaking: -0.1\n"),
+            "2: prior_breaking: must be ≥ 0, got -0.1");
   EXPECT_EQ(ErrorOf("experiment: paper_tables\nablation_sets: [LR]\n"),
             "2: ablation_sets: unknown placing set 'LR'; use L, R, LxR, demo or ndf");
   EXPECT_EQ(ErrorOf("experiment: paper_tables\noracle: {refinement: 0.5}\n"),

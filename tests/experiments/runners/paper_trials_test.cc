@@ -16,6 +16,7 @@ namespace {
 // path of a shard, small.
 const char* const kConfig =
     "experiment: paper_trials\ntasks: [mug-hanging]\nmeshes: [procedural]\nscenarios: 2\n"
+    "prior_breaking: 0\n"
     "grasps: 16\ntop_k: 3\nmethods: [vanilla, discrete]\nablation_tasks: [mug-hanging]\n"
     "ablation_sets: [LxR, ndf]\n"
     "trials:\n  grasp_seeds: 1\n  placements: 2\n  perception: [perfect, sensed]\n"
