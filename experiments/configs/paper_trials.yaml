@@ -11,7 +11,13 @@ meshes: [procedural, real]
 scenarios: 20
 seed: 1
 prior_breaking: 0.25   # share of procedural hanging scenarios that break the human prior
-grasps: {mug-hanging: 100, mug-placing: 100, connector-insertion: 300}   # candidates per scenario
+# Candidates per scenario; the real insertion scenes get 600, because at 300 only 272 of 900
+# were clear at any placement and ours had 7-12 to execute (notebooks_data/paper_trials_real);
+# at 600 the filter keeps 18, 8 and 35 in those scenarios (README "Candidates and rows").
+grasps:
+  mug-hanging: 100
+  mug-placing: 100
+  connector-insertion: {procedural: 300, real: 600}
 top_k: 12
 methods: [vanilla, sodg, discrete, hybrid]
 max_seconds: 0.25

@@ -147,7 +147,18 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
       const std::vector<std::string> tasks = PaperTaskNames();
       in.ExpectMap(g, "grasps", {tasks.begin(), tasks.end()});
       for (const std::string& task : tasks) {
-        if (g[task]) c.task_grasps[task] = in.Integer(g[task], "grasps." + task, 1, 100000);
+        const YAML::Node count = g[task];
+        const std::string key = "grasps." + task;
+        if (count && count.IsMap()) {
+          in.ExpectMap(count, key, {"procedural", "real"});
+          for (const std::string meshes : {"procedural", "real"}) {
+            if (!count[meshes]) continue;
+            c.task_grasps[task + "/" + meshes] =
+                in.Integer(count[meshes], key + "." + meshes, 1, 100000);
+          }
+        } else if (count) {
+          c.task_grasps[task] = in.Integer(count, key, 1, 100000);
+        }
       }
     } else {
       c.grasps = in.Integer(g, "grasps", 1, 100000);
@@ -222,7 +233,11 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
 
 nlohmann::json GraspCounts(const PaperExperimentConfig& c) {
   nlohmann::json counts = nlohmann::json::object();
-  for (const std::string& task : c.tasks) counts[task] = c.GraspsFor(task);
+  for (const std::string& task : c.tasks) {
+    const int procedural = c.GraspsFor(task, "procedural"), real = c.GraspsFor(task, "real");
+    counts[task] = procedural == real ? nlohmann::json(procedural)
+                                      : nlohmann::json{{"procedural", procedural}, {"real", real}};
+  }
   return counts;
 }
 

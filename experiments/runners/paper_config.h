@@ -59,8 +59,10 @@ struct TrialProtocol {
 ///   seed: 1                 # scenarios and grasps derive from it
 ///   prior_breaking: 0.25    # share of procedural hanging scenarios that break the human
 ///                           # prior (TaskScenario::breaks_prior)
-///   grasps: 100             # antipodal candidates per scenario, or per task:
-///                           # {connector-insertion: 300} (the others keep 100)
+///   grasps: 100             # antipodal candidates per scenario, or per task, and per
+///                           # meshes within a task: {connector-insertion: 300} or
+///                           # {connector-insertion: {procedural: 300, real: 600}} (the
+///                           # others keep 100)
 ///   top_k: 12               # grasps each method executes per scenario
 ///   methods: [vanilla, sodg, discrete, ipopt, ..., hybrid]
 ///   max_seconds: 0.25       # continuous solvers, per grasp
@@ -80,10 +82,14 @@ struct PaperExperimentConfig {
   std::uint64_t seed = 1;
   double prior_breaking = 0.25;
   int grasps = 100;
-  std::map<std::string, int> task_grasps;  ///< a task's own count, where `grasps` names it
-  int GraspsFor(const std::string& task) const {
-    const auto it = task_grasps.find(task);
-    return it == task_grasps.end() ? grasps : it->second;
+  /// A task's own counts, where `grasps` names it: by task (every meshes) or by "task/meshes".
+  std::map<std::string, int> task_grasps;
+  int GraspsFor(const std::string& task, const std::string& meshes) const {
+    for (const std::string& key : {task + "/" + meshes, task}) {
+      const auto it = task_grasps.find(key);
+      if (it != task_grasps.end()) return it->second;
+    }
+    return grasps;
   }
   int top_k = 12;
   std::vector<std::string> methods;  ///< default: vanilla, sodg, then every solver name

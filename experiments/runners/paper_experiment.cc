@@ -43,7 +43,7 @@ ScenarioTruth GroundTruth(const std::string& task, const std::string& meshes, in
                           const PaperExperimentConfig& c) {
   const auto start = Clock::now();
   ScenarioTruth t;
-  t.scenario = MakeTaskScenario(task, index, c.seed, c.GraspsFor(task),
+  t.scenario = MakeTaskScenario(task, index, c.seed, c.GraspsFor(task, meshes),
                                 meshes == "real" ? &c.real : nullptr, c.prior_breaking);
   t.grasps = CandidateGrasps(t.scenario.scene);
   t.oracle = std::make_unique<ClearanceOracle>(t.scenario, c.oracle);

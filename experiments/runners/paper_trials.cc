@@ -277,7 +277,7 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
   };
   auto start = Clock::now();
   TaskScenario scenario =
-      MakeTaskScenario(u.task, u.index, c_.seed, c_.GraspsFor(u.task),
+      MakeTaskScenario(u.task, u.index, c_.seed, c_.GraspsFor(u.task, u.meshes),
                        u.meshes == "real" ? &c_.real : nullptr, c_.prior_breaking);
   scenario.scene.grasps.seed += static_cast<std::uint64_t>(u.grasp_seed);
   const std::vector<Grasp> grasps = CandidateGrasps(scenario.scene);

@@ -54,10 +54,19 @@ TEST(PaperExperimentConfig, DefaultsAndEveryKey) {
   const PaperExperimentConfig g = LoadPaperExperimentConfig(
       WriteConfig("paper_grasps_config.yaml",
                   "experiment: paper_trials\ngrasps: {connector-insertion: 300}\n"));
-  EXPECT_EQ(g.GraspsFor("connector-insertion"), 300);
-  EXPECT_EQ(g.GraspsFor("mug-hanging"), 100);
+  EXPECT_EQ(g.GraspsFor("connector-insertion", "real"), 300);
+  EXPECT_EQ(g.GraspsFor("mug-hanging", "procedural"), 100);
   EXPECT_EQ(GraspCounts(g).dump(),
             R"({"connector-insertion":300,"mug-hanging":100,"mug-placing":100})");
+  const PaperExperimentConfig m = LoadPaperExperimentConfig(WriteConfig(
+      "paper_grasps_by_meshes_config.yaml",
+      "experiment: paper_trials\ngrasps: {connector-insertion: {real: 600}, mug-hanging: 50}\n"));
+  EXPECT_EQ(m.GraspsFor("connector-insertion", "procedural"), 100);
+  EXPECT_EQ(m.GraspsFor("connector-insertion", "real"), 600);
+  EXPECT_EQ(m.GraspsFor("mug-hanging", "real"), 50);
+  EXPECT_EQ(GraspCounts(m).dump(),
+            R"({"connector-insertion":{"procedural":100,"real":600},"mug-hanging":50,)"
+            R"("mug-placing":100})");
   EXPECT_EQ(t.trials.grasp_seeds, 2);
   EXPECT_EQ(t.trials.placements, 4);
   EXPECT_EQ(t.trials.perception, std::vector<Perception>{Perception::kSensed});
@@ -96,6 +105,10 @@ TEST(PaperExperimentConfig, MalformedConfigsNameLineAndKey) {
             "3: grasps.mug-placing: expected a whole number in [1, 100000], got 0");
   EXPECT_EQ(ErrorOf("experiment: paper_trials\ngrasps: {mug-juggling: 5}\n").substr(0, 35),
             "2: grasps.mug-juggling: unknown key");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ngrasps:\n  mug-hanging: {sim: 5}\n").substr(0, 35),
+            "3: grasps.mug-hanging.sim: unknown ");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ngrasps:\n  mug-hanging: {real: -5}\n"),
+            "3: grasps.mug-hanging.real: expected a whole number in [1, 100000], got -5");
   EXPECT_EQ(ErrorOf("experiment: solver_comparison\n"),
             "1: experiment: must be paper_tables or paper_trials");
   // The protocol on trials: its block, only there, and each key checked.
