@@ -3,6 +3,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "core/placement/branch_and_bound.h"
 #include "core/placement/discrete_search.h"
 #include "core/sdf/cubic_grid_sdf.h"
 #include "core/util/invalid_field.h"
@@ -59,7 +60,8 @@ Method Nlopt(const char* name, [[maybe_unused]] NloptAlgorithm algorithm) {
 // Every method, in the order comparisons list them.
 const std::vector<Method>& Methods() {
   static const std::vector<Method> methods = {
-    {"discrete", MethodKind::kSampling, nullptr},
+    {kDiscreteMethod, MethodKind::kSampling, nullptr},
+    {kBranchAndBoundMethod, MethodKind::kCertified, nullptr},
 #if PLACEGRASP_WITH_IPOPT
     {"ipopt", MethodKind::kContinuous, Make<IpoptSolver>()},
 #else
@@ -181,6 +183,13 @@ std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method, 
     }
     return std::make_unique<DiscreteSearch>(std::move(placements), settings.all_placements,
                                             std::move(object));
+  }
+  if (m.kind == MethodKind::kCertified) {
+    std::shared_ptr<const SignedDistanceField> upper = run.exact_field;
+    if (run.grid) upper = run.grid;  // the checker's field
+    return std::make_unique<BranchAndBoundSearch>(
+        scene.placing_set, std::move(upper),
+        solver.discrete_steps.empty() ? run.steps : solver.discrete_steps, run.object);
   }
   if (solver.discrete_steps.empty()) {
     for (double s : run.steps) solver.discrete_steps.push_back(2 * s);  // the hybrid's seeds

@@ -27,11 +27,15 @@ std::shared_ptr<const SignedDistanceField> SolverFieldFor(const FilterRun& run, 
 /// The paper's search, the default method.
 inline constexpr const char* kDiscreteMethod = "discrete";
 
-/// How a method searches S_f: by sampling it (the paper's discrete search), or over θ in a
-/// parametrised set (the continuous backends and the hybrid).
-enum class MethodKind { kSampling, kContinuous };
+/// Branch and bound over θ (core/placement/branch_and_bound.h): it certifies infeasibility.
+inline constexpr const char* kBranchAndBoundMethod = "bnb";
 
-/// Every method name, in the order comparisons list them: discrete, ipopt, nlopt-slsqp,
+/// How a method searches S_f: by sampling it (the paper's discrete search), by branch and
+/// bound over θ in a parametrised set, certifying what it rejects, or over θ by a continuous
+/// backend or the hybrid.
+enum class MethodKind { kSampling, kCertified, kContinuous };
+
+/// Every method name, in the order comparisons list them: discrete, bnb, ipopt, nlopt-slsqp,
 /// nlopt-mma, nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, ceres, hybrid. Methods
 /// whose library was not built are listed too and are not available.
 std::vector<std::string> PlacementMethodNames();
@@ -58,11 +62,13 @@ struct MethodSettings {
 };
 
 /// The search `method` stands for on the prepared run: the discrete search over the run's
-/// placements (or over the set sampled at solver.discrete_steps), or a continuous backend over
-/// the run's placing set whose constraints read SolverFieldFor(run, settings.field); the
-/// hybrid seeds at twice the run's steps unless solver.discrete_steps says otherwise.
-/// @throws std::invalid_argument for an unknown method, invalid settings, or a continuous
-/// method on a list of poses.
+/// placements (or over the set sampled at solver.discrete_steps); branch and bound down to the
+/// run's steps (or solver.discrete_steps), rejecting cells by the run's grid (its exact field
+/// without one), with the run's object check; or a continuous backend over the run's placing
+/// set whose constraints read SolverFieldFor(run, settings.field); the hybrid seeds at twice
+/// the run's steps unless solver.discrete_steps says otherwise.
+/// @throws std::invalid_argument for an unknown method, invalid settings, or a method other
+/// than the discrete search on a list of poses.
 std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method, const Scene& scene,
                                                      const FilterRun& run,
                                                      const MethodSettings& settings);

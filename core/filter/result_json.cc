@@ -62,6 +62,7 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
     if (d.searched) {
       entry["search"] = {{"status", ToString(d.search.status)},
                          {"iterations", d.search.iterations}};
+      if (!d.search.certificate.empty()) entry["search"]["certificate"] = d.search.certificate;
       if (run.motions) {
         entry["search"]["blocked_place_legs"] = d.search.blocked_legs;
         entry["search"]["blocked_retreats"] = d.search.blocked_retreats;

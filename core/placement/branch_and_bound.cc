@@ -1,5 +1,6 @@
 #include "core/placement/branch_and_bound.h"
 
+#include <cmath>
 #include <deque>
 #include <stdexcept>
 #include <string>
@@ -10,8 +11,9 @@ namespace placegrasp {
 
 BranchAndBoundSearch::BranchAndBoundSearch(PlacingSet set,
                                            std::shared_ptr<const SignedDistanceField> upper_field,
-                                           std::vector<double> resolution)
-    : set_(std::move(set)), upper_field_(std::move(upper_field)) {
+                                           std::vector<double> resolution,
+                                           std::shared_ptr<const ObjectClearanceChecker> object)
+    : set_(std::move(set)), upper_field_(std::move(upper_field)), object_(std::move(object)) {
   if (!set_.parametrised()) {
     throw std::invalid_argument("branch and bound needs a parametrised placing set");
   }
@@ -26,10 +28,54 @@ BranchAndBoundSearch::BranchAndBoundSearch(PlacingSet set,
   }
   for (const double r : resolution) CheckStep(r, "resolution");
   resolution_ = Eigen::Map<const Eigen::VectorXd>(resolution.data(), resolution.size());
+  for (int i = 0; i < set_.dimension(); ++i) {
+    samples_.push_back(set_.factors()[i].Samples(resolution[i]));
+  }
+}
+
+std::optional<Witness> BranchAndBoundSearch::WitnessAt(const PickedGrasp& picked,
+                                                       const Eigen::VectorXd& theta,
+                                                       const Eigen::Isometry3d& X_WOf,
+                                                       SearchOutcome* out) const {
+  ++out->placements_checked;
+  const Eigen::Isometry3d X_WGf = HeldGrasp(picked.X_WO0, picked.grasp.X_WG).GripperAt(X_WOf);
+  if (!picked.checker.IsClear(picked.gripper, X_WGf, &out->sdf_queries)) return std::nullopt;
+  Witness w{-1, theta, X_WOf, X_WGf,
+            picked.checker.Clearance(picked.gripper, X_WGf, &out->sdf_queries)};
+  const ObjectClearance object = object_ ? object_->Check(X_WOf) : ObjectClearance{true};
+  w.object_clearance = object.at_place, w.object_leg_clearance = object.along_leg;
+  if (!object.clear || !MotionsClear(picked, &w, out)) return std::nullopt;
+  return w;
+}
+
+std::optional<Witness> BranchAndBoundSearch::SampleWitness(const PickedGrasp& picked,
+                                                           const ParameterCell& cell,
+                                                           SearchOutcome* out) const {
+  // Per factor, the samples within the cell (one on a border is checked by both cells).
+  const int n = set_.dimension();
+  std::vector<std::vector<double>> inside(n);
+  for (int i = 0; i < n; ++i) {
+    for (const double v : samples_[i]) {
+      // (1e-9 of the width: a border that halving put off by rounding still counts)
+      if (std::abs(v - cell.centre[i]) <= cell.half[i] * (1 + 1e-9)) inside[i].push_back(v);
+    }
+    if (inside[i].empty()) return std::nullopt;
+  }
+  std::vector<size_t> counter(n, 0);
+  for (bool more = true; more;) {
+    Eigen::VectorXd theta(n);
+    for (int i = 0; i < n; ++i) theta[i] = inside[i][counter[i]];
+    if (std::optional<Witness> w = WitnessAt(picked, theta, set_.Pose(theta), out)) return w;
+    more = false;
+    for (int i = 0; i < n && !more; ++i) {
+      more = ++counter[i] < inside[i].size();
+      if (!more) counter[i] = 0;
+    }
+  }
+  return std::nullopt;
 }
 
 BranchAndBoundDecision BranchAndBoundSearch::Decide(const PickedGrasp& picked) const {
-  const ClearanceChecker& checker = picked.checker;
   const HeldGrasp held(picked.X_WO0, picked.grasp.X_WG);
   BranchAndBoundDecision d;
   SearchOutcome& out = d.outcome;
@@ -39,24 +85,17 @@ BranchAndBoundDecision BranchAndBoundSearch::Decide(const PickedGrasp& picked) c
     open.pop_front();
     ++d.cells;
     const CellReach reach(set_, cell);
-    if (CellCannotClear(*upper_field_, picked.gripper, reach, held.X_OG(), checker.d_safe())) {
+    if (CellCannotClear(*upper_field_, picked.gripper, reach, held.X_OG(),
+                        picked.checker.d_safe())) {
       ++d.rejected;
       continue;
     }
-    ++out.placements_checked;
-    const Eigen::Isometry3d X_WGf = held.GripperAt(reach.centre_pose());
-    if (checker.IsClear(picked.gripper, X_WGf, &out.sdf_queries)) {
-      Witness w{-1, cell.centre, reach.centre_pose(), X_WGf,
-                checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)};
-      if (MotionsClear(picked, &w, &out)) {
-        out.witness = w;
-        break;
-      }
-    }
+    if ((out.witness = WitnessAt(picked, cell.centre, reach.centre_pose(), &out))) break;
     // Halve the factor widest against its resolution, unless the cell is at the resolution.
     Eigen::Index axis = 0;
     const double widest = (cell.half.array() / resolution_.array()).maxCoeff(&axis);
     if (widest <= 0.5) {
+      if ((out.witness = SampleWitness(picked, cell, &out))) break;
       ++d.undecided;
       continue;
     }
@@ -68,21 +107,22 @@ BranchAndBoundDecision BranchAndBoundSearch::Decide(const PickedGrasp& picked) c
     }
   }
   out.iterations = static_cast<int>(d.cells);
+  d.verdict = out.witness        ? BranchAndBoundVerdict::kFeasible
+              : d.undecided == 0 ? BranchAndBoundVerdict::kInfeasibleCertified
+                                 : BranchAndBoundVerdict::kUndecidedBelowResolution;
+  out.certificate = ToString(d.verdict);
   const std::string counts = std::to_string(d.cells) + " cells, " + std::to_string(d.rejected) +
                              " rejected for the whole cell";
   if (out.witness) {
-    d.verdict = BranchAndBoundVerdict::kFeasible;
     out.status = SearchStatus::kFeasible;
     out.theta = out.witness->theta;
     out.clearance = out.witness->place_clearance;
-    out.message = "a cell centre is clear (" + counts + ")";
+    out.message = "a placement in a cell is clear (" + counts + ")";
   } else if (d.undecided == 0) {
-    d.verdict = BranchAndBoundVerdict::kInfeasibleCertified;
     out.status = SearchStatus::kInfeasible;
     out.message =
         "infeasible_certified: no placement of the continuous set clears (" + counts + ")";
   } else {
-    d.verdict = BranchAndBoundVerdict::kUndecidedBelowResolution;
     out.status = SearchStatus::kInfeasible;
     out.message = "undecided_below_resolution: " + std::to_string(d.undecided) +
                   " cells at the resolution neither clear nor rejected (" + counts + ")";

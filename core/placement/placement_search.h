@@ -60,6 +60,9 @@ struct [[nodiscard]] SearchOutcome {
   /// retreat, is blocked.
   long blocked_legs = 0, blocked_retreats = 0;
   double seconds = 0;  ///< set by FilterGrasps
+  /// What a certifying search (branch and bound) proved: feasible, infeasible_certified or
+  /// undecided_below_resolution; empty for searches that certify nothing.
+  std::string certificate;
   bool feasible() const { return status == SearchStatus::kFeasible; }
 };
 

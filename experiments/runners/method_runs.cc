@@ -32,8 +32,8 @@ MethodRun RunMethod(const std::string& method, const std::string& task, const Sc
   }
   run.skipped = UnavailableReason(method);
   if (!run.skipped.empty()) return run;
-  if (KindOf(method) == MethodKind::kContinuous && !scene.placing_set.parametrised()) {
-    run.skipped = "a continuous solver needs a parametrised placing set";
+  if (KindOf(method) != MethodKind::kSampling && !scene.placing_set.parametrised()) {
+    run.skipped = "only the discrete search takes a list of poses";
     return run;
   }
   MethodSettings settings;

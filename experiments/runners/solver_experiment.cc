@@ -129,7 +129,7 @@ std::vector<std::pair<std::string, SolverOptions>> SolverShards::Settings(
   base.max_seconds = c_.max_seconds;
   base.max_iterations = c_.max_iterations;
   char name[32];
-  if (KindOf(method) == MethodKind::kSampling) {
+  if (KindOf(method) != MethodKind::kContinuous) {  // steps, or branch and bound's resolution
     for (double scale : c_.discrete_step_scales) {
       std::snprintf(name, sizeof name, "step_x%g", scale);
       SolverOptions options = base;

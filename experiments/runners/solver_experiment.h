@@ -13,7 +13,8 @@ namespace placegrasp {
 ///   experiment: solver_comparison
 ///   scenes: [{task: mug-hanging} | {file: scene.yaml}, ...]   # files relative to the config
 ///   methods: [discrete, ipopt, ...]
-///   discrete_step_scales: [2, 1, 0.5]   # the discrete search at these multiples of the steps
+///   discrete_step_scales: [2, 1, 0.5]   # the discrete search (and bnb's resolution) at these
+///                                       # multiples of the steps
 ///   tolerances: [1e-3, 1e-6]           # every continuous method at each
 ///   reference_refinement: 10           # the reference: discrete at steps / this
 ///   max_seconds: 2.0                   # per grasp

@@ -160,7 +160,8 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
       {"filter " + dir.File("missing.yaml"),
        "scene file '" + dir.File("missing.yaml") + "' does not exist or is not a file"},
       {"filter " + scene + " --method simplex",
-       "--method 'simplex' is unknown; the methods are: discrete, ipopt, nlopt-slsqp, nlopt-mma, "
+       "--method 'simplex' is unknown; the methods are: discrete, bnb, ipopt, nlopt-slsqp, "
+       "nlopt-mma, "
        "nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, ceres, hybrid"},
       {"filter " + scene + " --method ipopt --all-placements",
        "--all-placements applies to --method discrete only"},
@@ -259,6 +260,36 @@ TEST(PlacegraspCli, FilterRunsAContinuousSolver) {
       EXPECT_GE(g["witness"]["place_clearance"].get<double>(), result["d_safe"].get<double>());
     }
   }
+}
+
+// Branch and bound says of every grasp it searched what it proved, and a grasp it certifies
+// infeasible over the continuous set has no feasible sample in the discrete search either.
+TEST(PlacegraspCli, FilterRunsTheBranchAndBound) {
+  test::TemporaryDirectory dir;
+  ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
+  const std::string scene = dir.File("demo") + "/scene.yaml";
+  ASSERT_EQ(Cli("filter " + scene + " --method bnb --out " + dir.File("bnb.json"), dir).exit_code,
+            0);
+  ASSERT_EQ(Cli("filter " + scene + " --out " + dir.File("discrete.json"), dir).exit_code, 0);
+  const auto bnb = nlohmann::json::parse(ReadFile(dir.File("bnb.json")));
+  const auto discrete = nlohmann::json::parse(ReadFile(dir.File("discrete.json")));
+  EXPECT_EQ(bnb["method"], "bnb");
+  ASSERT_EQ(bnb["grasps"].size(), discrete["grasps"].size());
+  std::map<std::string, int> certificates;
+  for (size_t i = 0; i < bnb["grasps"].size(); ++i) {
+    const auto& g = bnb["grasps"][i];
+    if (!g.contains("search")) continue;
+    const std::string certificate = g["search"]["certificate"];
+    ++certificates[certificate];
+    EXPECT_TRUE(certificate == "feasible" || certificate == "infeasible_certified" ||
+                certificate == "undecided_below_resolution")
+        << certificate;
+    EXPECT_EQ(g["feasible"], certificate == "feasible") << g;
+    if (certificate == "infeasible_certified") EXPECT_FALSE(discrete["grasps"][i]["feasible"]);
+    if (g["feasible"]) EXPECT_EQ(g["witness"]["placement_index"], -1);
+  }
+  EXPECT_GT(certificates["feasible"], 0);
+  EXPECT_GT(certificates["infeasible_certified"], 0);
 }
 
 TEST(PlacegraspCli, CompareWritesOneRowPerMethodAndNoFalseFeasible) {

@@ -162,7 +162,7 @@ CASES = [
      ["filter", "s.yaml"], "g.json:1: not valid JSON: end of sequence flow not found"),
     # Command-line arguments.
     ("cli: unknown method", {"s.yaml": scene()}, ["filter", "s.yaml", "--method", "simplex"],
-     "--method 'simplex' is unknown; the methods are: discrete, ipopt, nlopt-slsqp, nlopt-mma, "
+     "--method 'simplex' is unknown; the methods are: discrete, bnb, ipopt, nlopt-slsqp, nlopt-mma, "
      "nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, ceres, hybrid"),
     ("cli: negative d_safe", {"s.yaml": scene()}, ["filter", "s.yaml", "--d-safe", "-0.01"],
      "--d-safe must be a non-negative length in metres, got -0.01"),

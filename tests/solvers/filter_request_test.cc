@@ -97,7 +97,7 @@ TEST(PlacementMethods, EveryNameHasAKindAndUnknownOnesAreNamed) {
   for (const std::string& name : PlacementMethodNames()) {
     EXPECT_EQ(KindOf(name) == MethodKind::kSampling, name == kDiscreteMethod) << name;
   }
-  EXPECT_EQ(PlacementMethodList(", ").rfind("discrete, ipopt", 0), 0u);
+  EXPECT_EQ(PlacementMethodList(", ").rfind("discrete, bnb, ipopt", 0), 0u);
   try {
     KindOf("simplex");
     ADD_FAILURE() << "no error";

@@ -73,7 +73,7 @@ TEST(PlacementSolver, AnUnbuiltBackendSaysWhatToInstall) {
 
 TEST(PlacementSolver, RegistryNamesEveryMethodAndRejectsUnknownOnes) {
   const auto names = PlacementMethodNames();
-  EXPECT_EQ(names.size(), 10u);
+  EXPECT_EQ(names.size(), 11u);
   for (const std::string& name : names) {
     if (KindOf(name) == MethodKind::kContinuous) {
       EXPECT_EQ(MakePlacementSolver(name)->name(), name);
@@ -84,7 +84,7 @@ TEST(PlacementSolver, RegistryNamesEveryMethodAndRejectsUnknownOnes) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
-              "method 'gradient-descent' is unknown; the methods are: discrete, ipopt, "
+              "method 'gradient-descent' is unknown; the methods are: discrete, bnb, ipopt, "
               "nlopt-slsqp, nlopt-mma, nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, "
               "ceres, hybrid");
   }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/placement/branch_and_bound.h"
 #include "core/placement/discrete_search.h"
 #include "solvers/continuous_search.h"
 #include "solvers/placement_methods.h"
@@ -21,6 +22,9 @@ std::unique_ptr<PlacementSearch> SearchFor(const std::string& method,
                                            PlacementProblemOptions options = {}) {
   if (KindOf(method) == MethodKind::kSampling) {
     return std::make_unique<DiscreteSearch>(reference.set.Sample(steps));
+  }
+  if (KindOf(method) == MethodKind::kCertified) {
+    return std::make_unique<BranchAndBoundSearch>(reference.set, reference.grid, steps);
   }
   return std::make_unique<ContinuousSearch>(MakePlacementSolver(method), reference.set,
                                             reference.cubic, std::move(options));

@@ -37,8 +37,9 @@ struct Counts {
 // On the built-in task (the paper's two-pose check, no motions): every grasp certified
 // infeasible has no clear pose on a grid 20 times finer than the set's steps (the checker is
 // conservative, so a clear pose there would contradict the certificate); every witness clears;
-// and grasps whose only clear placements lie between the samples of a grid (none clear at four
-// times the set's steps, some at the steps) are found by the search at the steps' resolution.
+// and every grasp with a clear sample at the set's steps, the search's resolution, is found,
+// those whose only clear placements lie between the samples of a coarser grid (none clear at
+// four times the steps) among them.
 TEST(BranchAndBoundSearch, CertifiesOnlyWhatNoFinerGridFindsAndFindsBetweenSamples) {
   const Scene scene = MugHangingTask();
   const FilterRun run = PrepareFilter(scene, CandidateGrasps(scene), {});
@@ -68,10 +69,13 @@ TEST(BranchAndBoundSearch, CertifiesOnlyWhatNoFinerGridFindsAndFindsBetweenSampl
         ++n.undecided;
         break;
     }
-    if (ClearSamples(scene.placing_set, Steps(scene.placing_set, 4), *run.checker, gripper, held) ==
-            0 &&
-        ClearSamples(scene.placing_set, Steps(scene.placing_set, 1), *run.checker, gripper, held) >
-            0) {
+    const int clear_at_steps =
+        ClearSamples(scene.placing_set, Steps(scene.placing_set, 1), *run.checker, gripper, held);
+    if (clear_at_steps > 0) {  // the discrete search at the resolution finds it, so must this
+      EXPECT_EQ(d.verdict, BranchAndBoundVerdict::kFeasible) << "grasp " << grasp.id;
+    }
+    if (clear_at_steps > 0 && ClearSamples(scene.placing_set, Steps(scene.placing_set, 4),
+                                           *run.checker, gripper, held) == 0) {
       ++n.between_samples;
       n.between_found += d.verdict == BranchAndBoundVerdict::kFeasible;
     }
@@ -82,7 +86,7 @@ TEST(BranchAndBoundSearch, CertifiesOnlyWhatNoFinerGridFindsAndFindsBetweenSampl
   EXPECT_GT(n.feasible, 0);
   EXPECT_GT(n.certified, 0);
   EXPECT_GT(n.between_samples, 0);
-  EXPECT_GE(n.between_found, n.between_samples * 3 / 4);
+  EXPECT_EQ(n.between_found, n.between_samples);
 }
 
 TEST(BranchAndBoundSearch, RefusesPoseListsAndBadResolutions) {
