@@ -19,12 +19,14 @@
 #include "core/filter/filter_run.h"
 #include "core/grasps/held_grasp.h"
 #include "core/io/atomic_file.h"
+#include "core/placement/branch_and_bound.h"
 #include "core/placement/discrete_search.h"
 #include "core/placement/exact_clearance.h"
 #include "core/placement/grasp_motions.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/sdf/cubic_grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
+#include "experiments/fixtures/task_scenarios.h"
 #include "solvers/filter_request.h"
 #include "solvers/placement_methods.h"
 
@@ -279,6 +281,78 @@ nlohmann::json SolverTimes(const Scene& scene, const FilterRun& run, size_t coun
   return rows;
 }
 
+// Branch and bound (issue 22) against the discrete search on one scene, with the paper's
+// two-pose check: both first-feasible filters in the same run, the grasps it certifies
+// infeasible for the continuous set or leaves undecided at the run's steps, and agreement with
+// the discrete search at steps ten times finer (every grasp feasible there should be found;
+// none certified infeasible may be feasible there).
+nlohmann::json BranchAndBoundFigures(const Scene& scene, const std::vector<Grasp>& grasps,
+                                     const FilterSettings& settings) {
+  const FilterRun run = PrepareFilter(scene, grasps, settings);
+  std::vector<double> finer_steps;
+  for (const double step : run.steps) finer_steps.push_back(step / 10);
+  const DiscreteSearch discrete(run.placements), finer(scene.placing_set.Sample(finer_steps));
+  std::shared_ptr<const SignedDistanceField> upper = run.exact_field;
+  if (run.grid) upper = run.grid;
+  const BranchAndBoundSearch bnb(scene.placing_set, upper, run.steps);
+  const auto timed = [&](const PlacementSearch& search, double* seconds) {
+    const auto start = Clock::now();
+    FilterResult result = FilterGrasps(grasps, scene.object.X_WO0, *run.checker, search);
+    *seconds = SecondsSince(start);
+    return result;
+  };
+  double discrete_s = 0, bnb_s = 0, finer_s = 0;
+  const FilterResult by_discrete = timed(discrete, &discrete_s);
+  const FilterResult by_bnb = timed(bnb, &bnb_s);
+  const FilterResult by_finer = timed(finer, &finer_s);
+  long searched = 0, discrete_feasible = 0, feasible = 0, certified = 0, undecided = 0,
+       finer_feasible = 0, finer_found = 0, certified_feasible_finer = 0, discrete_missed = 0;
+  for (size_t i = 0; i < grasps.size(); ++i) {
+    const GraspDecision& d = by_bnb.decisions[i];
+    if (!d.searched) continue;
+    ++searched;
+    const bool in_finer = by_finer.decisions[i].feasible();
+    const bool is_certified = d.search.certificate == "infeasible_certified";
+    discrete_feasible += by_discrete.decisions[i].feasible();
+    discrete_missed += by_discrete.decisions[i].feasible() && !d.feasible();
+    feasible += d.feasible();
+    certified += is_certified;
+    undecided += d.search.certificate == "undecided_below_resolution";
+    finer_feasible += in_finer;
+    finer_found += in_finer && d.feasible();
+    certified_feasible_finer += in_finer && is_certified;
+  }
+  return {{"grasps", grasps.size()},
+          {"placements", run.placements.size()},
+          {"finer_placements", scene.placing_set.SampleCount(finer_steps)},
+          {"grasps_searched", searched},
+          {"discrete_feasible", discrete_feasible},
+          {"bnb_feasible", feasible},
+          {"bnb_certified_infeasible", certified},
+          {"bnb_undecided", undecided},
+          {"certified_fraction", searched ? static_cast<double>(certified) / searched : 0.0},
+          {"undecided_fraction", searched ? static_cast<double>(undecided) / searched : 0.0},
+          {"discrete_feasible_missed_by_bnb", discrete_missed},
+          {"finer_feasible", finer_feasible},
+          {"finer_feasible_found_by_bnb", finer_found},
+          {"certified_but_feasible_in_finer", certified_feasible_finer},
+          {"discrete_first_feasible_s", discrete_s},
+          {"bnb_s", bnb_s},
+          {"finer_discrete_s", finer_s},
+          {"bnb_over_discrete", bnb_s / discrete_s}};
+}
+
+void PrintBranchAndBound(const std::string& scene, const nlohmann::json& r) {
+  std::printf("%-22s %5d %6d %6d %6d %6d %7d %6d %4d %8.3f %8.3f %8.3f\n", scene.c_str(),
+              r["grasps_searched"].get<int>(), r["discrete_feasible"].get<int>(),
+              r["bnb_feasible"].get<int>(), r["bnb_certified_infeasible"].get<int>(),
+              r["bnb_undecided"].get<int>(), r["finer_feasible"].get<int>(),
+              r["finer_feasible_found_by_bnb"].get<int>(),
+              r["certified_but_feasible_in_finer"].get<int>(),
+              r["discrete_first_feasible_s"].get<double>(), r["bnb_s"].get<double>(),
+              r["finer_discrete_s"].get<double>());
+}
+
 std::string CpuModel() {
   std::ifstream in("/proc/cpuinfo");
   for (std::string line; std::getline(in, line);) {
@@ -488,6 +562,20 @@ int Run(const Arguments& a) {
                 r["grasps_searched"].get<int>(), r["feasible"].get<int>(),
                 1e3 * r["median_s_per_grasp"].get<double>(),
                 1e3 * r["p90_s_per_grasp"].get<double>());
+  }
+
+  std::printf(
+      "\nbranch and bound against the discrete search (two-pose check; finer: steps / 10)\n");
+  std::printf("%-22s %5s %6s %6s %6s %6s %7s %6s %4s %8s %8s %8s\n", "scene", "srch", "disc", "bnb",
+              "cert", "undec", "finer", "found", "bad", "disc [s]", "bnb [s]", "finer [s]");
+  j["branch_and_bound"]["bench"] = BranchAndBoundFigures(scene, grasps, options);
+  PrintBranchAndBound("bench scene", j["branch_and_bound"]["bench"]);
+  for (const std::string& task : PaperTaskNames()) {
+    const Scene paper = MakeTaskScenario(task, 0, 1).scene;  // its own steps
+    nlohmann::json& r = j["branch_and_bound"][task];
+    r = BranchAndBoundFigures(paper, CandidateGrasps(paper), FilterSettings());
+    r["scene"] = "procedural scenario 0, seed 1, " + std::to_string(paper.grasps.count) + " grasps";
+    PrintBranchAndBound(task, r);
   }
 
   // The real-mesh config (YCB mug on the NDF rack), when the shared meshes are there.
