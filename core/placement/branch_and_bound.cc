@@ -31,6 +31,7 @@ BranchAndBoundSearch::BranchAndBoundSearch(PlacingSet set,
   for (int i = 0; i < set_.dimension(); ++i) {
     samples_.push_back(set_.factors()[i].Samples(resolution[i]));
   }
+  set_upper_ = set_.UpperBounds();
 }
 
 std::optional<Witness> BranchAndBoundSearch::WitnessAt(const PickedGrasp& picked,
@@ -51,13 +52,19 @@ std::optional<Witness> BranchAndBoundSearch::WitnessAt(const PickedGrasp& picked
 std::optional<Witness> BranchAndBoundSearch::SampleWitness(const PickedGrasp& picked,
                                                            const ParameterCell& cell,
                                                            SearchOutcome* out) const {
-  // Per factor, the samples within the cell (one on a border is checked by both cells).
+  // Per factor, the samples in the cell, each in one cell only: [lower, upper), closed at the
+  // set's upper end; borders are compared with a tolerance of 1e-9 of the width, since halving
+  // puts them off by rounding.
   const int n = set_.dimension();
   std::vector<std::vector<double>> inside(n);
   for (int i = 0; i < n; ++i) {
+    const double tolerance = 1e-9 * cell.half[i];
+    const double lower = cell.centre[i] - cell.half[i], upper = cell.centre[i] + cell.half[i];
+    const bool last = upper >= set_upper_[i] - tolerance;
     for (const double v : samples_[i]) {
-      // (1e-9 of the width: a border that halving put off by rounding still counts)
-      if (std::abs(v - cell.centre[i]) <= cell.half[i] * (1 + 1e-9)) inside[i].push_back(v);
+      if (v >= lower - tolerance && (v < upper - tolerance || (last && v <= upper + tolerance))) {
+        inside[i].push_back(v);
+      }
     }
     if (inside[i].empty()) return std::nullopt;
   }
@@ -90,8 +97,8 @@ BranchAndBoundDecision BranchAndBoundSearch::Decide(const PickedGrasp& picked) c
       ++d.rejected;
       continue;
     }
-    if ((out.witness = WitnessAt(picked, cell.centre, reach.centre_pose(), &out))) break;
-    // Halve the factor widest against its resolution, unless the cell is at the resolution.
+    // Halve the factor widest against its resolution, unless the cell is at the resolution,
+    // where its samples are checked instead of its centre.
     Eigen::Index axis = 0;
     const double widest = (cell.half.array() / resolution_.array()).maxCoeff(&axis);
     if (widest <= 0.5) {
@@ -99,6 +106,7 @@ BranchAndBoundDecision BranchAndBoundSearch::Decide(const PickedGrasp& picked) c
       ++d.undecided;
       continue;
     }
+    if ((out.witness = WitnessAt(picked, cell.centre, reach.centre_pose(), &out))) break;
     for (const double side : {-0.5, 0.5}) {
       ParameterCell half = cell;
       half.half[axis] *= 0.5;

@@ -74,6 +74,7 @@ class BranchAndBoundSearch final : public PlacementSearch {
   std::shared_ptr<const SignedDistanceField> upper_field_;
   Eigen::VectorXd resolution_;
   std::vector<std::vector<double>> samples_;  ///< per factor, its samples at the resolution
+  Eigen::VectorXd set_upper_;
   std::shared_ptr<const ObjectClearanceChecker> object_;
 };
 

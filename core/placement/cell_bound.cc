@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace placegrasp {
 
@@ -21,12 +22,21 @@ CellReach::CellReach(const PlacingSet& set, const ParameterCell& cell)
 }
 
 double CellReach::Reach(const Eigen::Vector3d& q_W, double radius) const {
+  return ReachWith(q_W, radius);
+}
+
+double CellReach::MinimumReach(const Eigen::Vector3d& q_W, double radius) const {
+  return ReachWith(q_W, -radius);
+}
+
+// Σ_linear h_i + Σ_rotation h_i·max(ρ_i(q) + offset, 0).
+double CellReach::ReachWith(const Eigen::Vector3d& q_W, double offset) const {
   Eigen::Vector3d w = to_nominal_input_ * q_W;  // N·q_O
   double reach = 0;
   for (const Factor& f : factors_) {
     if (f.rotation) {
       const Eigen::Vector3d r = w - f.point;
-      reach += f.half * ((r - r.dot(f.axis) * f.axis).norm() + radius);
+      reach += f.half * std::max((r - r.dot(f.axis) * f.axis).norm() + offset, 0.0);
     } else {
       reach += f.half;
     }
@@ -58,25 +68,31 @@ double NodeTerm(const ClearanceChecker& checker, const SampleTree& tree, int ind
 }
 
 // (K4) over a subtree: some sample's upper bound plus its reach is under the threshold. A
-// node's samples lie within its radius ρ of its centre m, so each has U ≥ d* ≥ LowerBound(m) − ρ;
-// a node where that reaches the threshold holds none and is skipped. Children nearest the
-// environment first, where such a sample is likeliest.
+// node's samples lie within its radius ρ of its centre m, so each has U ≥ d* ≥ LowerBound(m) − ρ
+// (`lower` is LowerBound(m)) and a reach of at least MinimumReach(m, ρ); a node where their sum
+// reaches the threshold holds none and is skipped (on a coarse cell the linear factors' half
+// widths alone skip most). Children nearest the environment first, where such a sample is
+// likeliest.
 bool SomeSampleBelow(const SignedDistanceField& field, const SampleTree& tree, int index,
-                     const CellReach& reach, const Eigen::Isometry3d& X_WG, double threshold) {
+                     double lower, const CellReach& reach, const Eigen::Isometry3d& X_WG,
+                     double threshold) {
   const SampleTree::Node& node = tree.nodes()[index];
-  if (field.LowerBound(X_WG * node.centre) - node.radius >= threshold) return false;
+  const Eigen::Vector3d m_W = X_WG * node.centre;
+  if (lower - node.radius + reach.MinimumReach(m_W, node.radius) >= threshold) return false;
   if (node.leaf()) {
     for (int i = node.begin; i < node.end; ++i) {
       const Eigen::Vector3d p_W = X_WG * tree.samples()[i];
-      if (field.UpperBound(p_W) + reach.Reach(p_W, 0) < threshold) return true;
+      const double upper = field.UpperBound(p_W);  // the reach only adds
+      if (upper < threshold && upper + reach.Reach(p_W, 0) < threshold) return true;
     }
     return false;
   }
-  const int left = node.left, right = node.right;
-  const bool left_first = field.Distance(X_WG * tree.nodes()[left].centre) <=
-                          field.Distance(X_WG * tree.nodes()[right].centre);
-  return SomeSampleBelow(field, tree, left_first ? left : right, reach, X_WG, threshold) ||
-         SomeSampleBelow(field, tree, left_first ? right : left, reach, X_WG, threshold);
+  double lower_left = field.LowerBound(X_WG * tree.nodes()[node.left].centre);
+  double lower_right = field.LowerBound(X_WG * tree.nodes()[node.right].centre);
+  int first = node.left, second = node.right;
+  if (lower_right < lower_left) std::swap(first, second), std::swap(lower_left, lower_right);
+  return SomeSampleBelow(field, tree, first, lower_left, reach, X_WG, threshold) ||
+         SomeSampleBelow(field, tree, second, lower_right, reach, X_WG, threshold);
 }
 
 }  // namespace
@@ -84,7 +100,9 @@ bool SomeSampleBelow(const SignedDistanceField& field, const SampleTree& tree, i
 bool CellCannotClear(const SignedDistanceField& field, const PreparedGripper& gripper,
                      const CellReach& reach, const Eigen::Isometry3d& X_OG, double threshold) {
   if (gripper.tree.nodes().empty()) return false;
-  return SomeSampleBelow(field, gripper.tree, 0, reach, reach.centre_pose() * X_OG, threshold);
+  const Eigen::Isometry3d X_WG = reach.centre_pose() * X_OG;
+  const double lower = field.LowerBound(X_WG * gripper.tree.nodes()[0].centre);
+  return SomeSampleBelow(field, gripper.tree, 0, lower, reach, X_WG, threshold);
 }
 
 double CellClearanceLowerBound(const ClearanceChecker& checker, const PreparedGripper& gripper,

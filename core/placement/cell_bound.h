@@ -60,6 +60,9 @@ class CellReach {
 
   /// R(q, r) of (K1) for the point whose position at the cell's centre is q_W.
   double Reach(const Eigen::Vector3d& q_W, double radius) const;
+  /// The least R(p, 0) of any point p within `radius` of q_W: Σ_linear h_i +
+  /// Σ_rotation h_i·max(ρ_i(q) − radius, 0), since ρ_i(p) ≥ ρ_i(q) − |p − q| at every stage.
+  double MinimumReach(const Eigen::Vector3d& q_W, double radius) const;
   /// X(c), the placement at the cell's centre.
   const Eigen::Isometry3d& centre_pose() const { return X_WOc_; }
 
@@ -70,6 +73,8 @@ class CellReach {
     double half = 0;
     Eigen::Isometry3d at_centre;  // M_i(c_i)
   };
+  double ReachWith(const Eigen::Vector3d& q_W, double offset) const;
+
   Eigen::Isometry3d to_nominal_input_;  // N · X(c)⁻¹: world at the centre → N·q_O
   std::vector<Factor> factors_;         // innermost first
   Eigen::Isometry3d X_WOc_;

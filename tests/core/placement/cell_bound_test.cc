@@ -96,6 +96,11 @@ TEST(CellReach, BoundsHowFarPointsMoveOverACell) {
     }
     EXPECT_LE(moved, R + 1e-12) << "cell " << c;
     EXPECT_LE(moved_near, R_near + 1e-12) << "cell " << c;
+    // The point 2 cm away has a reach of at least the minimum reach within 2 cm of q.
+    const double R_offset = reach.Reach(reach.centre_pose() * (q_O + offset), 0);
+    EXPECT_LE(reach.MinimumReach(q_c, 0.02), R_offset + 1e-12) << "cell " << c;
+    EXPECT_LE(reach.MinimumReach(q_c, 0.02), R + 1e-12) << "cell " << c;
+    EXPECT_DOUBLE_EQ(reach.MinimumReach(q_c, 1.0), cell.half[1]);  // the slide's, at any radius
     if (R > 0) tightest = std::max(tightest, moved / R);
   }
   EXPECT_GT(tightest, 0.5);  // the reach is of the right size, not merely safe
