@@ -1,5 +1,6 @@
 #include "solvers/nlopt_solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
@@ -55,6 +56,35 @@ void Constraints(unsigned m, double* result, unsigned n, const double* x, double
   }
   const double t = c->problem->epigraph() ? x[c->problem->num_parameters()] : 0.0;
   c->Track(xv, c->values.size() ? c->values.minCoeff() + t : 0.0);
+}
+
+// MMA and CCSAQ solve one dual subproblem per iteration whose size grows with the number of
+// constraints, so with ~2,000 gripper samples they reach any time cap. They get one constraint
+// instead, the Kreisselmeier–Steinhauser soft minimum
+//   s(x) = c_min − (1/ρ) ln Σ_j exp(−ρ (c_j − c_min)),   c_min − ln(m)/ρ ≤ s ≤ c_min,
+// so s ≥ 0 implies every c_j ≥ 0, at the price of at most ln(m)/ρ of margin. ρ is chosen so that
+// price is kSoftMinimumError. ∇s = Σ_j w_j ∇c_j with w_j = exp(−ρ (c_j − c_min)) / Σ_k ….
+constexpr double kSoftMinimumError = 0.0005;  // [m]
+
+double SoftMinimumConstraint(unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<Callbacks*>(data);
+  const Eigen::Map<const Eigen::VectorXd> xv(x, n);
+  c->problem->Constraints(xv, &c->values, grad ? &c->jacobian : nullptr);
+  const Eigen::Index m = c->values.size();
+  const double t = c->problem->epigraph() ? x[c->problem->num_parameters()] : 0.0;
+  if (m == 0) {
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return 0.0;
+  }
+  const double smallest = c->values.minCoeff();
+  c->Track(xv, smallest + t);
+  const double rho = std::max(std::log(static_cast<double>(m)), 1e-3) / kSoftMinimumError;
+  const Eigen::ArrayXd weights = (-rho * (c->values.array() - smallest)).exp();
+  const double sum = weights.sum();
+  if (grad) {
+    Eigen::Map<Eigen::VectorXd>(grad, n) = -(c->jacobian.transpose() * weights.matrix()) / sum;
+  }
+  return -(smallest - std::log(sum) / rho);
 }
 
 // DIRECT's objective: −min_j c_j(θ), minimised.
@@ -146,9 +176,14 @@ SolverResult NloptSolver::Local(const PlacementProblem& problem,
   opt.set_upper_bounds(ToStd(upper));
   opt.set_initial_step(ToStd(step));
   opt.set_min_objective(Objective, &callbacks);
-  opt.add_inequality_mconstraint(
-      Constraints, &callbacks,
-      std::vector<double>(problem.num_constraints(), 0.1 * options_.tolerance));
+  const double constraint_tolerance = 0.1 * options_.tolerance;
+  if (algorithm_ == NloptAlgorithm::kMma || algorithm_ == NloptAlgorithm::kCcsaq) {
+    opt.add_inequality_constraint(SoftMinimumConstraint, &callbacks, constraint_tolerance);
+  } else {
+    opt.add_inequality_mconstraint(
+        Constraints, &callbacks,
+        std::vector<double>(problem.num_constraints(), constraint_tolerance));
+  }
   opt.set_xtol_rel(options_.tolerance);
   // A constant objective would meet any ftol at once, before a feasible point is reached.
   if (problem.options().objective != PlacementObjective::kFeasibility) {

@@ -5,7 +5,9 @@
 namespace placegrasp {
 
 /// The NLopt algorithms offered (method names nlopt-<name>).
-///  slsqp, mma, ccsaq: gradient-based, with the m per-point inequality constraints;
+///  slsqp:             gradient-based, with the m per-point inequality constraints;
+///  mma, ccsaq:        gradient-based, with one constraint: the Kreisselmeier–Steinhauser soft
+///                     minimum of the m, at most 0.5 mm below their minimum (so conservative);
 ///  cobyla:            derivative-free, same constraints;
 ///  auglag:            augmented Lagrangian around a bound-constrained L-BFGS;
 ///  direct:            global DIRECT-L maximising min_j c_j(θ) over the ranges (no gradients,

@@ -75,6 +75,32 @@ TEST(RunFilter, HybridIsNeverWorseThanTheDiscreteSearchAtItsSeedSteps) {
   }
 }
 
+// MMA and CCSAQ, on one soft-minimum constraint instead of one per gripper sample, end within
+// their iteration cap on the built-in task (the paper's two-pose check) and find nearly every
+// grasp the discrete search finds; the time cap is 500 times what they need.
+TEST(RunFilter, MmaAndCcsaqConvergeOnTheBuiltInTask) {
+  const Scene scene = DefaultTask("mug-hanging");
+  const std::vector<Grasp> all = CandidateGrasps(scene);
+  const std::vector<Grasp> grasps(all.begin(), all.begin() + 30);
+  FilterRequest discrete;
+  discrete.settings.motion = MotionMode::kNone;
+  const FilterRun reference = RunFilter(scene, grasps, discrete);
+  for (const char* method : {"nlopt-mma", "nlopt-ccsaq"}) {
+    FilterRequest request = discrete;
+    request.method = method;
+    request.method_settings.solver.max_seconds = 5;  // converged runs take ~10 ms
+    const FilterRun run = RunFilter(scene, grasps, request);
+    int found = 0, wanted = 0;
+    for (size_t i = 0; i < grasps.size(); ++i) {
+      const GraspDecision& d = run.filter.decisions[i];
+      if (d.searched) EXPECT_NE(d.search.status, SearchStatus::kLimitReached) << method << " " << i;
+      wanted += reference.filter.decisions[i].feasible();
+      found += reference.filter.decisions[i].feasible() && d.feasible();
+    }
+    EXPECT_GE(found, 0.9 * wanted) << method;
+  }
+}
+
 // A list of poses (a learned model's predictions) is searched by sampling only.
 TEST(RunFilter, APoseListIsSearchedByTheDiscreteMethodOnly) {
   Scene scene = DefaultTask("mug-hanging");
