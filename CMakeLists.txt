@@ -11,7 +11,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-option(PLACEGRASP_BUILD_TESTS "Build the gtest suites" ON)
+# `make demo` switches the tests and the Python module off: it then needs neither their packages
+# nor their build time.
+option(PLACEGRASP_BUILD_TESTS "Build the test suites (they need the Python module)" ON)
+option(PLACEGRASP_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(PLACEGRASP_BUILD_FUZZERS "Build the libFuzzer targets (clang; see make fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -23,7 +26,13 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(PNG REQUIRED)
-find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
+if(PLACEGRASP_BUILD_TESTS AND NOT PLACEGRASP_BUILD_PYTHON)
+  message(FATAL_ERROR "PLACEGRASP_BUILD_TESTS=ON needs PLACEGRASP_BUILD_PYTHON=ON: the test "
+    "suite runs the Python module's tests")
+endif()
+if(PLACEGRASP_BUILD_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
+endif()
 # CHOLMOD (SuiteSparse) has neither a CMake config nor a .pc file on Debian 12.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
@@ -68,7 +77,9 @@ add_subdirectory(sim)
 add_subdirectory(output)
 add_subdirectory(experiments)
 add_subdirectory(cli)
-add_subdirectory(python)
+if(PLACEGRASP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(bench)
 
 if(PLACEGRASP_BUILD_FUZZERS)

@@ -6,25 +6,40 @@ EXPERIMENT_JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release \
 	-DNLopt_DIR=/usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx \
 	-DPython3_EXECUTABLE=/usr/bin/python3
+# What a target installs and configures: everything, but `make demo` only the command line tool
+# and `make python` the tool and the Python module, so that they install and build less.
+DEPS_OPTION =
+TESTS = ON
+PYTHON = ON
+demo: DEPS_OPTION = --demo
+demo: TESTS = OFF
+demo: PYTHON = OFF
+python: DEPS_OPTION = --python
+python: TESTS = OFF
 
 .PHONY: deps configure build python demo test sanitize clean format experiment-solvers \
 	experiment-paper experiment-trials experiment-sensing bench fuzz
 
 deps:
-	@scripts/install-deps
+	@scripts/install-deps $(DEPS_OPTION)
 
 configure: deps
-	@cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS) > $(BUILD_DIR).configure.log 2>&1 || \
+	@cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS) -DPLACEGRASP_BUILD_TESTS=$(TESTS) \
+	  -DPLACEGRASP_BUILD_PYTHON=$(PYTHON) > $(BUILD_DIR).configure.log 2>&1 || \
 	(cat $(BUILD_DIR).configure.log; exit 1)
 
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# The Python package alone (build/python/placegrasp/; `make build` builds it too).
+# The Python package (build/python/placegrasp/, which `make build` builds too), installed into
+# the user site-packages of /usr/bin/python3 (PLACEGRASP_PYTHON_SITE in CMake sets another).
 python: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS) --target placegrasp_python
+	cmake --install $(BUILD_DIR) --component python
 
-demo: build
+# The command line tool alone, then the built-in task end to end.
+demo: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target placegrasp
 	$(BUILD_DIR)/cli/placegrasp demo --out demo_out
 
 test: build

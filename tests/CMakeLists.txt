@@ -39,6 +39,9 @@ set(python_environment "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
   "PLACEGRASP_CLI=$<TARGET_FILE:placegrasp>" "PYTHONDONTWRITEBYTECODE=1")
 add_test(NAME python.bindings COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${PROJECT_SOURCE_DIR}/python/tests)
+# `make python`'s install into the user site-packages, tried under a temporary DESTDIR.
+add_test(NAME python.install COMMAND ${Python3_EXECUTABLE}
+  ${PROJECT_SOURCE_DIR}/python/tests/install_check.py ${PROJECT_BINARY_DIR} ${PLACEGRASP_PYTHON_SITE})
 add_test(NAME viewer.browser COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${PROJECT_SOURCE_DIR}/tests/viewer)
 # The malformed-input matrix and the interrupts: the CLI only, so the sanitizer build runs them
