@@ -26,6 +26,9 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(PNG REQUIRED)
+# Grippers from URDF (core/grasps/urdf_gripper.cc); urdfdom reports through console_bridge.
+find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
 if(PLACEGRASP_BUILD_TESTS AND NOT PLACEGRASP_BUILD_PYTHON)
   message(FATAL_ERROR "PLACEGRASP_BUILD_TESTS=ON needs PLACEGRASP_BUILD_PYTHON=ON: the test "
     "suite runs the Python module's tests")

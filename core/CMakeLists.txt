@@ -24,8 +24,12 @@ core_part(sdf USES placegrasp_io CGAL mesh_sdf.cc PRIVATE_LINK TBB::tbb)
 # sensing: cameras, depth and cloud files, TSDF fusion, Poisson reconstruction, sensed bodies.
 core_part(sensing USES placegrasp_sdf CGAL surface_reconstruction.cc
   PRIVATE_LINK TBB::tbb PNG::PNG assimp::assimp placegrasp_cholmod)
-# grasps: grasps and their files, the gripper, detectors, the antipodal test, part labels.
-core_part(grasps USES placegrasp_sensing PRIVATE_LINK TBB::tbb)
+# grasps: grasps and their files, the gripper (boxes, or meshes from a URDF or a list),
+# detectors, the antipodal test, part labels.
+core_part(grasps USES placegrasp_sensing PRIVATE_LINK TBB::tbb ${urdfdom_LIBRARIES}
+  ${console_bridge_LIBRARIES})
+target_include_directories(placegrasp_grasps PRIVATE ${urdfdom_INCLUDE_DIRS}
+  ${console_bridge_INCLUDE_DIRS})
 # placement: placing sets, clearance (Eq. 1c/1d), the exact check, the placement problem, the
 # PlacementSearch interface, the discrete search and the bounds over a cell of parameters.
 core_part(placement USES placegrasp_grasps PRIVATE_LINK fcl TBB::tbb)
