@@ -103,7 +103,7 @@ void ApplyEnums(const EnumArguments& e, bool quiet, FilterSettings* s, MethodSet
 }
 
 struct FilterArguments {
-  std::string scene, out, export_ply;
+  std::string scene, out, export_ply, gripper;
   FilterRequest request;
   EnumArguments enums;
   bool quiet = false;
@@ -160,8 +160,11 @@ void WriteRunOutputs(const Scene& scene, const FilterRun& run, const std::string
 int RunFilterCommand(FilterArguments a) {
   ApplyEnums(a.enums, a.quiet, &a.request.settings, &a.request.method_settings);
   a.request.Validate();  // before the scene is loaded
-  const Scene scene = LoadScene(a.scene, !a.quiet);
-  const FilterRun run = RunFilter(scene, CandidateGrasps(scene), a.request);
+  Scene scene = LoadScene(a.scene, !a.quiet);
+  // The scene's candidates, proposed with its own gripper, judged with the --gripper one.
+  const std::vector<Grasp> grasps = CandidateGrasps(scene);
+  if (!a.gripper.empty()) scene.gripper = ReadGripperFile(a.gripper);
+  const FilterRun run = RunFilter(scene, grasps, a.request);
   OutputFiles outputs;
   WriteRunOutputs(scene, run, a.out, a.export_ply, &outputs);
   outputs.Commit();
@@ -301,7 +304,7 @@ int RunView(const std::string& result, const std::string& out) {
 }
 
 struct TrialArguments {
-  std::string scene, result, out, html;
+  std::string scene, result, out, html, gripper;
   int grasp = -1;
   TrialRequest request;
   bool quiet = false;
@@ -312,8 +315,14 @@ int RunTrialCommand(TrialArguments a) {
   a.request.keyframes = !a.html.empty();
   a.request.progress = !a.quiet;
   a.request.Validate();  // before the scene is loaded
-  const Scene scene = LoadScene(a.scene, !a.quiet);
+  Scene scene = LoadScene(a.scene, !a.quiet);
   const nlohmann::json result = ReadJsonFile(a.result, "result");
+  // The gripper that judged the result (its --gripper file), unless --gripper names another.
+  const nlohmann::json judged = result.value("gripper", nlohmann::json::object());
+  if (a.gripper.empty() && judged.contains("file") && judged["file"].is_string()) {
+    a.gripper = judged["file"].get<std::string>();
+  }
+  if (!a.gripper.empty()) scene.gripper = ReadGripperFile(a.gripper);
   const TrialReport report = RunTrials(scene, result, a.request);
   nlohmann::json document = TrialReportToJson(report);
   OutputFiles outputs;
@@ -466,6 +475,9 @@ int Main(int argc, char** argv) {
                        "check every placement instead of stopping at the first feasible one");
   filter_cmd->add_option("--export-ply", filter.export_ply,
                          "also write a coloured PLY of the result");
+  filter_cmd->add_option("--gripper", filter.gripper,
+                         "judge the scene's grasps with the gripper of this file (YAML, a "
+                         "gripper: mapping)");
   AddSolverOptions(filter_cmd, &filter.request.method_settings, &filter.enums);
 
   CompareArguments compare;
@@ -540,6 +552,9 @@ int Main(int argc, char** argv) {
   trial_cmd->add_option("--grasp", trial.grasp, "the grasp id to execute (default: the selected)");
   trial_cmd->add_flag("--all", trial.request.all, "execute every feasible grasp");
   trial_cmd->add_option("--html", trial.html, "also write a replay page (HTML)");
+  trial_cmd->add_option("--gripper", trial.gripper,
+                        "execute with the gripper of this file (YAML, a gripper: mapping; "
+                        "default: the one the result was judged with)");
   trial_cmd->add_option("--timestep", trial.request.physics.timestep, "physics time step [s]")
       ->capture_default_str();
   trial_cmd

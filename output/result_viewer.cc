@@ -82,11 +82,20 @@ std::optional<MotionSettings> CheckedMotions(const json& result) {
   return motion;
 }
 
+// The gripper's pieces at `width`: boxes by size and pose, a mesh gripper's parts by their index
+// in the page's gripper_parts and pose.
 json BoxesJson(const GripperModel& gripper, double width) {
   json boxes = json::array();
-  for (const GripperBox& box : gripper.Boxes(width)) {
-    boxes.push_back(
-        {{"size", {box.size.x(), box.size.y(), box.size.z()}}, {"pose", ColumnMajor(box.X_GB)}});
+  const std::vector<GripperPiece> pieces = gripper.Pieces(width);
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const GripperPiece& piece = pieces[i];
+    if (piece.is_box()) {
+      const Eigen::Vector3d& size = piece.box_size;
+      boxes.push_back(
+          {{"size", {size.x(), size.y(), size.z()}}, {"pose", ColumnMajor(piece.X_GP)}});
+    } else {
+      boxes.push_back({{"part", i}, {"pose", ColumnMajor(piece.X_GP)}});
+    }
   }
   return boxes;
 }
@@ -184,16 +193,22 @@ std::string ResultViewerPage(const Scene& scene, const json& result, const std::
   TriangleMesh environment;
   for (const EnvironmentPart& part : scene.environment) environment.Append(part.WorldMesh());
   const Eigen::AlignedBox3d object_box = scene.object.mesh_O.Bounds();
-  const json data = {{"summary", Summary(result, grasps_in, selected)},
-                     {"environment", MeshJson(environment)},
-                     {"object", MeshJson(scene.object.mesh_O)},
-                     {"x0", ColumnMajor(scene.object.X_WO0)},
-                     {"grasps", grasps},
-                     {"selected", selected},
-                     {"motions", motions},
-                     {"placements", frames},
-                     {"placements_total", placements.size()},
-                     {"frame_size", 0.25 * object_box.sizes().maxCoeff()}};
+  json data = {{"summary", Summary(result, grasps_in, selected)},
+               {"environment", MeshJson(environment)},
+               {"object", MeshJson(scene.object.mesh_O)},
+               {"x0", ColumnMajor(scene.object.X_WO0)},
+               {"grasps", grasps},
+               {"selected", selected},
+               {"motions", motions},
+               {"placements", frames},
+               {"placements_total", placements.size()},
+               {"frame_size", 0.25 * object_box.sizes().maxCoeff()}};
+  if (gripper.is_mesh()) {
+    json parts = json::array();
+    for (const GripperPart& part : scene.gripper.mesh->parts())
+      parts.push_back(MeshJson(part.mesh_L));
+    data["gripper_parts"] = parts;
+  }
 
   return ViewerPage(title, data, viewer_assets::kViewerScript);
 }
@@ -212,7 +227,12 @@ std::string ResultFileViewerPage(const std::string& result_path) {
     if (!std::filesystem::exists(scene_path) && std::filesystem::exists(beside)) {
       scene_path = beside;
     }
-    const Scene scene = LoadScene(scene_path.string());
+    Scene scene = LoadScene(scene_path.string());
+    // A result judged with another gripper (--gripper) is drawn with it.
+    const json gripper = result.value("gripper", json::object());
+    if (gripper.contains("file") && gripper["file"].is_string()) {
+      scene.gripper = ReadGripperFile(gripper["file"].get<std::string>());
+    }
     return ResultViewerPage(scene, result, "placegrasp: " + result_path);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("result file '" + result_path + "': " + e.what());

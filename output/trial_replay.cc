@@ -13,14 +13,24 @@ using nlohmann::json;
 
 std::string TrialReplayPage(const Scene& scene, const json& document, const std::string& title) {
   const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
-  // The fingers' boxes at width 0 and the direction each slides in (+y or −y of G), so the page
-  // opens them to each keyframe's width.
+  // The pieces at width 0 and the direction each slides in (+y or −y of G), so the page opens
+  // them to each keyframe's width (trials simulate sliding jaws only, physics_model.h).
   json boxes = json::array();
-  for (const GripperBox& box : gripper.Boxes(0.0)) {
-    const double slide = box.name == "palm" ? 0.0 : (box.X_GB.translation().y() > 0 ? 0.5 : -0.5);
-    boxes.push_back({{"size", {box.size.x(), box.size.y(), box.size.z()}},
-                     {"pose", ColumnMajor(box.X_GB)},
-                     {"slide", slide}});
+  const std::vector<GripperPiece> pieces = gripper.Pieces(0.0);
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const GripperPiece& piece = pieces[i];
+    GripperSide side = piece.name == "palm"               ? GripperSide::kPalm
+                       : piece.X_GP.translation().y() > 0 ? GripperSide::kLeft
+                                                          : GripperSide::kRight;
+    if (!piece.is_box()) side = scene.gripper.mesh->parts()[i].side;
+    const double slide = side == GripperSide::kPalm ? 0.0 : side == GripperSide::kLeft ? 0.5 : -0.5;
+    json entry = {{"pose", ColumnMajor(piece.X_GP)}, {"slide", slide}};
+    if (piece.is_box()) {
+      entry["size"] = {piece.box_size.x(), piece.box_size.y(), piece.box_size.z()};
+    } else {
+      entry["mesh"] = MeshJson(*piece.mesh);
+    }
+    boxes.push_back(entry);
   }
   if (!document.contains("trials") || !document["trials"].is_array()) {
     throw std::invalid_argument("the trial report has no list of trials");

@@ -598,7 +598,8 @@ PYBIND11_MODULE(_placegrasp, m) {
          const std::optional<std::string>& object_clearance, std::optional<double> object_margin,
          bool all_placements, const std::string& objective, double margin_cap, double buffer,
          const std::string& solver_field, int max_iterations, double max_seconds, double tolerance,
-         int starts, const std::string& local, bool progress) {
+         int starts, const std::string& local, const std::optional<std::string>& gripper,
+         bool progress) {
         FilterRequest request;
         request.method = method;
         request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, motion,
@@ -608,7 +609,10 @@ PYBIND11_MODULE(_placegrasp, m) {
                                max_iterations, max_seconds, tolerance, starts, local);
         request.Validate();
         SceneRun out{scene, {}};
-        out.run = RunFilter(scene, grasps ? grasps->grasps : CandidateGrasps(scene), request);
+        // The scene's candidates, proposed with its own gripper, judged with `gripper`'s.
+        const std::vector<Grasp> candidates = grasps ? grasps->grasps : CandidateGrasps(scene);
+        if (gripper) out.scene.gripper = ReadGripperFile(*gripper);
+        out.run = RunFilter(out.scene, candidates, request);
         return out;
       },
       py::arg("scene"), py::arg("grasps") = py::none(), py::arg("method") = kDiscreteMethod,
@@ -622,11 +626,11 @@ PYBIND11_MODULE(_placegrasp, m) {
       py::arg("max_iterations") = method.solver.max_iterations,
       py::arg("max_seconds") = method.solver.max_seconds,
       py::arg("tolerance") = method.solver.tolerance, py::arg("starts") = method.solver.starts,
-      py::arg("local") = method.solver.local, py::arg("progress") = false,
-      py::call_guard<py::gil_scoped_release>(),
+      py::arg("local") = method.solver.local, py::arg("gripper") = py::none(),
+      py::arg("progress") = false, py::call_guard<py::gil_scoped_release>(),
       "Decides which grasps are task-feasible (`placegrasp filter`; every flag is a keyword of "
       "the same name): the scene's candidates, or `grasps`; `method` is discrete or a "
-      "continuous solver (solver_names()).");
+      "continuous solver (solver_names()); `gripper` a gripper file (YAML) to judge them with.");
 
   m.def("solver_names", &PlacementMethodNames, "Every placement method's name.");
   m.def("default_task_names", &DefaultTaskNames, "The built-in tasks' names.");

@@ -60,6 +60,85 @@ std::string ExcludePairs(const std::vector<std::string>& bodies) {
   return out;
 }
 
+// One piece of the simulated hand, with the jaws closed (width 0): a box, or a mesh part by
+// the name of its asset.
+struct HandPiece {
+  std::string name;
+  GripperSide side;
+  Eigen::Isometry3d X_GP;
+  Eigen::Vector3d box_size;
+  std::string mesh_asset;
+};
+
+// The hand's jaws are slide joints, so a mesh gripper must close to 0 and open by sliding its
+// jaws ±w/2 along y, as a box gripper does; a linkage is refused.
+std::vector<HandPiece> HandPieces(const GripperModel& gripper) {
+  if (gripper.min_opening() > 1e-9) {
+    throw std::invalid_argument(
+        "physics trials simulate jaws that close to 0, but the gripper's pads are " +
+        std::to_string(gripper.min_opening()) + " m apart when closed");
+  }
+  const std::vector<GripperPiece> closed = gripper.Pieces(0.0);
+  std::vector<HandPiece> hand;
+  if (!gripper.is_mesh()) {
+    for (const GripperPiece& box : closed) {
+      const GripperSide side = box.name == "palm"               ? GripperSide::kPalm
+                               : box.X_GP.translation().y() > 0 ? GripperSide::kLeft
+                                                                : GripperSide::kRight;
+      hand.push_back({side == GripperSide::kPalm   ? "palm"
+                      : side == GripperSide::kLeft ? "finger_left"
+                                                   : "finger_right",
+                      side, box.X_GP, box.box_size, ""});
+    }
+    return hand;
+  }
+  const double w = gripper.geometry().max_opening;
+  const std::vector<GripperPiece> open = gripper.Pieces(w);
+  const std::vector<GripperPart>& parts = gripper.geometry().mesh->parts();
+  for (size_t i = 0; i < closed.size(); ++i) {
+    const GripperSide side = parts[i].side;
+    const double slide = side == GripperSide::kPalm ? 0.0 : side == GripperSide::kLeft ? 0.5 : -0.5;
+    Eigen::Isometry3d expected = closed[i].X_GP;
+    expected.translation().y() += slide * w;
+    if ((open[i].X_GP.matrix() - expected.matrix()).norm() > 1e-9) {
+      throw std::invalid_argument(
+          "physics trials simulate jaws that slide along the gripper's y axis; " + parts[i].name +
+          " moves otherwise as the gripper opens (a linkage), which the simulated hand does not "
+          "model yet");
+    }
+    const std::string prefix = side == GripperSide::kPalm   ? "palm_"
+                               : side == GripperSide::kLeft ? "finger_left_"
+                                                            : "finger_right_";
+    if (parts[i].box_size.isZero()) {
+      hand.push_back({prefix + std::to_string(i), side, closed[i].X_GP, Eigen::Vector3d::Zero(),
+                      "gripper_part" + std::to_string(i)});
+    } else {
+      hand.push_back({prefix + std::to_string(i), side, closed[i].X_GP * parts[i].X_LB,
+                      parts[i].box_size, ""});
+    }
+  }
+  return hand;
+}
+
+// A mesh gripper's parts that are not boxes as MuJoCo mesh assets, in their own frames.
+std::string HandAssets(const GripperModel& gripper) {
+  if (!gripper.is_mesh()) return "";
+  std::ostringstream assets;
+  assets.precision(17);
+  const std::vector<GripperPart>& parts = gripper.geometry().mesh->parts();
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (!parts[i].box_size.isZero()) continue;
+    assets << "<mesh name=\"gripper_part" << i << "\" vertex=\"";
+    for (const Eigen::Vector3d& v : parts[i].mesh_L.vertices) assets << Vec(v) << " ";
+    assets << "\" face=\"";
+    for (const Eigen::Vector3i& f : parts[i].mesh_L.faces) {
+      assets << f[0] << " " << f[1] << " " << f[2] << " ";
+    }
+    assets << "\"/>\n";
+  }
+  return assets.str().empty() ? "" : "<asset>\n" + assets.str() + "</asset>\n";
+}
+
 }  // namespace
 
 void PhysicsSettings::Validate() const {
@@ -131,6 +210,7 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
            std::to_string(settings.rolling_friction) + "\" condim=\"" + (support ? "6" : "3") +
            "\"";
   };
+  const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
   std::ostringstream xml;
   xml.precision(17);
   xml << "<mujoco model=\"placegrasp\">\n<compiler angle=\"radian\" autolimits=\"true\"/>\n"
@@ -147,7 +227,8 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
       // task peaks at 16 k numbers. The scanned mug's thousands of box pieces settling on the
       // rack's peg went over 1,000 contacts in 41 of 216 real hanging trials at 87da7aa.
       << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << 4 * kMaxContacts
-      << "\" nstack=\"500000\"/>\n<worldbody>\n";
+      << "\" nstack=\"500000\"/>\n"
+      << HandAssets(gripper) << "<worldbody>\n";
 
   // Environment: static bodies (not the world body's geoms, which MuJoCo tests against every
   // geom of every body), a mesh's pieces in clusters (piece_clusters.h).
@@ -232,24 +313,31 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
   xml << "</body>\n";
 
   // The hand: a mocap target and the free hand welded to it; fingers closed at q = 0, their
-  // inner faces at y = ±q.
-  const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
-  const std::vector<GripperBox> boxes = gripper.Boxes(0.0);
+  // inner faces at y = ±q. A mesh gripper's parts are mesh geoms, which MuJoCo collides as
+  // their convex hulls.
   const double half_open = 0.5 * scene.gripper.max_opening;
   xml << "<body name=\"target\" mocap=\"true\"/>\n<body name=\"hand\">\n<freejoint/>\n";
   const std::string finger = "friction=\"" + std::to_string(settings.finger_friction) +
                              " 0.01 0.0001\" condim=\"4\" density=\"2000\"";
-  for (const GripperBox& box : boxes) {
-    if (box.name == "palm") xml << BoxGeom("palm", box.X_GB, box.size, finger);
+  const std::vector<HandPiece> hand = HandPieces(gripper);
+  const auto geom = [&](const HandPiece& piece, const std::string& name) {
+    if (piece.mesh_asset.empty()) return BoxGeom(name, piece.X_GP, piece.box_size, finger);
+    return "<geom name=\"" + name + "\" type=\"mesh\" mesh=\"" + piece.mesh_asset + "\" " +
+           PoseAttributes(piece.X_GP) + " " + finger + "/>\n";
+  };
+  for (const HandPiece& piece : hand) {
+    if (piece.side == GripperSide::kPalm) xml << geom(piece, piece.name);
   }
-  for (const GripperBox& box : boxes) {
-    if (box.name == "palm") continue;
-    const bool left = box.X_GB.translation().y() > 0;
+  for (const GripperSide jaw : {GripperSide::kLeft, GripperSide::kRight}) {
+    const bool left = jaw == GripperSide::kLeft;
     const std::string side = left ? "left" : "right";
     xml << "<body name=\"" << side << "_finger\">\n<joint name=\"" << side
         << "\" type=\"slide\" axis=\"0 " << (left ? 1 : -1) << " 0\" range=\"0 " << half_open
-        << "\" damping=\"100\" armature=\"1\"/>\n"
-        << BoxGeom("finger_" + side, box.X_GB, box.size, finger) << "</body>\n";
+        << "\" damping=\"100\" armature=\"1\"/>\n";
+    for (const HandPiece& piece : hand) {
+      if (piece.side == jaw) xml << geom(piece, piece.name);
+    }
+    xml << "</body>\n";
   }
   xml << "</body>\n</worldbody>\n"
       << "<equality>\n<weld name=\"drive\" body1=\"hand\" body2=\"target\" solref=\""
@@ -290,7 +378,7 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
       role.part = std::stoi(name.substr(3));
     } else if (name.rfind("obj_", 0) == 0) {
       role.kind = GeomRole::Kind::kObject;
-    } else if (name == "palm") {
+    } else if (name.rfind("palm", 0) == 0) {
       role.kind = GeomRole::Kind::kPalm;
     } else {
       role.kind = GeomRole::Kind::kFinger;

@@ -18,15 +18,25 @@ SupportPlane SupportUnder(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X
 bool ReachesBelowSupport(const GripperModel& gripper, const Eigen::Isometry3d& X_WG, double width,
                          const SupportPlane& support, double approach_distance) {
   const Eigen::Vector3d retreat_W = -approach_distance * X_WG.linear().col(2);
-  for (const GripperBox& box : gripper.Boxes(width)) {
-    const Eigen::Isometry3d X_WB = X_WG * box.X_GB;
+  const auto below = [&](const Eigen::Vector3d& p_W) {
+    for (const Eigen::Vector3d& q : {p_W, Eigen::Vector3d(p_W + retreat_W)}) {
+      if ((q - support.point).dot(support.normal) < 0) return true;
+    }
+    return false;
+  };
+  for (const GripperPiece& piece : gripper.Pieces(width)) {
+    const Eigen::Isometry3d X_WP = X_WG * piece.X_GP;
+    if (!piece.is_box()) {
+      // A mesh is lowest at a vertex, as a box is at a corner.
+      for (const Eigen::Vector3d& v : piece.mesh->vertices) {
+        if (below(X_WP * v)) return true;
+      }
+      continue;
+    }
     for (int corner = 0; corner < 8; ++corner) {
       const Eigen::Vector3d p_B(corner & 1 ? 0.5 : -0.5, corner & 2 ? 0.5 : -0.5,
                                 corner & 4 ? 0.5 : -0.5);
-      const Eigen::Vector3d p_W = X_WB * p_B.cwiseProduct(box.size);
-      for (const Eigen::Vector3d& q : {p_W, Eigen::Vector3d(p_W + retreat_W)}) {
-        if ((q - support.point).dot(support.normal) < 0) return true;
-      }
+      if (below(X_WP * p_B.cwiseProduct(piece.box_size))) return true;
     }
   }
   return false;
@@ -71,9 +81,18 @@ bool PatchPenetrates(const MeshSdf& object, const Eigen::Isometry3d& X_OB, int a
 bool GripperPenetrates(const MeshSdf& object_O, const GripperModel& gripper,
                        const Eigen::Isometry3d& X_OG, double width, double spacing,
                        double tolerance) {
-  for (const GripperBox& box : gripper.Boxes(width)) {
-    const Eigen::Isometry3d X_OB = X_OG * box.X_GB;
-    const Eigen::Vector3d half = 0.5 * box.size;
+  const std::vector<GripperPiece> pieces = gripper.Pieces(width);
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const Eigen::Isometry3d X_OB = X_OG * pieces[i].X_GP;
+    if (!pieces[i].is_box()) {
+      // A mesh part is checked at its surface samples: a point between them may lie up to the
+      // covering radius deeper than the nearest one.
+      for (const Eigen::Vector3d& p_G : gripper.PieceSurfaceSamples(i, pieces[i])) {
+        if (object_O.Distance(X_OG * p_G) < -tolerance) return true;
+      }
+      continue;
+    }
+    const Eigen::Vector3d half = 0.5 * pieces[i].box_size;
     for (int axis = 0; axis < 3; ++axis) {
       const int u_axis = (axis + 1) % 3, v_axis = (axis + 2) % 3;
       for (double side : {1.0, -1.0}) {

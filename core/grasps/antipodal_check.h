@@ -21,16 +21,17 @@ struct SupportPlane {
 SupportPlane SupportUnder(const TriangleMesh& mesh_O, const Eigen::Isometry3d& X_WO0);
 
 /// True when the gripper at X_WG (opening `width`) or on its straight pre-grasp approach, the
-/// boxes swept back along −z_G by `approach_distance`, reaches below the support plane: a grasp
-/// from under the table. Exact for boxes: a swept box is the hull of its two end positions, and
-/// a hull lies above a plane exactly when its corners do.
+/// pieces swept back along −z_G by `approach_distance`, reaches below the support plane: a grasp
+/// from under the table. Exact: a swept piece is within the hull of its two end positions, and a
+/// hull lies above a plane exactly when its corners (a box's) or vertices (a mesh's) do.
 bool ReachesBelowSupport(const GripperModel& gripper, const Eigen::Isometry3d& X_WG, double width,
                          const SupportPlane& support, double approach_distance);
 
 /// True when some point of the gripper's boxes at X_OG lies deeper than `tolerance` inside the
 /// object: each face is split until its patches are no larger than `spacing`, and a patch is
 /// dismissed at once when its centre's distance exceeds its half-diagonal (the SDF is
-/// 1-Lipschitz), so a pose is decided with few queries.
+/// 1-Lipschitz), so a pose is decided with few queries. A mesh gripper's parts are checked at
+/// their surface samples (the gripper model's spacing, not `spacing`).
 bool GripperPenetrates(const MeshSdf& object_O, const GripperModel& gripper,
                        const Eigen::Isometry3d& X_OG, double width, double spacing,
                        double tolerance);

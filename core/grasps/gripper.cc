@@ -1,10 +1,13 @@
 #include "core/grasps/gripper.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/geometry/procedural_meshes.h"
+#include "core/geometry/surface_samples.h"
 
 namespace placegrasp {
 namespace {
@@ -62,7 +65,40 @@ GripperGeometry GripperGeometry::FromPreset(const std::string& name) {
                               "'; use generic, franka_panda or robotiq_2f85");
 }
 
+GripperGeometry GripperGeometry::FromMeshes(std::shared_ptr<const MeshGripper> mesh,
+                                            std::optional<UrdfGripperSpec> urdf,
+                                            std::vector<GripperMeshSpec> mesh_list) {
+  GripperGeometry g;
+  g.preset = urdf ? "urdf" : "meshes";
+  g.max_opening = mesh->max_opening();
+  // The box sizes the grasp detectors read: the bounds, at the widest opening, of the left
+  // jaw's parts (finger) and of the palm's parts (palm).
+  Eigen::AlignedBox3d finger, palm;
+  const std::vector<Eigen::Isometry3d> X_GP = mesh->PartPoses(g.max_opening);
+  for (size_t i = 0; i < X_GP.size(); ++i) {
+    const GripperPart& part = mesh->parts()[i];
+    Eigen::AlignedBox3d& bounds = part.side == GripperSide::kPalm ? palm : finger;
+    if (part.side == GripperSide::kRight) continue;
+    for (const Eigen::Vector3d& v : part.mesh_L.vertices) bounds.extend(X_GP[i] * v);
+  }
+  if (!finger.isEmpty()) {
+    g.finger_width = finger.sizes().x(), g.finger_thickness = finger.sizes().y();
+    g.finger_length = finger.sizes().z();
+  }
+  if (!palm.isEmpty()) g.palm_size = palm.sizes();
+  g.mesh = std::move(mesh);
+  g.urdf = std::move(urdf);
+  g.mesh_list = std::move(mesh_list);
+  return g;
+}
+
 void GripperGeometry::Validate() const {
+  if (mesh) {
+    if (max_opening != mesh->max_opening()) {
+      throw std::invalid_argument("gripper max_opening differs from its mesh gripper's");
+    }
+    return;
+  }
   RequirePositive(finger_length, "finger_length");
   RequirePositive(finger_width, "finger_width");
   RequirePositive(finger_thickness, "finger_thickness");
@@ -87,6 +123,10 @@ GripperModel::GripperModel(const GripperGeometry& geometry, double sample_spacin
     throw std::invalid_argument("gripper sample spacing must be positive, got " +
                                 std::to_string(sample_spacing));
   }
+  if (is_mesh()) {
+    PrepareMeshParts();
+    return;
+  }
   std::vector<Eigen::Vector3d> unused;
   for (const GripperBox& box : Boxes(geometry_.max_opening)) {
     for (int axis = 0; axis < 3; ++axis) {
@@ -102,7 +142,64 @@ GripperModel::GripperModel(const GripperGeometry& geometry, double sample_spacin
   sphere_radius_ = Eigen::Vector3d(half_x, half_y, 0.5 * (z_tip - z_back)).norm();
 }
 
+void GripperModel::PrepareMeshParts() {
+  const MeshGripper& mesh = *geometry_.mesh;
+  std::map<int, int> group_of_link;  // numbered in the order of the links' first parts
+  for (const GripperPart& part : mesh.parts()) {
+    const int next = static_cast<int>(group_of_link.size());
+    part_groups_.push_back(group_of_link.emplace(part.link, next).first->second);
+    auto samples = SampleSurface(part.mesh_L, spacing_);
+    covering_radius_ = std::max(covering_radius_, samples.covering_radius);
+    part_samples_.push_back(std::move(samples.points));
+    part_fields_.push_back(std::make_shared<MeshSdf>(part.mesh_L, part.name));
+  }
+  // Enclosing sphere over the opening range: the vertices at kWidths widths, padded by the most
+  // any vertex moves between neighbouring widths, which covers the positions in between (a
+  // prismatic jaw's vertices move on straight lines; a linkage's on arcs, whose length between
+  // close widths exceeds the chord by a factor 1 + O(step²), covered by the 1 % margin).
+  constexpr int kWidths = 33;
+  std::vector<std::vector<Eigen::Vector3d>> vertices(kWidths);
+  Eigen::AlignedBox3d bounds;
+  double pad = 0;
+  for (int k = 0; k < kWidths; ++k) {
+    const double w = min_opening() + (geometry_.max_opening - min_opening()) * k / (kWidths - 1);
+    const std::vector<Eigen::Isometry3d> X_GP = mesh.PartPoses(w);
+    for (size_t i = 0; i < X_GP.size(); ++i) {
+      for (const Eigen::Vector3d& v : mesh.parts()[i].mesh_L.vertices) {
+        vertices[k].push_back(X_GP[i] * v);
+        bounds.extend(vertices[k].back());
+      }
+    }
+    for (size_t j = 0; k > 0 && j < vertices[k].size(); ++j) {
+      pad = std::max(pad, (vertices[k][j] - vertices[k - 1][j]).norm());
+    }
+  }
+  sphere_centre_ = bounds.center();
+  sphere_radius_ = 0;
+  for (const std::vector<Eigen::Vector3d>& at_width : vertices) {
+    for (const Eigen::Vector3d& v : at_width) {
+      sphere_radius_ = std::max(sphere_radius_, (v - sphere_centre_).norm());
+    }
+  }
+  sphere_radius_ += 1.01 * pad;
+}
+
+std::vector<GripperPiece> GripperModel::Pieces(double width) const {
+  std::vector<GripperPiece> pieces;
+  if (is_mesh()) {
+    const std::vector<Eigen::Isometry3d> X_GP = geometry_.mesh->PartPoses(width);
+    for (size_t i = 0; i < X_GP.size(); ++i) {
+      const GripperPart& part = geometry_.mesh->parts()[i];
+      pieces.push_back({part.name, X_GP[i], Eigen::Vector3d::Zero(), &part.mesh_L});
+    }
+    return pieces;
+  }
+  for (const GripperBox& box : Boxes(width)) pieces.push_back({box.name, box.X_GB, box.size});
+  return pieces;
+}
+
 std::vector<GripperBox> GripperModel::Boxes(double width) const {
+  if (is_mesh()) throw std::logic_error("a mesh gripper has no boxes; use GripperModel::Pieces");
   const GripperGeometry& g = geometry_;
   if (!(width >= 0) || width > g.max_opening + 1e-12) {
     std::ostringstream m;
@@ -129,11 +226,23 @@ std::vector<Eigen::Vector3d> GripperModel::BoxSurfaceSamples(const GripperBox& b
   return samples;
 }
 
+int GripperModel::RigidGroup(int piece) const { return is_mesh() ? part_groups_.at(piece) : piece; }
+
+std::vector<Eigen::Vector3d> GripperModel::PieceSurfaceSamples(int index,
+                                                               const GripperPiece& piece) const {
+  if (piece.is_box()) return BoxSurfaceSamples({piece.name, piece.X_GP, piece.box_size});
+  std::vector<Eigen::Vector3d> samples;
+  samples.reserve(part_samples_.at(index).size());
+  for (const Eigen::Vector3d& p_P : part_samples_[index]) samples.push_back(piece.X_GP * p_P);
+  return samples;
+}
+
 std::vector<Eigen::Vector3d> GripperModel::SurfaceSamples(double width) const {
   std::vector<Eigen::Vector3d> samples;
-  for (const GripperBox& box : Boxes(width)) {
-    const std::vector<Eigen::Vector3d> box_samples = BoxSurfaceSamples(box);
-    samples.insert(samples.end(), box_samples.begin(), box_samples.end());
+  const std::vector<GripperPiece> pieces = Pieces(width);
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const std::vector<Eigen::Vector3d> piece_samples = PieceSurfaceSamples(i, pieces[i]);
+    samples.insert(samples.end(), piece_samples.begin(), piece_samples.end());
   }
   // Fingertips first: sort by descending z (stable keeps the per-face order otherwise).
   std::stable_sort(
@@ -142,24 +251,29 @@ std::vector<Eigen::Vector3d> GripperModel::SurfaceSamples(double width) const {
   return samples;
 }
 
-GripperBoxesSdf::GripperBoxesSdf(const std::vector<GripperBox>& boxes) {
-  for (const GripperBox& box : boxes) {
-    X_BG_.push_back(box.X_GB.inverse());
-    fields_.emplace_back(box.size);
+GripperSdf::GripperSdf(const GripperModel& gripper, double width) {
+  for (const GripperPiece& piece : gripper.Pieces(width)) {
+    X_PG_.push_back(piece.X_GP.inverse());
+    if (piece.is_box()) boxes_.emplace_back(piece.box_size);
   }
+  mesh_parts_ = gripper.part_fields_;
 }
 
-double GripperBoxesSdf::Distance(const Eigen::Vector3d& p_G) const {
+double GripperSdf::Distance(const Eigen::Vector3d& p_G) const {
   double d = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < fields_.size(); ++i) d = std::min(d, fields_[i].Distance(X_BG_[i] * p_G));
+  for (size_t i = 0; i < boxes_.size(); ++i) d = std::min(d, boxes_[i].Distance(X_PG_[i] * p_G));
+  for (size_t i = 0; i < mesh_parts_.size(); ++i) {
+    d = std::min(d, mesh_parts_[i]->Distance(X_PG_[i] * p_G));
+  }
   return d;
 }
 
 double GripperModel::Distance(const Eigen::Vector3d& p_G, double width) const {
-  return GripperBoxesSdf(Boxes(width)).Distance(p_G);
+  return GripperSdf(*this, width).Distance(p_G);
 }
 
 TriangleMesh GripperModel::Mesh(double width) const {
+  if (is_mesh()) return geometry_.mesh->Mesh(width);
   TriangleMesh mesh;
   for (const GripperBox& box : Boxes(width)) mesh.Append(BoxMesh(box.size).Transformed(box.X_GB));
   return mesh;

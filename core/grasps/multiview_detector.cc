@@ -273,16 +273,16 @@ Grasp LiftPlanarGrasp(const DepthImage& image, const PlanarGrasp& planar, double
 
 namespace {
 
-// True when some seen surface point lies deeper than `tolerance` inside a gripper box.
+// True when some seen surface point lies deeper than `tolerance` inside the gripper.
 bool HoldsSeenPointInside(const GripperModel& gripper, const Grasp& grasp,
                           const std::vector<Eigen::Vector3d>& points_W, double tolerance) {
   const Eigen::Vector3d centre_W = grasp.X_WG * gripper.BoundingSphereCentre();
   const double radius = gripper.BoundingSphereRadius();
-  const GripperBoxesSdf boxes(gripper.Boxes(grasp.width));
+  const GripperSdf field(gripper, grasp.width);
   const Eigen::Isometry3d X_GW = grasp.X_WG.inverse();
   for (const Eigen::Vector3d& p_W : points_W) {
     if ((p_W - centre_W).squaredNorm() > radius * radius) continue;
-    if (boxes.Distance(X_GW * p_W) < -tolerance) return true;
+    if (field.Distance(X_GW * p_W) < -tolerance) return true;
   }
   return false;
 }

@@ -35,10 +35,10 @@ int SampleTree::Build(int begin, int end, int leaf_size) {
   return index;
 }
 
-SampleTree SampleTree::Translated(const Eigen::Vector3d& offset) const {
+SampleTree SampleTree::Moved(const Eigen::Isometry3d& motion) const {
   SampleTree moved = *this;
-  for (Node& node : moved.nodes_) node.centre += offset;
-  for (Eigen::Vector3d& p : moved.samples_) p += offset;
+  for (Node& node : moved.nodes_) node.centre = motion * node.centre;
+  for (Eigen::Vector3d& p : moved.samples_) p = motion * p;
   return moved;
 }
 

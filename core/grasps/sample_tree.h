@@ -24,8 +24,8 @@ class SampleTree {
   /// @param leaf_size at most this many samples in a leaf (≥ 1).
   SampleTree(std::vector<Eigen::Vector3d> samples, int leaf_size);
 
-  /// The same tree moved by `offset` (centres and samples; radii unchanged).
-  SampleTree Translated(const Eigen::Vector3d& offset) const;
+  /// The same tree moved rigidly (centres and samples; a rigid motion keeps the radii).
+  SampleTree Moved(const Eigen::Isometry3d& motion) const;
   /// One tree over both: a root whose ball encloses the two roots' balls, and `a` and `b` as its
   /// children (samples of `a` first). An empty side gives the other tree back.
   static SampleTree Join(const SampleTree& a, const SampleTree& b);

@@ -191,14 +191,24 @@ Eigen::Isometry3d YamlReader::Pose(const YAML::Node& node, const std::string& ke
   }
 }
 
-std::string YamlReader::ExistingFile(const YAML::Node& node, const std::string& key) const {
+std::string YamlReader::ExistingPath(const YAML::Node& node, const std::string& key,
+                                     bool folder) const {
   const std::filesystem::path given = String(node, key);
   const std::filesystem::path resolved = given.is_absolute() ? given : directory_ / given;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(resolved, ec)) {
-    Fail(node, key, "file '" + resolved.string() + "' does not exist");
+  if (folder ? !std::filesystem::is_directory(resolved, ec)
+             : !std::filesystem::is_regular_file(resolved, ec)) {
+    Fail(node, key, (folder ? "folder '" : "file '") + resolved.string() + "' does not exist");
   }
   return resolved.string();
+}
+
+std::string YamlReader::ExistingFile(const YAML::Node& node, const std::string& key) const {
+  return ExistingPath(node, key, false);
+}
+
+std::string YamlReader::ExistingFolder(const YAML::Node& node, const std::string& key) const {
+  return ExistingPath(node, key, true);
 }
 
 }  // namespace placegrasp

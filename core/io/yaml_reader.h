@@ -63,6 +63,8 @@ class YamlReader {
   Eigen::Isometry3d Pose(const YAML::Node& node, const std::string& key) const;
   /// A path relative to the file's folder that must name an existing file; returns it resolved.
   std::string ExistingFile(const YAML::Node& node, const std::string& key) const;
+  /// The same for a folder.
+  std::string ExistingFolder(const YAML::Node& node, const std::string& key) const;
 
   /// Sets every field of the table that the mapping gives (each must be positive).
   template <typename T>
@@ -90,6 +92,7 @@ class YamlReader {
 
  private:
   [[noreturn]] void WrongType(const YAML::Exception& e, const std::string& section) const;
+  std::string ExistingPath(const YAML::Node& node, const std::string& key, bool folder) const;
 
   std::string file_;
   std::filesystem::path directory_;

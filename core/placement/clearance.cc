@@ -25,24 +25,36 @@ ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> fi
       d_safe_(d_safe),
       covering_radius_(mode == ClearanceMode::kConservative ? gripper.CoveringRadius() : 0.0) {
   CheckDSafe(d_safe);
-  boxes_at_zero_ = gripper_.Boxes(0);
-  for (const GripperBox& box : boxes_at_zero_) {
-    box_trees_.emplace_back(gripper_.BoxSurfaceSamples(box), kLeafSize);
+  // One tree per rigid group: a box, or all parts of one link of a mesh gripper (they move
+  // together), so that preparing a width joins few trees.
+  reference_pieces_ = gripper_.Pieces(gripper_.min_opening());
+  std::vector<std::vector<Eigen::Vector3d>> group_samples;
+  for (size_t i = 0; i < reference_pieces_.size(); ++i) {
+    const int group = gripper_.RigidGroup(i);
+    if (group >= static_cast<int>(group_samples.size())) {
+      group_samples.resize(group + 1);
+      group_pieces_.resize(group + 1, -1);
+    }
+    if (group_pieces_[group] < 0) group_pieces_[group] = static_cast<int>(i);
+    const std::vector<Eigen::Vector3d> samples =
+        gripper_.PieceSurfaceSamples(i, reference_pieces_[i]);
+    group_samples[group].insert(group_samples[group].end(), samples.begin(), samples.end());
+  }
+  for (std::vector<Eigen::Vector3d>& samples : group_samples) {
+    group_trees_.emplace_back(std::move(samples), kLeafSize);
   }
 }
 
 PreparedGripper ClearanceChecker::Prepare(double width) const {
-  const std::vector<GripperBox> boxes = gripper_.Boxes(width);
+  const std::vector<GripperPiece> pieces = gripper_.Pieces(width);
   SampleTree tree;
-  for (size_t b = 0; b < boxes.size(); ++b) {
-    // Jaws only slide: each box keeps its orientation, so its tree just moves.
-    if (!boxes[b].X_GB.linear().isApprox(boxes_at_zero_[b].X_GB.linear(), 0.0)) {
-      throw std::logic_error("gripper box '" + boxes[b].name + "' turns with the opening width");
-    }
-    tree = SampleTree::Join(tree, box_trees_[b].Translated(boxes[b].X_GB.translation() -
-                                                           boxes_at_zero_[b].X_GB.translation()));
+  for (size_t g = 0; g < group_trees_.size(); ++g) {
+    // Each group is rigid, so its tree moves with it (a box jaw's only slides).
+    const int i = group_pieces_[g];
+    const Eigen::Isometry3d motion = pieces[i].X_GP * reference_pieces_[i].X_GP.inverse();
+    tree = SampleTree::Join(tree, group_trees_[g].Moved(motion));
   }
-  return {width, std::move(tree), GripperBoxesSdf(boxes)};
+  return {width, std::move(tree), GripperSdf(gripper_, width)};
 }
 
 double ClearanceChecker::NodeBound(const SampleTree::Node& node,
@@ -126,7 +138,7 @@ double ClearanceChecker::DeepestEnvironmentPoint(const PreparedGripper& gripper,
   double deepest = std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d X_GW = X_WG.inverse();
   for (const Eigen::Vector3d& e_W : environment_points_) {
-    const double d = gripper.boxes.Distance(X_GW * e_W);
+    const double d = gripper.field.Distance(X_GW * e_W);
     if (d < 0) deepest = std::min(deepest, d);
   }
   return deepest;

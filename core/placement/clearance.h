@@ -29,12 +29,12 @@ inline ClearanceMode ClearanceModeFromString(const std::string& name) {
 void CheckDSafe(double d_safe);
 
 /// The gripper at one grasp's width, prepared once per grasp: its surface samples p_Gj in a
-/// bounding-ball hierarchy, and the boxes' own SDF. (GripperModel::SurfaceSamples gives the
-/// same samples in their own order; sorting them per grasp is what preparing avoids.)
+/// bounding-ball hierarchy, and the pieces' own exact SDF. (GripperModel::SurfaceSamples gives
+/// the same samples in their own order; sorting them per grasp is what preparing avoids.)
 struct PreparedGripper {
   double width = 0;
   SampleTree tree;
-  GripperBoxesSdf boxes;
+  GripperSdf field;
 };
 
 /// Decides φ(O_G, O_e) ≥ d_safe for gripper poses X_WG (Eq. 1c at g0, Eq. 1d at g_f).
@@ -47,7 +47,7 @@ struct PreparedGripper {
 /// (b) If B ≥ d_safe ≥ 0 the gripper surface does not meet the environment, so each connected
 ///     piece of the environment lies wholly outside or wholly inside the gripper. A piece
 ///     inside would contain its representative point (environment.h), whose distance to the
-///     gripper boxes would then be < 0; when no such point is found, no piece is inside.
+///     gripper's pieces would then be < 0; when no such point is found, no piece is inside.
 /// (a) and (b) give: the gripper and the environment are disjoint and every gripper point is
 /// at least B from the environment, i.e. φ ≥ B ≥ d_safe. Nominal mode uses B' = min_j f(p_j).
 ///
@@ -90,7 +90,7 @@ class ClearanceChecker {
   /// nominal mode).
   double SampleBound(const Eigen::Vector3d& p_G, const Eigen::Isometry3d& X_WG) const;
   /// Part (b) of bound C: whether some environment piece's representative point lies inside the
-  /// gripper boxes at X_WG.
+  /// gripper at X_WG.
   bool EnvironmentInside(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG) const;
 
   ClearanceMode mode() const { return mode_; }
@@ -108,16 +108,18 @@ class ClearanceChecker {
                        const Eigen::Isometry3d& X_WG, long* count) const;
   bool NodeClear(const SampleTree& tree, int node, double bound, const Eigen::Isometry3d& X_WG,
                  long* count) const;
-  /// Most negative distance of an environment point inside the gripper boxes, or +inf.
+  /// Most negative distance of an environment point inside the gripper, or +inf.
   double DeepestEnvironmentPoint(const PreparedGripper& gripper,
                                  const Eigen::Isometry3d& X_WG) const;
 
   std::shared_ptr<const SignedDistanceField> field_;
   std::vector<Eigen::Vector3d> environment_points_;
   GripperModel gripper_;
-  // Each box's sample tree at width 0; a width only translates the boxes.
-  std::vector<GripperBox> boxes_at_zero_;
-  std::vector<SampleTree> box_trees_;
+  // Each rigid group's sample tree at the narrowest opening, moved with the group at other
+  // widths, and a piece of each group whose motion it shares.
+  std::vector<GripperPiece> reference_pieces_;
+  std::vector<SampleTree> group_trees_;
+  std::vector<int> group_pieces_;
   ClearanceMode mode_;
   double d_safe_;
   double covering_radius_;  // r_c in conservative mode, 0 in nominal mode

@@ -2,7 +2,9 @@
 
 #include <fcl/fcl.h>
 
+#include <deque>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 #include "core/geometry/mesh_report.h"
@@ -48,6 +50,14 @@ struct ExactClearance::Impl {
   };
   std::vector<Part> parts;
   std::vector<Eigen::Vector3d> representative_points;  // one per connected piece, in world
+  // Mesh grippers' part bodies, keyed by the gripper they were built from (kept alive here, so
+  // that a key cannot be reused by another gripper).
+  struct GripperBodies {
+    std::shared_ptr<const MeshGripper> gripper;
+    std::vector<std::unique_ptr<Body>> bodies;
+  };
+  mutable std::mutex mutex;
+  mutable std::deque<GripperBodies> gripper_bodies;  // a deque: references stay valid
 };
 
 struct ExactClearance::Body::Impl {
@@ -104,8 +114,33 @@ ExactClearance::ExactClearance(const std::vector<EnvironmentPart>& parts) : impl
 
 ExactClearance::~ExactClearance() = default;
 
+const std::vector<std::unique_ptr<ExactClearance::Body>>& ExactClearance::PartBodies(
+    const GripperModel& gripper) const {
+  const std::shared_ptr<const MeshGripper>& mesh = gripper.geometry().mesh;
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (const Impl::GripperBodies& known : impl_->gripper_bodies) {
+    if (known.gripper == mesh) return known.bodies;
+  }
+  Impl::GripperBodies built{mesh, {}};
+  for (const GripperPart& part : mesh->parts()) {
+    built.bodies.push_back(std::make_unique<Body>(part.mesh_L, part.name));
+  }
+  impl_->gripper_bodies.push_back(std::move(built));
+  return impl_->gripper_bodies.back().bodies;
+}
+
 double ExactClearance::Distance(const GripperModel& gripper, double width,
                                 const Eigen::Isometry3d& X_WG) const {
+  if (gripper.is_mesh()) {
+    const std::vector<std::unique_ptr<Body>>& bodies = PartBodies(gripper);
+    const std::vector<GripperPiece> pieces = gripper.Pieces(width);
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < pieces.size(); ++i) {
+      best = std::min(best, BodyDistance(*bodies[i], X_WG * pieces[i].X_GP));
+      if (best == 0) return 0.0;
+    }
+    return best;
+  }
   double best = std::numeric_limits<double>::infinity();
   for (const GripperBox& box : gripper.Boxes(width)) {
     const fcl::Transform3d X_WB = X_WG * box.X_GB;
@@ -122,6 +157,14 @@ double ExactClearance::Distance(const GripperModel& gripper, double width,
 
 bool ExactClearance::GripperCollides(const GripperModel& gripper, double width,
                                      const Eigen::Isometry3d& X_WG) const {
+  if (gripper.is_mesh()) {
+    const std::vector<std::unique_ptr<Body>>& bodies = PartBodies(gripper);
+    const std::vector<GripperPiece> pieces = gripper.Pieces(width);
+    for (size_t i = 0; i < pieces.size(); ++i) {
+      if (BodyCollides(*bodies[i], X_WG * pieces[i].X_GP)) return true;
+    }
+    return false;
+  }
   for (const GripperBox& box : gripper.Boxes(width)) {
     const fcl::Transform3d X_WB = X_WG * box.X_GB;
     const fcl::CollisionObjectd box_object(std::make_shared<fcl::Boxd>(box.size), X_WB);

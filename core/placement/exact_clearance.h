@@ -10,8 +10,9 @@
 
 namespace placegrasp {
 
-/// The exact clearance φ(O_G, O_e) between the gripper's boxes and the environment's solids,
-/// by FCL with the GST_INDEP solver (libccd's default returns wrong box–box distances).
+/// The exact clearance φ(O_G, O_e) between the gripper's pieces (boxes, or a mesh gripper's
+/// parts, each a Body) and the environment's solids, by FCL with the GST_INDEP solver (libccd's
+/// default returns wrong box–box distances).
 /// Primitives are FCL primitives (exact, solid); meshes are OBBRSS BVH triangle soups, which
 /// FCL treats as surfaces, so a gripper box wholly inside a mesh solid is found separately by
 /// the mesh's inside test. This shares no approximation with the SDF filter: it is the yardstick
@@ -52,6 +53,9 @@ class ExactClearance {
   double BodyDistance(const Body& body, const Eigen::Isometry3d& X_WB) const;
 
  private:
+  /// A mesh gripper's parts as bodies, built at the first query and kept (with the gripper).
+  const std::vector<std::unique_ptr<Body>>& PartBodies(const GripperModel& gripper) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -104,6 +104,10 @@ Scene ReadScene(const std::string& path);
 /// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong" naming the entries.
 void BuildSensedParts(Scene* scene, bool progress = false);
 
+/// A file of one `gripper:` mapping, read as a scene file's (paths relative to the file).
+/// @throws std::invalid_argument "FILE:LINE: KEY: what is wrong".
+GripperGeometry ReadGripperFile(const std::string& path);
+
 /// ReadScene, then BuildSensedParts: the scene ready for the filter.
 Scene LoadScene(const std::string& path, bool progress = false);
 

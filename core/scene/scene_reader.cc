@@ -242,7 +242,89 @@ PlacingSet ReadPlacingSet(const YamlReader& in, const YAML::Node& node) {
   return PlacingSet::Parametrised(nominal, std::move(list));
 }
 
+GripperSide ReadSide(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  const std::string side = in.String(node, key);
+  if (side == "palm") return GripperSide::kPalm;
+  if (side == "left") return GripperSide::kLeft;
+  if (side == "right") return GripperSide::kRight;
+  in.Fail(node, key, "is '" + side + "'; use palm, left (the +y jaw) or right");
+}
+
+// gripper: {urdf: FILE, packages: {NAME: DIR}, tcp: {link, pose}, fingers: [{link, pad}, ×2],
+// max_opening} or {meshes: [{mesh, pose, scale, moves_with}], max_opening}.
+GripperGeometry ReadMeshGripper(const YamlReader& in, const YAML::Node& node) {
+  std::shared_ptr<const MeshGripper> mesh;
+  if (node["urdf"]) {
+    in.ExpectMap(node, "gripper", {"urdf", "packages", "tcp", "fingers", "max_opening"});
+    UrdfGripperSpec spec;
+    spec.urdf = in.ExistingFile(node["urdf"], "gripper.urdf");
+    if (const YAML::Node packages = node["packages"]) {
+      if (!packages.IsMap()) {
+        in.Fail(packages, "gripper.packages", "expected a mapping {PACKAGE: FOLDER, ...}");
+      }
+      for (const auto& entry : packages) {
+        const std::string name = entry.first.Scalar();
+        spec.packages[name] = in.ExistingFolder(entry.second, "gripper.packages." + name);
+      }
+    }
+    const YAML::Node tcp = in.Required(node, "tcp", "gripper");
+    in.ExpectMap(tcp, "gripper.tcp", {"link", "pose"});
+    spec.tcp_link = in.String(in.Required(tcp, "link", "gripper.tcp"), "gripper.tcp.link");
+    if (tcp["pose"]) spec.X_LT = in.Pose(tcp["pose"], "gripper.tcp.pose");
+    const YAML::Node fingers = in.Required(node, "fingers", "gripper");
+    if (!fingers.IsSequence() || fingers.size() != 2) {
+      in.Fail(fingers, "gripper.fingers",
+              "expected the two fingers, the +y one first: [{link: LEFT, pad: [x, y, z]}, "
+              "{link: RIGHT, pad: [x, y, z]}]");
+    }
+    for (int i = 0; i < 2; ++i) {
+      const std::string key = "gripper.fingers[" + std::to_string(i) + "]";
+      in.ExpectMap(fingers[i], key, {"link", "pad"});
+      (i == 0 ? spec.left_finger : spec.right_finger) =
+          in.String(in.Required(fingers[i], "link", key), key + ".link");
+      (i == 0 ? spec.left_pad : spec.right_pad) =
+          in.Vector3(in.Required(fingers[i], "pad", key), key + ".pad");
+    }
+    if (node["max_opening"]) {
+      spec.max_opening = in.Positive(node["max_opening"], "gripper.max_opening");
+    }
+    try {
+      mesh = std::make_shared<MeshGripper>(ReadUrdfGripper(spec));
+    } catch (const std::invalid_argument& e) {
+      in.Fail(node["urdf"], "gripper.urdf", e.what());
+    }
+    return GripperGeometry::FromMeshes(mesh, spec, {});
+  }
+  in.ExpectMap(node, "gripper", {"meshes", "max_opening"});
+  const YAML::Node meshes = node["meshes"];
+  if (!meshes.IsSequence() || meshes.size() == 0) {
+    in.Fail(meshes, "gripper.meshes",
+            "expected a non-empty list of {mesh: FILE, pose: POSE, scale: S, moves_with: "
+            "palm|left|right}");
+  }
+  std::vector<GripperMeshSpec> list;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    const std::string key = "gripper.meshes[" + std::to_string(i) + "]";
+    in.ExpectMap(meshes[i], key, {"mesh", "pose", "scale", "moves_with"});
+    GripperMeshSpec spec;
+    spec.path = in.ExistingFile(in.Required(meshes[i], "mesh", key), key + ".mesh");
+    if (meshes[i]["pose"]) spec.X_GM = in.Pose(meshes[i]["pose"], key + ".pose");
+    if (meshes[i]["scale"]) spec.scale = in.Positive(meshes[i]["scale"], key + ".scale");
+    spec.moves_with = ReadSide(in, in.Required(meshes[i], "moves_with", key), key + ".moves_with");
+    list.push_back(spec);
+  }
+  const double max_opening =
+      in.Positive(in.Required(node, "max_opening", "gripper"), "gripper.max_opening");
+  try {
+    mesh = std::make_shared<MeshGripper>(MeshListGripper(list, max_opening));
+  } catch (const std::invalid_argument& e) {
+    in.Fail(meshes, "gripper.meshes", e.what());
+  }
+  return GripperGeometry::FromMeshes(mesh, std::nullopt, list);
+}
+
 GripperGeometry ReadGripper(const YamlReader& in, const YAML::Node& node) {
+  if (node.IsMap() && (node["urdf"] || node["meshes"])) return ReadMeshGripper(in, node);
   in.ExpectMap(node, "gripper", KeysOf(kGripperFields, {"preset", "palm_size"}));
   GripperGeometry g;
   if (node["preset"]) {
@@ -380,6 +462,16 @@ void SdfOptions::Validate() const {
 Scene ReadScene(const std::string& path) {
   const YamlReader in(path, "scene");
   return in.Guarded("Scene files", [](const YamlReader& reader) { return ReadSceneFile(reader); });
+}
+
+GripperGeometry ReadGripperFile(const std::string& path) {
+  const YamlReader in(path, "gripper");
+  GripperGeometry gripper = in.Guarded("Grippers from URDF and meshes", [](const YamlReader& r) {
+    r.ExpectMap(r.root(), "", {"gripper"});
+    return ReadGripper(r, r.Required(r.root(), "gripper", ""));
+  });
+  gripper.file = std::filesystem::absolute(path).string();
+  return gripper;
 }
 
 Scene LoadScene(const std::string& path, bool progress) {

@@ -1,6 +1,7 @@
 // Scene files (DESIGN §6): writing a scene back in the format ReadScene reads.
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
@@ -81,6 +82,54 @@ template <typename T>
 void EmitLengths(YAML::Emitter& out, const LengthFields<T>& fields, const T& source) {
   for (const auto& [name, member] : fields)
     out << YAML::Key << name << YAML::Value << source.*member;
+}
+
+// Paths as absolute ones, so that the written scene reads from any folder.
+std::string Absolute(const std::string& path) { return std::filesystem::absolute(path).string(); }
+
+void EmitGripper(YAML::Emitter& out, const GripperGeometry& gripper) {
+  out << YAML::Key << "gripper" << YAML::Value << YAML::BeginMap;
+  if (gripper.urdf) {
+    const UrdfGripperSpec& spec = *gripper.urdf;
+    out << YAML::Key << "urdf" << YAML::Value << Absolute(spec.urdf);
+    if (!spec.packages.empty()) {
+      out << YAML::Key << "packages" << YAML::Value << YAML::BeginMap;
+      for (const auto& [name, folder] : spec.packages) {
+        out << YAML::Key << name << YAML::Value << Absolute(folder);
+      }
+      out << YAML::EndMap;
+    }
+    out << YAML::Key << "tcp" << YAML::Value << YAML::BeginMap << YAML::Key << "link" << YAML::Value
+        << spec.tcp_link << YAML::Key << "pose" << YAML::Value;
+    EmitPose(out, spec.X_LT);
+    out << YAML::EndMap << YAML::Key << "fingers" << YAML::Value << YAML::BeginSeq;
+    for (int i = 0; i < 2; ++i) {
+      out << YAML::BeginMap << YAML::Key << "link" << YAML::Value
+          << (i == 0 ? spec.left_finger : spec.right_finger) << YAML::Key << "pad" << YAML::Value;
+      EmitVector(out, i == 0 ? spec.left_pad : spec.right_pad);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq << YAML::Key << "max_opening" << YAML::Value << gripper.max_opening;
+  } else if (gripper.mesh) {
+    out << YAML::Key << "meshes" << YAML::Value << YAML::BeginSeq;
+    for (const GripperMeshSpec& spec : gripper.mesh_list) {
+      const char* side = spec.moves_with == GripperSide::kPalm   ? "palm"
+                         : spec.moves_with == GripperSide::kLeft ? "left"
+                                                                 : "right";
+      out << YAML::BeginMap << YAML::Key << "mesh" << YAML::Value << Absolute(spec.path)
+          << YAML::Key << "pose" << YAML::Value;
+      EmitPose(out, spec.X_GM);
+      out << YAML::Key << "scale" << YAML::Value << spec.scale << YAML::Key << "moves_with"
+          << YAML::Value << side << YAML::EndMap;
+    }
+    out << YAML::EndSeq << YAML::Key << "max_opening" << YAML::Value << gripper.max_opening;
+  } else {
+    out << YAML::Key << "preset" << YAML::Value << gripper.preset;
+    EmitLengths(out, kGripperFields, gripper);
+    out << YAML::Key << "palm_size" << YAML::Value;
+    EmitVector(out, gripper.palm_size);
+  }
+  out << YAML::EndMap;
 }
 
 }  // namespace
@@ -189,12 +238,7 @@ std::string SceneToYaml(const Scene& scene, const std::string& grasps_file) {
   }
   out << YAML::EndMap;
 
-  out << YAML::Key << "gripper" << YAML::Value << YAML::BeginMap << YAML::Key << "preset"
-      << YAML::Value << scene.gripper.preset;
-  EmitLengths(out, kGripperFields, scene.gripper);
-  out << YAML::Key << "palm_size" << YAML::Value;
-  EmitVector(out, scene.gripper.palm_size);
-  out << YAML::EndMap;
+  EmitGripper(out, scene.gripper);
   out << YAML::Key << "d_safe" << YAML::Value << scene.d_safe;
   out << YAML::Key << "grasps" << YAML::Value << YAML::BeginMap;
   if (!grasps_file.empty()) {

@@ -34,15 +34,17 @@ const object = new THREE.Mesh(triangleGeometry(data.object), material(0x3f73e6))
 object.matrixAutoUpdate = false;
 scene.add(object);
 
-// The gripper: its boxes in G; each finger slides by half the width along ±y of G.
+// The gripper: its boxes (or a mesh gripper's parts, unit-scaled) in G; each finger slides by
+// half the width along ±y of G.
 const gripper = new THREE.Group();
 gripper.matrixAutoUpdate = false;
 const unitBox = new THREE.BoxGeometry(1, 1, 1);
 const fingers = [];
 for (const box of data.gripper) {
-  const mesh = new THREE.Mesh(unitBox, material(0xffd900));
+  const geometry = box.mesh ? triangleGeometry(box.mesh) : unitBox;
+  const mesh = new THREE.Mesh(geometry, material(0xffd900));
   mesh.matrixAutoUpdate = false;
-  fingers.push({ mesh, base: matrix(box.pose), size: box.size, slide: box.slide });
+  fingers.push({ mesh, base: matrix(box.pose), size: box.size || [1, 1, 1], slide: box.slide });
   gripper.add(mesh);
 }
 scene.add(gripper);

@@ -49,11 +49,17 @@ function triangleGeometry(mesh) {
   return geometry;
 }
 
-// One gripper: its collision boxes in the gripper frame G, placed at `pose` (X_WG).
+// One gripper: its collision boxes (or a mesh gripper's parts, by index into
+// data.gripper_parts) in the gripper frame G, placed at `pose` (X_WG).
 const unitBox = new THREE.BoxGeometry(1, 1, 1);
+const partGeometries = (data.gripper_parts || []).map(triangleGeometry);
 function gripper(boxes, pose, boxMaterial) {
   const group = new THREE.Group();
   for (const box of boxes) {
+    if (box.part !== undefined) {
+      group.add(placed(new THREE.Mesh(partGeometries[box.part], boxMaterial), box.pose));
+      continue;
+    }
     const mesh = placed(new THREE.Mesh(unitBox, boxMaterial), box.pose);
     mesh.matrix.multiply(new THREE.Matrix4().makeScale(...box.size));
     group.add(mesh);

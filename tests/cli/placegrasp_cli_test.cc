@@ -530,6 +530,60 @@ TEST(PlacegraspCli, FilterRunsTheRealMeshConfig) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto result = nlohmann::json::parse(ReadFile(dir.File("real.json")));
   EXPECT_GT(result["counts"]["grasps"].get<int>(), 50);
+  // The same candidates judged with the Panda hand's URDF.
+  std::string hand =
+      ReadFile(std::string(PLACEGRASP_SOURCE_DIR) + "/experiments/grippers/franka_hand.yaml");
+  hand = std::regex_replace(hand, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
+  hand = std::regex_replace(
+      hand, std::regex("urdf: franka_hand.urdf"),
+      "urdf: " + std::string(PLACEGRASP_SOURCE_DIR) + "/experiments/grippers/franka_hand.urdf");
+  std::ofstream(dir.File("hand.yaml")) << hand;
+  const CliRun urdf = Cli("filter " + dir.File("real.yaml") + " --gripper " +
+                              dir.File("hand.yaml") + " --out " + dir.File("urdf.json"),
+                          dir);
+  ASSERT_EQ(urdf.exit_code, 0) << urdf.err;
+  const auto judged = nlohmann::json::parse(ReadFile(dir.File("urdf.json")));
+  EXPECT_EQ(judged["counts"]["grasps"], result["counts"]["grasps"]);
+  EXPECT_EQ(judged["gripper"]["preset"], "urdf");
+}
+
+// The Panda hand's URDF judges the demo's candidates and executes the selected one; the result
+// names the gripper file, so view draws the URDF's parts and trial takes it by default.
+TEST(PlacegraspCli, FilterViewAndTrialRunWithThePandaUrdf) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  test::TemporaryDirectory dir;
+  std::ofstream(dir.File("hand.yaml"))
+      << "gripper:\n  urdf: " << PLACEGRASP_SOURCE_DIR << "/experiments/grippers/franka_hand.urdf\n"
+      << "  packages: {franka_ros: " << data << "/meshes/franka_ros}\n"
+      << "  tcp: {link: panda_hand, pose: {xyz: [0, 0, 0.1034]}}\n"
+      << "  fingers: [{link: panda_leftfinger, pad: [0, 0, 0.04525]},\n"
+      << "            {link: panda_rightfinger, pad: [0, 0, 0.04525]}]\n";
+  const std::string out = dir.File("demo");
+  ASSERT_EQ(Cli("demo --quiet --out " + out, dir).exit_code, 0);
+  const CliRun filter = Cli("filter " + out + "/scene.yaml --quiet --gripper " +
+                                dir.File("hand.yaml") + " --out " + dir.File("urdf.json"),
+                            dir);
+  ASSERT_EQ(filter.exit_code, 0) << filter.err;
+  const auto boxes = nlohmann::json::parse(ReadFile(out + "/result.json"));
+  const auto urdf = nlohmann::json::parse(ReadFile(dir.File("urdf.json")));
+  EXPECT_EQ(boxes["gripper"]["preset"], "franka_panda");
+  EXPECT_TRUE(boxes["gripper"]["file"].is_null());
+  EXPECT_EQ(urdf["gripper"]["preset"], "urdf");
+  EXPECT_EQ(urdf["gripper"]["file"], std::filesystem::absolute(dir.File("hand.yaml")).string());
+  ASSERT_EQ(urdf["grasps"].size(), boxes["grasps"].size());  // the same candidates
+  EXPECT_GT(urdf["counts"]["feasible"].get<int>(), 0);
+
+  const CliRun view = Cli("view " + dir.File("urdf.json") + " --out " + dir.File("v.html"), dir);
+  ASSERT_EQ(view.exit_code, 0) << view.err;
+  const auto page = ViewerData(ReadFile(dir.File("v.html")));
+  EXPECT_EQ(page["gripper_parts"].size(), 9u);  // the hand mesh and four boxes per finger
+  EXPECT_TRUE(page["grasps"][0]["boxes"][0].contains("part"));
+
+  const CliRun trial = Cli("trial " + out + "/scene.yaml --quiet --result " +
+                               dir.File("urdf.json") + " --out " + dir.File("trial.json"),
+                           dir);
+  ASSERT_EQ(trial.exit_code, 0) << trial.err;
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(dir.File("trial.json")))["trials"].size(), 1u);
 }
 
 }  // namespace

@@ -43,6 +43,29 @@ def with_object_mesh(name):
     return scene({"  procedural: {type: mug}\n": f"  mesh: {name}\n"})
 
 
+# A box-only parallel gripper as a URDF: two 8 mm fingers on prismatic joints of range
+# [0, UPPER], the second mimicking the first; PALM is the palm's geometry.
+JAWS_URDF = """<robot name="jaws">
+<link name="palm"><collision><origin xyz="0 0 -0.02"/><geometry>PALM</geometry></collision></link>
+<link name="left"><collision><origin xyz="0 0.004 0.02"/><geometry><box size="0.01 0.008 0.04"/></geometry></collision></link>
+<link name="right"><collision><origin xyz="0 -0.004 0.02"/><geometry><box size="0.01 0.008 0.04"/></geometry></collision></link>
+<joint name="j1" type="prismatic"><parent link="palm"/><child link="left"/><axis xyz="0 1 0"/><limit lower="0" upper="UPPER" effort="1" velocity="1"/></joint>
+<joint name="j2" type="prismatic"><parent link="palm"/><child link="right"/><axis xyz="0 -1 0"/><limit lower="0" upper="UPPER" effort="1" velocity="1"/><MIMIC/></joint>
+</robot>
+"""
+
+
+def jaws_urdf(palm='<box size="0.03 0.12 0.04"/>', upper="0.04", mimic='mimic joint="j1"'):
+    return JAWS_URDF.replace("PALM", palm).replace("UPPER", upper).replace("MIMIC", mimic)
+
+
+def with_urdf_gripper(extra=""):
+    return scene({"gripper: {preset: generic}": "gripper:\n  urdf: g.urdf\n"
+                  "  tcp: {link: palm, pose: {xyz: [0, 0, 0.02]}}\n"
+                  "  fingers: [{link: left, pad: [0, 0, 0.02]}, {link: right, pad: [0, 0, 0.02]}]"
+                  + extra})
+
+
 def with_grasps_file(name):
     return scene({"grasps: {detector: antipodal, count: 20, seed: 1}": f"grasps: {{file: {name}}}"})
 
@@ -118,6 +141,26 @@ CASES = [
      "s.yaml:2: object.mesh: mesh 'm.obj' has NaN or infinite vertex coordinates; fix the file"),
     ("mesh: not watertight", {"m.obj": TETRA + "f 1 3 2\nf 1 2 4\nf 1 4 3\n",
                               "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"], "the object mesh 'm.obj' is not closed (3 boundary edges), so grasp contacts are undefined; close its holes, or give grasps from a file"),
+    # Grippers from URDF.
+    ("gripper: URDF mesh missing",
+     {"g.urdf": jaws_urdf(palm='<mesh filename="meshes/palm.stl"/>'), "s.yaml": with_urdf_gripper()},
+     ["filter", "s.yaml"], "s.yaml:13: gripper.urdf: gripper URDF g.urdf: link 'palm' collision 0: mesh "
+     "'meshes/palm.stl' is not a file (looked for meshes/palm.stl)"),
+    ("gripper: URDF mimic names no joint",
+     {"g.urdf": jaws_urdf(mimic='mimic joint="j9"'), "s.yaml": with_urdf_gripper()},
+     ["filter", "s.yaml"], "s.yaml:13: gripper.urdf: gripper URDF g.urdf: joint 'j2' mimics 'j9', which is not a "
+     "joint of this URDF"),
+    ("gripper: URDF limits cannot reach max_opening",
+     {"g.urdf": jaws_urdf(upper="0.02"), "s.yaml": with_urdf_gripper("\n  max_opening: 0.08")},
+     ["filter", "s.yaml"], "s.yaml:13: gripper.urdf: gripper URDF g.urdf: the limits [0, 0.02] of joint 'j1' open "
+     "the pads at most 0.04 m apart, less than max_opening 0.08 m"),
+    ("gripper: URDF without a tcp", {"g.urdf": jaws_urdf(), "s.yaml": scene(
+        {"gripper: {preset: generic}": "gripper: {urdf: g.urdf}"})}, ["filter", "s.yaml"],
+     "s.yaml:12: gripper.tcp: missing; this key is required"),
+    ("filter: --gripper file with a preset key",
+     {"s.yaml": scene(), "g.yaml": "gripper: {urdf: g.urdf, preset: generic}\n", "g.urdf": jaws_urdf()},
+     ["filter", "s.yaml", "--gripper", "g.yaml"], "g.yaml:1: gripper.preset: unknown key; expected one of fingers, max_opening, packages, "
+     "tcp, urdf"),
     # Non-manifold edges alone are accepted (scans have a few: the YCB mug has 3; README
     # "Guarantees"); with holes too, the mesh is refused for having no inside.
     ("mesh: non-manifold with holes",

@@ -3,11 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <memory>
 
+#include "core/geometry/mesh_io.h"
 #include "core/geometry/pose.h"
 #include "core/geometry/procedural_meshes.h"
 #include "experiments/fixtures/scene_building.h"
 #include "sim/trial.h"
+#include "test_utilities/gripper_urdfs.h"
+#include "test_utilities/test_data.h"
 
 namespace placegrasp {
 namespace {
@@ -310,6 +315,40 @@ TEST(TrialCases, SceneWithoutTaskIsRefused) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("add `task:"), std::string::npos) << e.what();
   }
+}
+
+// The simulated hand slides its jaws; a linkage gripper is refused with a sentence, a URDF of
+// sliding jaws becomes mesh geoms on the slide joints.
+TEST(TrialCases, TheHandTakesSlidingUrdfJawsAndRefusesALinkage) {
+  test::TemporaryDirectory dir;
+  HangingCase c = Hanging();
+  UrdfGripperSpec spec;
+  spec.urdf = dir.File("linkage.urdf");
+  std::ofstream(spec.urdf) << test::LinkageUrdf();
+  spec.tcp_link = "palm", spec.left_finger = "left", spec.right_finger = "right";
+  spec.left_pad = spec.right_pad = Eigen::Vector3d(0, 0, test::kLinkagePad);
+  c.scene.gripper =
+      GripperGeometry::FromMeshes(std::make_shared<MeshGripper>(ReadUrdfGripper(spec)), spec, {});
+  try {
+    const PhysicsModel model(c.scene, {});
+    FAIL() << "a linkage was simulated";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("physics trials simulate jaws that"), std::string::npos)
+        << e.what();
+  }
+  // Box fingers stay boxes in physics (a mesh pair gets one contact point); a mesh palm is a
+  // mesh geom.
+  WritePly(BoxMesh({0.03, 0.12, 0.04}), dir.File("palm.ply"));
+  spec.urdf = dir.File("jaws.urdf");
+  std::ofstream(spec.urdf) << test::PrismaticUrdf(0.04, "", "<mesh filename=\"palm.ply\"/>");
+  spec.X_LT.translation() = Eigen::Vector3d(0, 0, 0.02);
+  spec.left_pad = spec.right_pad = Eigen::Vector3d(0, 0, 0.02);
+  c.scene.gripper =
+      GripperGeometry::FromMeshes(std::make_shared<MeshGripper>(ReadUrdfGripper(spec)), spec, {});
+  const PhysicsModel model(c.scene, {});
+  EXPECT_NE(model.mjcf().find("<geom name=\"palm_0\" type=\"mesh\" mesh=\"gripper_part0\""),
+            std::string::npos);
+  EXPECT_NE(model.mjcf().find("<geom name=\"finger_left_1\" type=\"box\""), std::string::npos);
 }
 
 TEST(TrialCases, SameInputsSameOutcome) {

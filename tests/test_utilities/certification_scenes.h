@@ -33,20 +33,22 @@ inline EnvironmentPart NdfRackPart(const std::string& data) {
   return rack;
 }
 
-/// What the certification tests check against: the Panda preset's gripper (4 mm samples), the
-/// conservative checker on a 2 mm grid over `focus` grown by `margin`, and FCL's exact
-/// clearance of the same parts.
+/// What the certification tests check against: a gripper (by default the Panda preset's boxes;
+/// 4 mm samples), the conservative checker on a 2 mm grid over `focus` grown by `margin`, and
+/// FCL's exact clearance of the same parts.
 struct CertificationScene {
   CertificationScene(const std::vector<EnvironmentPart>& parts, const Eigen::AlignedBox3d& focus,
-                     double margin, double d_safe)
-      : environment(parts),
+                     double margin, double d_safe,
+                     const GripperGeometry& geometry = GripperGeometry::FromPreset("franka_panda"))
+      : gripper(geometry, 0.004),
+        environment(parts),
         checker(GridSdf::Build(
                     environment.field(),
                     Eigen::AlignedBox3d(focus.min().array() - margin, focus.max().array() + margin),
                     0.002),
                 environment.representative_points(), gripper, ClearanceMode::kConservative, d_safe),
         exact(parts) {}
-  GripperModel gripper{GripperGeometry::FromPreset("franka_panda"), 0.004};
+  GripperModel gripper;
   Environment environment;
   ClearanceChecker checker;
   ExactClearance exact;

@@ -55,12 +55,16 @@ TEST(SampleTree, JoinAndTranslateKeepTheTreeWellFormed) {
   std::vector<Eigen::Vector3d> a(50), b(30);
   for (int i = 0; i < 50; ++i) a[i] = Eigen::Vector3d(0.001 * i, 0, 0);
   for (int i = 0; i < 30; ++i) b[i] = Eigen::Vector3d(0, 0.002 * i, 0.05);
-  const SampleTree joined =
-      SampleTree::Join(SampleTree(a, 4), SampleTree(b, 4).Translated({0.3, 0, 0}));
+  const SampleTree joined = SampleTree::Join(
+      SampleTree(a, 4), SampleTree(b, 4).Moved(Eigen::Isometry3d(Eigen::Translation3d(0.3, 0, 0))));
   ExpectWellFormed(joined, 4);
   EXPECT_EQ(joined.samples().size(), 80u);
   for (int i = 50; i < 80; ++i) EXPECT_DOUBLE_EQ(joined.samples()[i].x(), 0.3);  // b, moved
   EXPECT_EQ(SampleTree::Join(SampleTree(), SampleTree(a, 4)).samples().size(), 50u);
+  // A turn keeps every ball around its samples (a linkage's finger turns as it opens).
+  const Eigen::Isometry3d turn(Eigen::Translation3d(0, 0.01, 0) *
+                               Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  ExpectWellFormed(SampleTree(b, 4).Moved(turn), 4);
 }
 
 // The checker's tree at a width holds exactly the gripper's samples at that width, so bound H

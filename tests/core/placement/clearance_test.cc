@@ -4,13 +4,16 @@
 
 #include <random>
 
+#include "core/geometry/mesh_io.h"
 #include "core/geometry/pose.h"
+#include "core/geometry/procedural_meshes.h"
 #include "core/placement/exact_clearance.h"
 #include "core/sdf/composite_sdf.h"
 #include "core/sdf/environment.h"
 #include "core/sdf/grid_sdf.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "test_utilities/certification_scenes.h"
+#include "test_utilities/gripper_urdfs.h"
 #include "test_utilities/scene_builders.h"
 #include "test_utilities/test_data.h"
 
@@ -25,15 +28,17 @@ struct CertificationStats {
 // DESIGN §3 / issue 2: in conservative mode, "clear by d_safe" ⇒ the exact (FCL) distance
 // between gripper and environment ≥ d_safe. Poses: TCP uniform in the box around `focus`,
 // uniformly random orientation and width.
-CertificationStats Certify(const std::vector<EnvironmentPart>& parts,
-                           const Eigen::AlignedBox3d& focus, int poses, unsigned seed) {
+CertificationStats Certify(
+    const std::vector<EnvironmentPart>& parts, const Eigen::AlignedBox3d& focus, int poses,
+    unsigned seed, const GripperGeometry& geometry = GripperGeometry::FromPreset("franka_panda")) {
   const double d_safe = 0.005;
-  const test::CertificationScene scene(parts, focus, 0.12, d_safe);
+  const test::CertificationScene scene(parts, focus, 0.12, d_safe, geometry);
   const GripperModel& gripper = scene.gripper;
   const ClearanceChecker& checker = scene.checker;
   const ExactClearance& exact = scene.exact;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> width(0.0, gripper.geometry().max_opening);
+  std::uniform_real_distribution<double> width(gripper.min_opening(),
+                                               gripper.geometry().max_opening);
   CertificationStats stats;
   for (int i = 0; i < poses; ++i) {
     const Eigen::Isometry3d X_WG = test::RandomPose(rng, focus);
@@ -82,6 +87,44 @@ TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceOnTheNdfRack) {
   EXPECT_EQ(s.violations, 0);
   EXPECT_GT(s.clear, 1000);
   std::printf("NDF rack mesh: %d poses, %d clear, tightest margin %.5f m\n", s.poses, s.clear,
+              s.tightest_margin);
+}
+
+// The same certificate for grippers of meshes, against FCL on their parts' triangles: a
+// procedural one (a rounded palm and capsule fingers, as files) and the Panda hand's URDF over
+// the shared franka_ros mesh.
+TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceForAMeshGripper) {
+  test::TemporaryDirectory dir;
+  WritePly(CylinderMesh(0.03, 0.1, 16), dir.File("palm.ply"));
+  WritePly(CapsuleMesh(0.006, 0.04, 12), dir.File("finger.ply"));
+  Eigen::Isometry3d palm(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()));
+  palm.translation() = Eigen::Vector3d(0, 0, -0.055);
+  const Eigen::Isometry3d left(Eigen::Translation3d(0, 0.006, 0)),
+      right(Eigen::Translation3d(0, -0.006, 0));
+  const auto mesh = std::make_shared<MeshGripper>(
+      MeshListGripper({{dir.File("palm.ply"), palm, 1, GripperSide::kPalm},
+                       {dir.File("finger.ply"), left, 1, GripperSide::kLeft},
+                       {dir.File("finger.ply"), right, 1, GripperSide::kRight}},
+                      0.08));
+  const auto parts = MugHangingTask().environment;
+  const CertificationStats s = Certify(parts, test::AroundRack(parts), 10000, 24,
+                                       GripperGeometry::FromMeshes(mesh, std::nullopt, {}));
+  EXPECT_EQ(s.violations, 0);
+  EXPECT_GT(s.clear, 1000);
+  std::printf("procedural mesh gripper: %d poses, %d clear, tightest margin %.5f m\n", s.poses,
+              s.clear, s.tightest_margin);
+}
+
+TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceForThePandaUrdf) {
+  PLACEGRASP_REQUIRE_SHARED_DATA(data);
+  const UrdfGripperSpec spec = test::PandaUrdfSpec(data);
+  const auto mesh = std::make_shared<MeshGripper>(ReadUrdfGripper(spec));
+  const auto parts = MugHangingTask().environment;
+  const CertificationStats s = Certify(parts, test::AroundRack(parts), 10000, 25,
+                                       GripperGeometry::FromMeshes(mesh, spec, {}));
+  EXPECT_EQ(s.violations, 0);
+  EXPECT_GT(s.clear, 1000);
+  std::printf("Panda URDF: %d poses, %d clear, tightest margin %.5f m\n", s.poses, s.clear,
               s.tightest_margin);
 }
 

@@ -9,6 +9,7 @@
 #include "core/io/npy_array.h"
 #include "core/scene/scene.h"
 #include "core/sensing/depth_image_io.h"
+#include "test_utilities/gripper_urdfs.h"
 #include "test_utilities/test_data.h"
 
 namespace placegrasp {
@@ -99,6 +100,38 @@ TEST_F(SceneFile, RoundTripsThroughSceneToYaml) {
   EXPECT_EQ(again.environment.size(), scene.environment.size());
   EXPECT_DOUBLE_EQ(again.gripper.finger_length, 0.05);
   EXPECT_EQ(again.grasps.seed, scene.grasps.seed);
+}
+
+// A URDF gripper and a list of meshes, each written back (absolute paths) and read again.
+TEST_F(SceneFile, MeshGrippersRoundTripThroughSceneToYaml) {
+  std::ofstream(dir_.File("jaws.urdf"))
+      << test::PrismaticUrdf(0.04, "", "<mesh filename=\"block.obj\" scale=\"0.6 1.2 0.4\"/>");
+  const std::string urdf =
+      Replace("gripper: {preset: franka_panda, finger_length: 0.05}",
+              "gripper:\n  urdf: jaws.urdf\n  tcp: {link: palm, pose: {xyz: [0, 0, 0.02]}}\n"
+              "  fingers: [{link: left, pad: [0, 0, 0.02]}, {link: right, pad: [0, 0, 0.02]}]\n"
+              "  max_opening: 0.06");
+  const std::string list = Replace(
+      "gripper: {preset: franka_panda, finger_length: 0.05}",
+      "gripper:\n  meshes:\n    - {mesh: block.obj, pose: {xyz: [0, 0, -0.05]}, moves_with: palm}\n"
+      "    - {mesh: block.obj, scale: 0.2, pose: {xyz: [0, 0.005, 0]}, moves_with: left}\n"
+      "  max_opening: 0.07");
+  for (const std::string& text : {urdf, list}) {
+    const Scene scene = LoadScene(Write(text));
+    ASSERT_TRUE(scene.gripper.mesh);
+    const Scene again = LoadScene(Write(SceneToYaml(scene), "again.yaml"));
+    ASSERT_TRUE(again.gripper.mesh);
+    EXPECT_EQ(again.gripper.preset, scene.gripper.preset);
+    EXPECT_DOUBLE_EQ(again.gripper.max_opening, scene.gripper.max_opening);
+    ASSERT_EQ(again.gripper.mesh->parts().size(), scene.gripper.mesh->parts().size());
+    const TriangleMesh a = scene.gripper.mesh->Mesh(0.03), b = again.gripper.mesh->Mesh(0.03);
+    ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    for (size_t i = 0; i < a.vertices.size(); ++i) {
+      EXPECT_TRUE(a.vertices[i].isApprox(b.vertices[i], 1e-12)) << i;
+    }
+  }
+  EXPECT_EQ(LoadScene(Write(urdf)).gripper.preset, "urdf");
+  EXPECT_EQ(LoadScene(Write(list)).gripper.preset, "meshes");
 }
 
 TEST_F(SceneFile, TaskAndMotionRoundTripThroughSceneToYaml) {
