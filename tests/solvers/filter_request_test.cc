@@ -93,7 +93,9 @@ TEST(RunFilter, MmaAndCcsaqConvergeOnTheBuiltInTask) {
     int found = 0, wanted = 0;
     for (size_t i = 0; i < grasps.size(); ++i) {
       const GraspDecision& d = run.filter.decisions[i];
-      if (d.searched) EXPECT_NE(d.search.status, SearchStatus::kLimitReached) << method << " " << i;
+      if (d.searched) {
+        EXPECT_NE(d.search.status, SearchStatus::kLimitReached) << method << " " << i;
+      }
       wanted += reference.filter.decisions[i].feasible();
       found += reference.filter.decisions[i].feasible() && d.feasible();
     }
