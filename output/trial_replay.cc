@@ -16,15 +16,8 @@ std::string TrialReplayPage(const Scene& scene, const json& document, const std:
   // The pieces at width 0 and the direction each slides in (+y or −y of G), so the page opens
   // them to each keyframe's width (trials simulate sliding jaws only, physics_model.h).
   json boxes = json::array();
-  const std::vector<GripperPiece> pieces = gripper.Pieces(0.0);
-  for (size_t i = 0; i < pieces.size(); ++i) {
-    const GripperPiece& piece = pieces[i];
-    GripperSide side = piece.name == "palm"               ? GripperSide::kPalm
-                       : piece.X_GP.translation().y() > 0 ? GripperSide::kLeft
-                                                          : GripperSide::kRight;
-    if (!piece.is_box()) side = scene.gripper.mesh->parts()[i].side;
-    const double slide = side == GripperSide::kPalm ? 0.0 : side == GripperSide::kLeft ? 0.5 : -0.5;
-    json entry = {{"pose", ColumnMajor(piece.X_GP)}, {"slide", slide}};
+  for (const GripperPiece& piece : gripper.Pieces(0.0)) {
+    json entry = {{"pose", ColumnMajor(piece.X_GP)}, {"slide", JawSlide(piece.side)}};
     if (piece.is_box()) {
       entry["size"] = {piece.box_size.x(), piece.box_size.y(), piece.box_size.z()};
     } else {

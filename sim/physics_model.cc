@@ -79,42 +79,32 @@ std::vector<HandPiece> HandPieces(const GripperModel& gripper) {
         std::to_string(gripper.min_opening()) + " m apart when closed");
   }
   const std::vector<GripperPiece> closed = gripper.Pieces(0.0);
+  const std::vector<GripperPiece> open = gripper.Pieces(gripper.geometry().max_opening);
   std::vector<HandPiece> hand;
-  if (!gripper.is_mesh()) {
-    for (const GripperPiece& box : closed) {
-      const GripperSide side = box.name == "palm"               ? GripperSide::kPalm
-                               : box.X_GP.translation().y() > 0 ? GripperSide::kLeft
-                                                                : GripperSide::kRight;
-      hand.push_back({side == GripperSide::kPalm   ? "palm"
-                      : side == GripperSide::kLeft ? "finger_left"
-                                                   : "finger_right",
-                      side, box.X_GP, box.box_size, ""});
-    }
-    return hand;
-  }
-  const double w = gripper.geometry().max_opening;
-  const std::vector<GripperPiece> open = gripper.Pieces(w);
-  const std::vector<GripperPart>& parts = gripper.geometry().mesh->parts();
   for (size_t i = 0; i < closed.size(); ++i) {
-    const GripperSide side = parts[i].side;
-    const double slide = side == GripperSide::kPalm ? 0.0 : side == GripperSide::kLeft ? 0.5 : -0.5;
-    Eigen::Isometry3d expected = closed[i].X_GP;
-    expected.translation().y() += slide * w;
+    const GripperPiece& piece = closed[i];
+    const std::string name = piece.side == GripperSide::kPalm   ? "palm"
+                             : piece.side == GripperSide::kLeft ? "finger_left"
+                                                                : "finger_right";
+    if (!gripper.is_mesh()) {
+      hand.push_back({name, piece.side, piece.X_GP, piece.box_size, ""});
+      continue;
+    }
+    Eigen::Isometry3d expected = piece.X_GP;
+    expected.translation().y() += JawSlide(piece.side) * gripper.geometry().max_opening;
     if ((open[i].X_GP.matrix() - expected.matrix()).norm() > 1e-9) {
       throw std::invalid_argument(
-          "physics trials simulate jaws that slide along the gripper's y axis; " + parts[i].name +
+          "physics trials simulate jaws that slide along the gripper's y axis; " + piece.name +
           " moves otherwise as the gripper opens (a linkage), which the simulated hand does not "
           "model yet");
     }
-    const std::string prefix = side == GripperSide::kPalm   ? "palm_"
-                               : side == GripperSide::kLeft ? "finger_left_"
-                                                            : "finger_right_";
-    if (parts[i].box_size.isZero()) {
-      hand.push_back({prefix + std::to_string(i), side, closed[i].X_GP, Eigen::Vector3d::Zero(),
-                      "gripper_part" + std::to_string(i)});
+    const GripperPart& part = gripper.geometry().mesh->parts()[i];
+    if (part.box_size.isZero()) {
+      hand.push_back({name + "_" + std::to_string(i), piece.side, piece.X_GP,
+                      Eigen::Vector3d::Zero(), "gripper_part" + std::to_string(i)});
     } else {
-      hand.push_back({prefix + std::to_string(i), side, closed[i].X_GP * parts[i].X_LB,
-                      parts[i].box_size, ""});
+      hand.push_back(
+          {name + "_" + std::to_string(i), piece.side, piece.X_GP * part.X_LB, part.box_size, ""});
     }
   }
   return hand;

@@ -77,8 +77,8 @@ GripperGeometry GripperGeometry::FromMeshes(std::shared_ptr<const MeshGripper> m
   const std::vector<Eigen::Isometry3d> X_GP = mesh->PartPoses(g.max_opening);
   for (size_t i = 0; i < X_GP.size(); ++i) {
     const GripperPart& part = mesh->parts()[i];
-    Eigen::AlignedBox3d& bounds = part.side == GripperSide::kPalm ? palm : finger;
     if (part.side == GripperSide::kRight) continue;
+    Eigen::AlignedBox3d& bounds = part.side == GripperSide::kPalm ? palm : finger;
     for (const Eigen::Vector3d& v : part.mesh_L.vertices) bounds.extend(X_GP[i] * v);
   }
   if (!finger.isEmpty()) {
@@ -190,11 +190,16 @@ std::vector<GripperPiece> GripperModel::Pieces(double width) const {
     const std::vector<Eigen::Isometry3d> X_GP = geometry_.mesh->PartPoses(width);
     for (size_t i = 0; i < X_GP.size(); ++i) {
       const GripperPart& part = geometry_.mesh->parts()[i];
-      pieces.push_back({part.name, X_GP[i], Eigen::Vector3d::Zero(), &part.mesh_L});
+      pieces.push_back({part.name, part.side, X_GP[i], Eigen::Vector3d::Zero(), &part.mesh_L});
     }
     return pieces;
   }
-  for (const GripperBox& box : Boxes(width)) pieces.push_back({box.name, box.X_GB, box.size});
+  for (const GripperBox& box : Boxes(width)) {
+    const GripperSide side = box.name == "palm"          ? GripperSide::kPalm
+                             : box.name == "left_finger" ? GripperSide::kLeft
+                                                         : GripperSide::kRight;
+    pieces.push_back({box.name, side, box.X_GB, box.size});
+  }
   return pieces;
 }
 
@@ -251,8 +256,11 @@ std::vector<Eigen::Vector3d> GripperModel::SurfaceSamples(double width) const {
   return samples;
 }
 
-GripperSdf::GripperSdf(const GripperModel& gripper, double width) {
-  for (const GripperPiece& piece : gripper.Pieces(width)) {
+GripperSdf::GripperSdf(const GripperModel& gripper, double width)
+    : GripperSdf(gripper, gripper.Pieces(width)) {}
+
+GripperSdf::GripperSdf(const GripperModel& gripper, const std::vector<GripperPiece>& pieces) {
+  for (const GripperPiece& piece : pieces) {
     X_PG_.push_back(piece.X_GP.inverse());
     if (piece.is_box()) boxes_.emplace_back(piece.box_size);
   }

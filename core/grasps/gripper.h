@@ -58,6 +58,7 @@ struct GripperBox {
 /// gripper.
 struct GripperPiece {
   std::string name;
+  GripperSide side;
   Eigen::Isometry3d X_GP;
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  ///< a box: its full size, centred on X_GP
   const TriangleMesh* mesh = nullptr;  ///< a mesh part: its closed mesh, in its own frame
@@ -135,6 +136,8 @@ class GripperModel {
 class GripperSdf {
  public:
   GripperSdf(const GripperModel& gripper, double width);
+  /// The same from the gripper's pieces at that width, when the caller has them already.
+  GripperSdf(const GripperModel& gripper, const std::vector<GripperPiece>& pieces);
   double Distance(const Eigen::Vector3d& p_G) const;
 
  private:

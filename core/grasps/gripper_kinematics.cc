@@ -90,7 +90,8 @@ GripperKinematics::GripperKinematics(std::vector<Link> links, std::vector<Grippe
   opens_with_q_ = second > first;
   for (int i = 0; i <= kRangeSamples; ++i) {
     const double q = q_lower_ + (q_upper_ - q_lower_) * i / kRangeSamples;
-    const double d = PadDistance(q);
+    const std::vector<Eigen::Isometry3d> X_RL = LinkPoses(q);
+    const double d = PadDistance(X_RL);
     if (i > 0 && !(opens_with_q_ ? d > previous : d < previous)) {
       std::ostringstream m;
       m << "the pad distance is not strictly monotonic in the actuated joint: it is " << previous
@@ -99,7 +100,6 @@ GripperKinematics::GripperKinematics(std::vector<Link> links, std::vector<Grippe
       throw std::invalid_argument(m.str());
     }
     previous = d;
-    const std::vector<Eigen::Isometry3d> X_RL = LinkPoses(q);
     const Eigen::Isometry3d X_GR = RootToGripper(X_RL).inverse();
     const Eigen::Vector3d p_left = X_GR * (X_RL[left_.link] * left_.p_LP);
     const Eigen::Isometry3d X_RT = X_RL[tcp_link_] * X_LT_;
@@ -127,8 +127,9 @@ std::vector<Eigen::Isometry3d> GripperKinematics::LinkPoses(double q) const {
   return X_RL;
 }
 
-double GripperKinematics::PadDistance(double q) const {
-  const std::vector<Eigen::Isometry3d> X_RL = LinkPoses(q);
+double GripperKinematics::PadDistance(double q) const { return PadDistance(LinkPoses(q)); }
+
+double GripperKinematics::PadDistance(const std::vector<Eigen::Isometry3d>& X_RL) const {
   return (X_RL[left_.link] * left_.p_LP - X_RL[right_.link] * right_.p_LP).norm();
 }
 

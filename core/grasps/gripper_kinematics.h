@@ -65,6 +65,7 @@ class GripperKinematics {
 
  private:
   Eigen::Isometry3d RootToGripper(const std::vector<Eigen::Isometry3d>& X_RL) const;
+  double PadDistance(const std::vector<Eigen::Isometry3d>& X_RL) const;
 
   std::vector<Link> links_;
   std::vector<GripperJoint> joints_;

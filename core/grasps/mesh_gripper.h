@@ -6,11 +6,21 @@
 
 #include "core/geometry/triangle_mesh.h"
 #include "core/grasps/gripper_kinematics.h"
+#include "core/util/enum_names.h"
 
 namespace placegrasp {
 
 /// Which jaw a part of the gripper moves with.
 enum class GripperSide { kPalm, kLeft, kRight };
+
+inline constexpr EnumName<GripperSide> kGripperSideNames[] = {
+    {GripperSide::kPalm, "palm"}, {GripperSide::kLeft, "left"}, {GripperSide::kRight, "right"}};
+
+/// How far along G's +y a piece on `side` moves per unit of opening when the jaws slide: the
+/// left jaw +1/2, the right −1/2, the palm 0.
+inline double JawSlide(GripperSide side) {
+  return side == GripperSide::kPalm ? 0.0 : side == GripperSide::kLeft ? 0.5 : -0.5;
+}
 
 /// One rigid piece of a mesh gripper: a closed triangle mesh in its link's frame.
 struct GripperPart {

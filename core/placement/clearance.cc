@@ -54,7 +54,7 @@ PreparedGripper ClearanceChecker::Prepare(double width) const {
     const Eigen::Isometry3d motion = pieces[i].X_GP * reference_pieces_[i].X_GP.inverse();
     tree = SampleTree::Join(tree, group_trees_[g].Moved(motion));
   }
-  return {width, std::move(tree), GripperSdf(gripper_, width)};
+  return {width, std::move(tree), GripperSdf(gripper_, pieces)};
 }
 
 double ClearanceChecker::NodeBound(const SampleTree::Node& node,

@@ -244,9 +244,7 @@ PlacingSet ReadPlacingSet(const YamlReader& in, const YAML::Node& node) {
 
 GripperSide ReadSide(const YamlReader& in, const YAML::Node& node, const std::string& key) {
   const std::string side = in.String(node, key);
-  if (side == "palm") return GripperSide::kPalm;
-  if (side == "left") return GripperSide::kLeft;
-  if (side == "right") return GripperSide::kRight;
+  if (const std::optional<GripperSide> value = FindValue(kGripperSideNames, side)) return *value;
   in.Fail(node, key, "is '" + side + "'; use palm, left (the +y jaw) or right");
 }
 

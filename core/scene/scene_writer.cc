@@ -113,14 +113,11 @@ void EmitGripper(YAML::Emitter& out, const GripperGeometry& gripper) {
   } else if (gripper.mesh) {
     out << YAML::Key << "meshes" << YAML::Value << YAML::BeginSeq;
     for (const GripperMeshSpec& spec : gripper.mesh_list) {
-      const char* side = spec.moves_with == GripperSide::kPalm   ? "palm"
-                         : spec.moves_with == GripperSide::kLeft ? "left"
-                                                                 : "right";
       out << YAML::BeginMap << YAML::Key << "mesh" << YAML::Value << Absolute(spec.path)
           << YAML::Key << "pose" << YAML::Value;
       EmitPose(out, spec.X_GM);
       out << YAML::Key << "scale" << YAML::Value << spec.scale << YAML::Key << "moves_with"
-          << YAML::Value << side << YAML::EndMap;
+          << YAML::Value << NameOf(kGripperSideNames, spec.moves_with) << YAML::EndMap;
     }
     out << YAML::EndSeq << YAML::Key << "max_opening" << YAML::Value << gripper.max_opening;
   } else {
