@@ -39,7 +39,8 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Every grasp × placement pair at g_f (Eq. 1d), decided by one checker.
+// Every grasp × placement pair at g_f (Eq. 1d), decided by one checker, each grasp's placements
+// in order with one collision hint, as the discrete search decides them.
 struct PairMap {
   std::vector<char> clear;  // grasp-major
   long queries = 0;
@@ -55,9 +56,10 @@ PairMap FullMap(const std::vector<Grasp>& grasps, const std::vector<Placement>& 
   tbb::parallel_for(size_t{0}, grasps.size(), [&](size_t g) {
     const PreparedGripper gripper = checker.Prepare(grasps[g].width);
     const HeldGrasp held(X_WO0, grasps[g].X_WG);
+    CollisionHint hint;
     for (size_t p = 0; p < placements.size(); ++p) {
       map.clear[g * placements.size() + p] =
-          checker.IsClear(gripper, held.GripperAt(placements[p].X_WOf), &queries[g]);
+          checker.IsClear(gripper, held.GripperAt(placements[p].X_WOf), &queries[g], &hint);
     }
   });
   map.seconds = SecondsSince(start);

@@ -19,6 +19,7 @@ ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> fi
                                    std::vector<Eigen::Vector3d> environment_points,
                                    const GripperModel& gripper, ClearanceMode mode, double d_safe)
     : field_(std::move(field)),
+      grid_(dynamic_cast<const GridSdf*>(field_.get())),
       environment_points_(std::move(environment_points)),
       gripper_(gripper),
       mode_(mode),
@@ -47,14 +48,13 @@ ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> fi
 
 PreparedGripper ClearanceChecker::Prepare(double width) const {
   const std::vector<GripperPiece> pieces = gripper_.Pieces(width);
-  SampleTree tree;
+  std::vector<SampleTree::Part> parts;
   for (size_t g = 0; g < group_trees_.size(); ++g) {
     // Each group is rigid, so its tree moves with it (a box jaw's only slides).
     const int i = group_pieces_[g];
-    const Eigen::Isometry3d motion = pieces[i].X_GP * reference_pieces_[i].X_GP.inverse();
-    tree = SampleTree::Join(tree, group_trees_[g].Moved(motion));
+    parts.push_back({&group_trees_[g], pieces[i].X_GP * reference_pieces_[i].X_GP.inverse()});
   }
-  return {width, std::move(tree), GripperSdf(gripper_, pieces)};
+  return {width, SampleTree::Join(parts), GripperSdf(gripper_, pieces)};
 }
 
 double ClearanceChecker::NodeBound(const SampleTree::Node& node,
@@ -113,24 +113,34 @@ double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double
 }
 
 bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound,
-                                 const Eigen::Isometry3d& X_WG, long* count) const {
+                                 const Eigen::Isometry3d& X_WG, long* count, int* failed) const {
   if (bound >= d_safe_) return true;
   const SampleTree::Node& node = tree.nodes()[index];
   if (node.leaf()) {
     const double threshold = d_safe_ + covering_radius_;
     for (int i = node.begin; i < node.end; ++i) {
       ++*count;
-      if (SampleValue(X_WG * tree.samples()[i]) < threshold) return false;
+      if (SampleValue(X_WG * tree.samples()[i]) < threshold) {
+        *failed = i;
+        return false;
+      }
     }
     return true;
   }
   const Children c = OrderedChildren(tree, node, X_WG, count);
-  return NodeClear(tree, c.first, c.first_bound, X_WG, count) &&
-         NodeClear(tree, c.second, c.second_bound, X_WG, count);
+  return NodeClear(tree, c.first, c.first_bound, X_WG, count, failed) &&
+         NodeClear(tree, c.second, c.second_bound, X_WG, count, failed);
 }
 
 double ClearanceChecker::SampleValue(const Eigen::Vector3d& p_W) const {
-  return mode_ == ClearanceMode::kConservative ? field_->LowerBound(p_W) : field_->Distance(p_W);
+  if (mode_ == ClearanceMode::kConservative) {
+    return grid_ ? grid_->LowerBound(p_W) : field_->LowerBound(p_W);
+  }
+  return grid_ ? grid_->Distance(p_W) : field_->Distance(p_W);
+}
+
+double ClearanceChecker::QuickUpperBound(const Eigen::Vector3d& p_W) const {
+  return grid_ ? grid_->BandUpperBound(p_W) : field_->UpperBound(p_W);
 }
 
 double ClearanceChecker::DeepestEnvironmentPoint(const PreparedGripper& gripper,
@@ -161,14 +171,23 @@ double ClearanceChecker::Clearance(const PreparedGripper& gripper, const Eigen::
 }
 
 bool ClearanceChecker::IsClear(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
-                               long* queries) const {
+                               long* queries, CollisionHint* hint) const {
+  const std::vector<Eigen::Vector3d>& samples = gripper.tree.samples();
+  if (hint && mode_ != ClearanceMode::kConservative) hint = nullptr;
+  if (hint && hint->sample >= 0 && hint->sample < static_cast<int>(samples.size())) {
+    if (queries) ++*queries;
+    if (QuickUpperBound(X_WG * samples[hint->sample]) < d_safe_) return false;
+  }
   const Eigen::Vector3d centre = X_WG * gripper_.BoundingSphereCentre();
   long count = 1;
   const bool sphere_clear = SampleValue(centre) - gripper_.BoundingSphereRadius() >= d_safe_;
   bool clear = true;
   if (!sphere_clear && !gripper.tree.nodes().empty()) {
     ++count;
-    clear = NodeClear(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count);
+    int failed = -1;
+    clear =
+        NodeClear(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count, &failed);
+    if (hint && failed >= 0) hint->sample = failed;
   }
   if (!sphere_clear && clear) {
     clear = DeepestEnvironmentPoint(gripper, X_WG) == std::numeric_limits<double>::infinity();

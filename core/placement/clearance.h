@@ -6,6 +6,7 @@
 
 #include "core/grasps/gripper.h"
 #include "core/grasps/sample_tree.h"
+#include "core/sdf/grid_sdf.h"
 #include "core/sdf/signed_distance_field.h"
 #include "core/util/enum_names.h"
 
@@ -35,6 +36,13 @@ struct PreparedGripper {
   double width = 0;
   SampleTree tree;
   GripperSdf field;
+};
+
+/// The surface sample that last proved one grasp's gripper not clear, to be tried first at the
+/// grasp's next pose (ClearanceChecker::IsClear): neighbouring placements of a grasp mostly
+/// collide where the last one did. One per grasp and thread; −1: none yet.
+struct CollisionHint {
+  int sample = -1;
 };
 
 /// Decides φ(O_G, O_e) ≥ d_safe for gripper poses X_WG (Eq. 1c at g0, Eq. 1d at g_f).
@@ -80,8 +88,14 @@ class ClearanceChecker {
 
   /// Clearance(...) ≥ d_safe, with early outs (sphere test; tree nodes clear as a whole; first
   /// failing sample).
+  ///
+  /// With a hint (conservative mode only), the hinted sample p is tried first: when the field's
+  /// upper bound of the true distance at p (GridSdf::BandUpperBound, or the field's own) is below
+  /// d_safe, then φ ≤ d*(p) < d_safe, so bound C cannot clear the pose and the answer is false
+  /// after one query, the verdict the full check would give. A pose found not clear leaves its
+  /// failing sample in the hint. Nominal mode clears poses the truth may not, so it ignores hints.
   bool IsClear(const PreparedGripper& gripper, const Eigen::Isometry3d& X_WG,
-               long* queries = nullptr) const;
+               long* queries = nullptr, CollisionHint* hint = nullptr) const;
 
   /// L(node) of bound H at the gripper pose: a lower bound of the clearance of every surface
   /// point the node covers.
@@ -101,18 +115,22 @@ class ClearanceChecker {
 
  private:
   double SampleValue(const Eigen::Vector3d& p_W) const;
+  /// An upper bound of the true distance at p_W that costs one grid lookup (+∞ where none).
+  double QuickUpperBound(const Eigen::Vector3d& p_W) const;
   struct Children;
   Children OrderedChildren(const SampleTree& tree, const SampleTree::Node& node,
                            const Eigen::Isometry3d& X_WG, long* count) const;
   double NodeClearance(const SampleTree& tree, int node, double bound,
                        const Eigen::Isometry3d& X_WG, long* count) const;
+  /// `failed` receives the sample that fails, when one does.
   bool NodeClear(const SampleTree& tree, int node, double bound, const Eigen::Isometry3d& X_WG,
-                 long* count) const;
+                 long* count, int* failed) const;
   /// Most negative distance of an environment point inside the gripper, or +inf.
   double DeepestEnvironmentPoint(const PreparedGripper& gripper,
                                  const Eigen::Isometry3d& X_WG) const;
 
   std::shared_ptr<const SignedDistanceField> field_;
+  const GridSdf* grid_;  // field_ when it is a grid (the hot loop calls it directly), else null
   std::vector<Eigen::Vector3d> environment_points_;
   GripperModel gripper_;
   // Each rigid group's sample tree at the narrowest opening, moved with the group at other

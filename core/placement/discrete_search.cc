@@ -38,34 +38,29 @@ SearchOutcome DiscreteSearch::Search(const PickedGrasp& picked) const {
   SearchOutcome out;
   double best = -std::numeric_limits<double>::infinity();
   if (all_placements_) out.feasible_placements = 0;
+  CollisionHint hint;
   for (size_t k = 0; k < placements_.size(); ++k) {
     const Placement& placement = placements_[k];
     if (!object_.empty() && !object_[k].clear) continue;
     ++out.placements_checked;
     const Eigen::Isometry3d X_WGf = held.GripperAt(placement.X_WOf);
-    const auto with_object = [&](Witness w) {
-      if (!object_.empty()) {
-        w.object_clearance = object_[k].at_place;
-        w.object_leg_clearance = object_[k].along_leg;
-      }
-      return w;
-    };
-    if (all_placements_) {
-      Witness candidate = with_object({placement.index, placement.theta, placement.X_WOf, X_WGf,
-                                       checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)});
-      if (candidate.place_clearance < checker.d_safe()) continue;
-      if (!MotionsClear(picked, &candidate, &out)) continue;
-      ++out.feasible_placements;
-      if (candidate.place_clearance <= best) continue;
-      best = candidate.place_clearance;
-      out.witness = candidate;
-    } else if (checker.IsClear(picked.gripper, X_WGf, &out.sdf_queries)) {
-      Witness candidate = with_object({placement.index, placement.theta, placement.X_WOf, X_WGf,
-                                       checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)});
-      if (!MotionsClear(picked, &candidate, &out)) continue;
+    // IsClear(...) == (Clearance(...) ≥ d_safe); the hint makes colliding poses cheap.
+    if (!checker.IsClear(picked.gripper, X_WGf, &out.sdf_queries, &hint)) continue;
+    Witness candidate{placement.index, placement.theta, placement.X_WOf, X_WGf,
+                      checker.Clearance(picked.gripper, X_WGf, &out.sdf_queries)};
+    if (!object_.empty()) {
+      candidate.object_clearance = object_[k].at_place;
+      candidate.object_leg_clearance = object_[k].along_leg;
+    }
+    if (!MotionsClear(picked, &candidate, &out)) continue;
+    if (!all_placements_) {
       out.witness = candidate;
       break;
     }
+    ++out.feasible_placements;
+    if (candidate.place_clearance <= best) continue;
+    best = candidate.place_clearance;
+    out.witness = candidate;
   }
   out.iterations = static_cast<int>(out.placements_checked);
   if (out.witness) {

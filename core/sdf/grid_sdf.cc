@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -51,16 +52,9 @@ GridSdf::GridSdf(std::shared_ptr<const SignedDistanceField> source, const GridLa
       inverse_voxel_(1.0 / lattice.voxel),
       interpolation_bound_(0.5 * std::sqrt(3.0) * lattice.voxel),
       error_bound_(interpolation_bound_ + source_->MaxErrorBound()),
-      exact_band_(exact_band) {
+      exact_band_(exact_band),
+      source_is_upper_bound_(source_->DistanceIsUpperBound()) {
   source_->SampleLattice(lattice_, exact_band_, &values_, progress);
-}
-
-bool GridSdf::Contains(const Eigen::Vector3d& p) const {
-  return (p.array() >= lattice_.origin.array()).all() && (p.array() <= upper_.array()).all();
-}
-
-double GridSdf::Interpolate(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
-  return Trilinear(lattice_, values_.data(), inverse_voxel_, p, gradient);
 }
 
 double GridSdf::Distance(const Eigen::Vector3d& p) const {
@@ -68,7 +62,13 @@ double GridSdf::Distance(const Eigen::Vector3d& p) const {
 }
 
 double GridSdf::UpperBound(const Eigen::Vector3d& p) const {
-  if (!Contains(p) || !source_->DistanceIsUpperBound()) return source_->UpperBound(p);
+  const double bound = BandUpperBound(p);
+  return bound < std::numeric_limits<double>::infinity() ? bound : source_->UpperBound(p);
+}
+
+double GridSdf::BandUpperBound(const Eigen::Vector3d& p) const {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  if (!source_is_upper_bound_ || !Contains(p)) return kNone;
   // The cell Trilinear interpolates in.
   const Eigen::Vector3d u = (p - lattice_.origin) * inverse_voxel_;
   int i[3];
@@ -80,7 +80,7 @@ double GridSdf::UpperBound(const Eigen::Vector3d& p) const {
     for (int dy = 0; dy < 2; ++dy) {
       for (int dx = 0; dx < 2; ++dx) {
         const float v = values_[lattice_.Index(i[0] + dx, i[1] + dy, i[2] + dz)];
-        if (!(std::abs(v) < exact_band_ - float_step)) return source_->UpperBound(p);
+        if (!(std::abs(v) < exact_band_ - float_step)) return kNone;
       }
     }
   }

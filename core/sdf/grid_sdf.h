@@ -49,7 +49,9 @@ class GridSdf final : public SignedDistanceField {
   Eigen::AlignedBox3d Bounds() const override { return source_->Bounds(); }
 
   /// True when p is inside the lattice box (queries there are interpolated).
-  bool Contains(const Eigen::Vector3d& p) const;
+  bool Contains(const Eigen::Vector3d& p) const {
+    return (p.array() >= lattice_.origin.array()).all() && (p.array() <= upper_.array()).all();
+  }
   /// The worst-case interpolation error (√3/2)·h of bound G.
   double InterpolationErrorBound() const { return interpolation_bound_; }
   /// (√3/2)·h plus the source's MaxErrorBound() where p is inside the grid (node values are
@@ -66,6 +68,9 @@ class GridSdf final : public SignedDistanceField {
   /// (√3/2)·h + ε wherever all eight corners are in the band. Elsewhere, and outside the grid, the
   /// source's UpperBound.
   double UpperBound(const Eigen::Vector3d& p) const override;
+  /// The same bound where the grid alone gives it (all eight corners in the band, over a source
+  /// whose values never fall below the truth), +∞ elsewhere: never a query of the source.
+  double BandUpperBound(const Eigen::Vector3d& p) const;
   double LowerBound(const Eigen::Vector3d& p) const override {
     return Contains(p) ? Interpolate(p, nullptr) - error_bound_ : source_->LowerBound(p);
   }
@@ -79,12 +84,15 @@ class GridSdf final : public SignedDistanceField {
  private:
   GridSdf(std::shared_ptr<const SignedDistanceField> source, const GridLattice& lattice,
           double exact_band, const ProgressCallback& progress);
-  double Interpolate(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const;
+  double Interpolate(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+    return Trilinear(lattice_, values_.data(), inverse_voxel_, p, gradient);
+  }
 
   std::shared_ptr<const SignedDistanceField> source_;
   GridLattice lattice_;
   Eigen::Vector3d upper_;  // last node
   double inverse_voxel_, interpolation_bound_, error_bound_, exact_band_;
+  bool source_is_upper_bound_;  // asked once: the source's answer is a chain of virtual calls
   std::vector<float> values_;
 };
 

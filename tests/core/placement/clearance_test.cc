@@ -174,6 +174,45 @@ TEST(ClearanceChecker, ConservativeIsNeverLessCautiousThanNominal) {
   }
 }
 
+// A collision hint (clearance.h) changes the work, never the verdict: sweeps of neighbouring
+// poses, as a grasp's placements are, decided with and without one. In conservative mode the
+// colliding poses' queries shrink (on these random sweeps about half the total goes); nominal
+// mode ignores hints.
+TEST(ClearanceChecker, ACollisionHintChangesTheWorkNotTheVerdict) {
+  const auto parts = MugHangingTask().environment;
+  const Environment environment(parts);
+  const GripperModel gripper(GripperGeometry{}, 0.004);
+  const auto grid = GridSdf::Build(environment.field(), test::AroundRack(parts), 0.003);
+  for (const ClearanceMode mode : {ClearanceMode::kConservative, ClearanceMode::kNominal}) {
+    const ClearanceChecker checker(grid, environment.representative_points(), gripper, mode, 0.005);
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> width(gripper.min_opening(),
+                                                 gripper.geometry().max_opening);
+    long plain_queries = 0, hinted_queries = 0, colliding = 0, poses = 0;
+    for (int sweep = 0; sweep < 40; ++sweep) {
+      const PreparedGripper prepared = checker.Prepare(width(rng));
+      Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(parts));
+      const Eigen::Vector3d step = 0.002 * Eigen::Vector3d::Random().normalized();
+      CollisionHint hint;
+      for (int k = 0; k < 50; ++k, ++poses) {
+        X_WG.pretranslate(step);
+        const bool plain = checker.IsClear(prepared, X_WG, &plain_queries);
+        EXPECT_EQ(checker.IsClear(prepared, X_WG, &hinted_queries, &hint), plain)
+            << ToString(mode) << " sweep " << sweep << " pose " << k;
+        colliding += !plain;
+      }
+    }
+    std::printf("%s: %ld poses, %ld colliding, %ld queries, %ld with a hint\n", ToString(mode),
+                poses, colliding, plain_queries, hinted_queries);
+    ASSERT_GT(colliding, poses / 4) << "too few colliding poses: the test would be vacuous";
+    if (mode == ClearanceMode::kConservative) {
+      EXPECT_LT(hinted_queries, 0.6 * plain_queries);
+    } else {
+      EXPECT_EQ(hinted_queries, plain_queries);
+    }
+  }
+}
+
 TEST(ClearanceChecker, RejectsNegativeDSafeAndUnknownModes) {
   const Environment environment(
       {test::BoxPart("b", {0.1, 0.1, 0.1}, Eigen::Isometry3d::Identity())});
