@@ -32,18 +32,22 @@ SolverResult HybridSolver::Search(const PlacementProblem& problem,
   };
   std::vector<Seed> seeds;
   SolverResult result;
-  for (const Placement& placement : problem.placing_set().Sample(steps)) {
-    ++result.iterations;
+  ThetaGrid grid = problem.placing_set().Grid(steps);
+  for (Eigen::VectorXd theta; grid.Next(&theta);) {
+    const int index = result.iterations++;
     // The checker decides each seed exactly as the discrete search would, so the hybrid is
     // never worse than the discrete search at the seeds' steps.
-    if (problem.VerifiedFeasible(placement.theta)) {
+    if (problem.VerifiedFeasible(theta)) {
       result.status = SearchStatus::kFeasible;
-      result.theta = placement.theta;
-      result.message = "seed " + std::to_string(placement.index) + " is clear";
+      result.theta = theta;
+      result.message = "seed " + std::to_string(index) + " is clear";
       return result;
     }
-    seeds.push_back({placement.theta, problem.SmallestConstraint(placement.theta)});
+    seeds.push_back({theta, 0.0});
   }
+  // Ranked only now that refinement is needed: a seed's smallest constraint costs a field query
+  // per constraint point, a seed's check a few dozen.
+  for (Seed& seed : seeds) seed.smallest = problem.SmallestConstraint(seed.theta);
   const size_t refined = std::min<size_t>(options_.starts, seeds.size());
   std::partial_sort(seeds.begin(), seeds.begin() + refined, seeds.end(),
                     [](const Seed& a, const Seed& b) { return a.smallest > b.smallest; });

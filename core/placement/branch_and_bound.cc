@@ -37,10 +37,11 @@ BranchAndBoundSearch::BranchAndBoundSearch(PlacingSet set,
 std::optional<Witness> BranchAndBoundSearch::WitnessAt(const PickedGrasp& picked,
                                                        const Eigen::VectorXd& theta,
                                                        const Eigen::Isometry3d& X_WOf,
-                                                       SearchOutcome* out) const {
+                                                       SearchOutcome* out,
+                                                       CollisionHint* hint) const {
   ++out->placements_checked;
   const Eigen::Isometry3d X_WGf = HeldGrasp(picked.X_WO0, picked.grasp.X_WG).GripperAt(X_WOf);
-  if (!picked.checker.IsClear(picked.gripper, X_WGf, &out->sdf_queries)) return std::nullopt;
+  if (!picked.checker.IsClear(picked.gripper, X_WGf, &out->sdf_queries, hint)) return std::nullopt;
   Witness w{-1, theta, X_WOf, X_WGf,
             picked.checker.Clearance(picked.gripper, X_WGf, &out->sdf_queries)};
   const ObjectClearance object = object_ ? object_->Check(X_WOf) : ObjectClearance{true};
@@ -51,7 +52,8 @@ std::optional<Witness> BranchAndBoundSearch::WitnessAt(const PickedGrasp& picked
 
 std::optional<Witness> BranchAndBoundSearch::SampleWitness(const PickedGrasp& picked,
                                                            const ParameterCell& cell,
-                                                           SearchOutcome* out) const {
+                                                           SearchOutcome* out,
+                                                           CollisionHint* hint) const {
   // Per factor, the samples in the cell, each in one cell only: [lower, upper), closed at the
   // set's upper end; borders are compared with a tolerance of 1e-9 of the width, since halving
   // puts them off by rounding.
@@ -68,15 +70,10 @@ std::optional<Witness> BranchAndBoundSearch::SampleWitness(const PickedGrasp& pi
     }
     if (inside[i].empty()) return std::nullopt;
   }
-  std::vector<size_t> counter(n, 0);
-  for (bool more = true; more;) {
-    Eigen::VectorXd theta(n);
-    for (int i = 0; i < n; ++i) theta[i] = inside[i][counter[i]];
-    if (std::optional<Witness> w = WitnessAt(picked, theta, set_.Pose(theta), out)) return w;
-    more = false;
-    for (int i = 0; i < n && !more; ++i) {
-      more = ++counter[i] < inside[i].size();
-      if (!more) counter[i] = 0;
+  ThetaGrid grid(std::move(inside));
+  for (Eigen::VectorXd theta; grid.Next(&theta);) {
+    if (std::optional<Witness> w = WitnessAt(picked, theta, set_.Pose(theta), out, hint)) {
+      return w;
     }
   }
   return std::nullopt;
@@ -87,6 +84,7 @@ BranchAndBoundDecision BranchAndBoundSearch::Decide(const PickedGrasp& picked) c
   BranchAndBoundDecision d;
   SearchOutcome& out = d.outcome;
   std::deque<ParameterCell> open = {ParameterCell::Whole(set_)};
+  CollisionHint hint;
   while (!open.empty()) {
     const ParameterCell cell = std::move(open.front());
     open.pop_front();
@@ -102,11 +100,11 @@ BranchAndBoundDecision BranchAndBoundSearch::Decide(const PickedGrasp& picked) c
     Eigen::Index axis = 0;
     const double widest = (cell.half.array() / resolution_.array()).maxCoeff(&axis);
     if (widest <= 0.5) {
-      if ((out.witness = SampleWitness(picked, cell, &out))) break;
+      if ((out.witness = SampleWitness(picked, cell, &out, &hint))) break;
       ++d.undecided;
       continue;
     }
-    if ((out.witness = WitnessAt(picked, cell.centre, reach.centre_pose(), &out))) break;
+    if ((out.witness = WitnessAt(picked, cell.centre, reach.centre_pose(), &out, &hint))) break;
     for (const double side : {-0.5, 0.5}) {
       ParameterCell half = cell;
       half.half[axis] *= 0.5;

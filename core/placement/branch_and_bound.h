@@ -65,10 +65,11 @@ class BranchAndBoundSearch final : public PlacementSearch {
   /// A witness at θ (`X_WOf` its pose) when g_f clears, the object too and the motions; counts
   /// the work into `out`.
   std::optional<Witness> WitnessAt(const PickedGrasp& picked, const Eigen::VectorXd& theta,
-                                   const Eigen::Isometry3d& X_WOf, SearchOutcome* out) const;
+                                   const Eigen::Isometry3d& X_WOf, SearchOutcome* out,
+                                   CollisionHint* hint) const;
   /// The first of the resolution's samples inside `cell` that is a witness.
   std::optional<Witness> SampleWitness(const PickedGrasp& picked, const ParameterCell& cell,
-                                       SearchOutcome* out) const;
+                                       SearchOutcome* out, CollisionHint* hint) const;
 
   PlacingSet set_;
   std::shared_ptr<const SignedDistanceField> upper_field_;

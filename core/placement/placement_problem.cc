@@ -59,18 +59,35 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
     throw std::invalid_argument("a placement problem with motions needs the released gripper");
   }
   if (options_.preferred.size() == 0) options_.preferred = CentreTheta();
+}
 
-  std::vector<Point> points;
+const std::vector<PlacementProblem::Point>& PlacementProblem::Points() const {
+  if (points_) return *points_;
+  points_.emplace();
+  // Pruning (class comment): keep a point unless it clears by more than `keep` everywhere.
+  const double keep = options_.prune_beyond + (epigraph() ? options_.margin_cap : 0.0);
+  const Eigen::VectorXd centre = CentreTheta();
+  const Eigen::VectorXd half = 0.5 * (set_.UpperBounds() - set_.LowerBounds());
+  const Eigen::Isometry3d X_WOc = set_.Pose(centre);
+  const auto add = [&](const Point& point) {
+    ++total_points_;
+    if (std::isfinite(keep)) {
+      const Eigen::Vector3d q = X_WOc * point.p_O + point.offset_W;
+      const double at_centre = FieldOf(point).Distance(q) - Threshold(point, q);
+      if (at_centre - MotionBound(point, centre, half) > keep) return;
+    }
+    points_->push_back(point);
+  };
   const auto add_gripper = [&](double width, const Eigen::Vector3d& shift_G,
                                const Eigen::Vector3d& offset_W, double slack) {
     for (const Eigen::Vector3d& p_G : checker_.gripper().SurfaceSamples(width)) {
-      points.push_back({held_.X_OG() * (p_G + shift_G), offset_W, false, slack});
+      add({held_.X_OG() * (p_G + shift_G), offset_W, false, slack});
     }
   };
   const auto add_object = [&](const Eigen::Vector3d& offset_W, double slack) {
     if (!options_.object) return;
     for (const Eigen::Vector3d& p_O : options_.object->samples_O()) {
-      points.push_back({p_O, offset_W, true, slack});
+      add({p_O, offset_W, true, slack});
     }
   };
   add_gripper(gripper_.width, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0);
@@ -87,42 +104,24 @@ PlacementProblem::PlacementProblem(const PlacingSet& set, const Eigen::Isometry3
                   slack);
     }
   }
-  total_points_ = static_cast<int>(points.size());
-  // Pruning (class comment): keep a point unless it clears by more than `keep` everywhere.
-  const double keep = options_.prune_beyond + (epigraph() ? options_.margin_cap : 0.0);
-  const std::vector<double> motion =
-      std::isfinite(keep) ? MotionBounds(points) : std::vector<double>();
-  const Eigen::Isometry3d X_WOc = set_.Pose(CentreTheta());
-  for (size_t j = 0; j < points.size(); ++j) {
-    if (std::isfinite(keep)) {
-      const Eigen::Vector3d q = X_WOc * points[j].p_O + points[j].offset_W;
-      if (FieldOf(points[j]).Distance(q) - Threshold(points[j], q) - motion[j] > keep) continue;
-    }
-    points_.push_back(points[j]);
-  }
-  evaluations_ = 0;  // pruning is set-up, not search
+  return *points_;
 }
 
-std::vector<double> PlacementProblem::MotionBounds(const std::vector<Point>& points) const {
-  const Eigen::VectorXd centre = CentreTheta();
-  const Eigen::VectorXd half = 0.5 * (set_.UpperBounds() - set_.LowerBounds());
-  std::vector<double> bounds;
-  for (const Point& point : points) {
-    Eigen::Vector3d y = set_.nominal() * point.p_O;  // y_0 = N p_O, at the centre from here on
-    double D = 0;
-    for (int l = 0; l < set_.dimension(); ++l) {
-      const PlacingFactor& f = set_.factors()[l];
-      double speed = 1;
-      if (f.kind == PlacingFactor::Kind::kRotation) {
-        const Eigen::Vector3d r = y - f.point;
-        speed = (r - r.dot(f.axis) * f.axis).norm() + D;
-      }
-      D += half[l] * speed;
-      y = f.Motion(centre[l]) * y;
+double PlacementProblem::MotionBound(const Point& point, const Eigen::VectorXd& centre,
+                                     const Eigen::VectorXd& half) const {
+  Eigen::Vector3d y = set_.nominal() * point.p_O;  // y_0 = N p_O, at the centre from here on
+  double D = 0;
+  for (int l = 0; l < set_.dimension(); ++l) {
+    const PlacingFactor& f = set_.factors()[l];
+    double speed = 1;
+    if (f.kind == PlacingFactor::Kind::kRotation) {
+      const Eigen::Vector3d r = y - f.point;
+      speed = (r - r.dot(f.axis) * f.axis).norm() + D;
     }
-    bounds.push_back(D);  // a constant offset moves with the point: the same bound
+    D += half[l] * speed;
+    y = f.Motion(centre[l]) * y;
   }
-  return bounds;
+  return D;  // a constant offset moves with the point: the same bound
 }
 
 Eigen::VectorXd PlacementProblem::CentreTheta() const {
@@ -189,7 +188,8 @@ double PlacementProblem::Threshold(const Point& point, const Eigen::Vector3d& q_
 
 void PlacementProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* values,
                                    Eigen::MatrixXd* jacobian) const {
-  const int n = num_parameters(), m = num_constraints();
+  const std::vector<Point>& points = Points();
+  const int n = num_parameters(), m = static_cast<int>(points.size());
   const Eigen::VectorXd theta = Theta(x);
   const Eigen::Isometry3d X_WOf = set_.Pose(theta);
   Eigen::Matrix<double, 6, Eigen::Dynamic> twists;
@@ -201,7 +201,7 @@ void PlacementProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* va
   const double t = epigraph() ? x[n] : 0.0;
   Eigen::Vector3d g;
   for (int j = 0; j < m; ++j) {
-    const Point& point = points_[j];
+    const Point& point = points[j];
     const Eigen::Vector3d y = X_WOf * point.p_O, q = y + point.offset_W;
     const SignedDistanceField& field = FieldOf(point);
     const double f = jacobian ? field.DistanceAndGradient(q, &g) : field.Distance(q);
@@ -219,7 +219,7 @@ void PlacementProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* va
 double PlacementProblem::SmallestConstraint(const Eigen::VectorXd& theta) const {
   const Eigen::Isometry3d X_WOf = set_.Pose(theta);
   double smallest = std::numeric_limits<double>::infinity();
-  for (const Point& point : points_) {
+  for (const Point& point : Points()) {
     const Eigen::Vector3d q = X_WOf * point.p_O + point.offset_W;
     smallest = std::min(smallest, FieldOf(point).Distance(q) - Threshold(point, q));
   }
@@ -238,7 +238,7 @@ std::string PlacementProblem::VerificationFailure(const Eigen::VectorXd& theta) 
     return "θ is outside the ranges";
   }
   const Eigen::Isometry3d X_WGf = GripperPose(theta);
-  if (!checker_.IsClear(gripper_, X_WGf, &evaluations_)) return "g_f is not clear";
+  if (!checker_.IsClear(gripper_, X_WGf, &evaluations_, &hint_)) return "g_f is not clear";
   if (options_.object && !options_.object->Check(ObjectPose(theta)).clear) {
     return "the object is blocked at x_f or along its place leg";
   }

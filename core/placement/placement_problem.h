@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,9 +120,12 @@ class PlacementProblem {
 
   int num_parameters() const { return set_.dimension(); }
   int num_variables() const { return num_parameters() + (epigraph() ? 1 : 0); }
-  int num_constraints() const { return static_cast<int>(points_.size()); }
+  int num_constraints() const { return static_cast<int>(Points().size()); }
   /// Gripper, object and motion sample points before pruning.
-  int num_points() const { return total_points_; }
+  int num_points() const {
+    Points();
+    return total_points_;
+  }
   bool epigraph() const { return options_.objective == PlacementObjective::kMaxMargin; }
   const PlacementProblemOptions& options() const { return options_; }
   const PlacingSet& placing_set() const { return set_; }
@@ -178,8 +182,13 @@ class PlacementProblem {
   };
   double Threshold(const Point& point, const Eigen::Vector3d& q_W) const;
   const SignedDistanceField& FieldOf(const Point& point) const;
-  /// How far each point can move from its place at the centre of the ranges (D above).
-  std::vector<double> MotionBounds(const std::vector<Point>& points) const;
+  /// How far a point can move from its place at the centre θ_c of the ranges (D above);
+  /// `half` holds the ranges' half widths.
+  double MotionBound(const Point& point, const Eigen::VectorXd& centre,
+                     const Eigen::VectorXd& half) const;
+  /// The constraint points, gathered and pruned at first use: a search that only verifies (the
+  /// hybrid's seeds) never pays for them.
+  const std::vector<Point>& Points() const;
 
   PlacingSet set_;
   HeldGrasp held_;  // Eq. 1b
@@ -188,9 +197,10 @@ class PlacementProblem {
   std::shared_ptr<const SignedDistanceField> field_;
   PlacementProblemOptions options_;
   PlacementMotions motions_;
-  std::vector<Point> points_;
-  int total_points_ = 0;
+  mutable std::optional<std::vector<Point>> points_;
+  mutable int total_points_ = 0;
   mutable long evaluations_ = 0;
+  mutable CollisionHint hint_;  // the verification's, from one θ to the next
 };
 
 /// After `problem` refused θ: adds to `motions` the offsets around where the place leg (or else

@@ -156,19 +156,47 @@ std::vector<Placement> PlacingSet::Sample(const std::vector<double>& steps) cons
     }
     return out;
   }
+  ThetaGrid grid = Grid(steps);
+  out.reserve(grid.size());
+  for (Eigen::VectorXd theta; grid.Next(&theta);) {
+    out.push_back({theta, Pose(theta), static_cast<int>(out.size())});
+  }
+  return out;
+}
+
+ThetaGrid PlacingSet::Grid(const std::vector<double>& steps) const {
+  SampleCount(steps);  // refuses too many
   const std::vector<double> s = ResolvedSteps(factors_, steps);
   std::vector<std::vector<double>> axes;
   for (int i = 0; i < dimension(); ++i) axes.push_back(factors_[i].Samples(s[i]));
-  std::vector<size_t> counter(dimension(), 0);
-  const size_t total = SampleCount(steps);
-  out.reserve(total);
-  for (size_t n = 0; n < total; ++n) {
-    Eigen::VectorXd theta(dimension());
-    for (int i = 0; i < dimension(); ++i) theta[i] = axes[i][counter[i]];
-    out.push_back({theta, Pose(theta), static_cast<int>(n)});
-    for (int i = 0; i < dimension() && ++counter[i] == axes[i].size(); ++i) counter[i] = 0;
+  return ThetaGrid(std::move(axes));
+}
+
+ThetaGrid::ThetaGrid(std::vector<std::vector<double>> axes)
+    : axes_(std::move(axes)), counter_(axes_.size(), 0) {
+  for (const std::vector<double>& values : axes_) {
+    if (values.empty()) throw std::invalid_argument("a θ grid needs values for every factor");
   }
-  return out;
+}
+
+bool ThetaGrid::Next(Eigen::VectorXd* theta) {
+  if (done_) return false;
+  const int n = static_cast<int>(axes_.size());
+  theta->resize(n);
+  for (int i = 0; i < n; ++i) (*theta)[i] = axes_[i][counter_[i]];
+  // The odometer: the first factor fastest; done once every counter wrapped.
+  done_ = true;
+  for (int i = 0; i < n && done_; ++i) {
+    done_ = ++counter_[i] == axes_[i].size();
+    if (done_) counter_[i] = 0;
+  }
+  return true;
+}
+
+size_t ThetaGrid::size() const {
+  size_t count = 1;
+  for (const std::vector<double>& values : axes_) count *= values.size();
+  return count;
 }
 
 Eigen::VectorXd PlacingSet::LowerBounds() const {

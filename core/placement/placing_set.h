@@ -39,6 +39,23 @@ struct Placement {
   int index = 0;  ///< position in the sampled list (or in the pose list)
 };
 
+/// The grid product of per-factor values, walked in PlacingSet::Sample's order (the first factor
+/// fastest) one θ at a time, so that a search which may stop early builds no pose it does not
+/// check.
+class ThetaGrid {
+ public:
+  /// @throws std::invalid_argument when a factor has no values.
+  explicit ThetaGrid(std::vector<std::vector<double>> axes);
+  /// Writes the next θ; false once every θ was given.
+  bool Next(Eigen::VectorXd* theta);
+  size_t size() const;
+
+ private:
+  std::vector<std::vector<double>> axes_;
+  std::vector<size_t> counter_;
+  bool done_ = false;
+};
+
 /// The task constraint x_f ∈ S_f (Eq. 1e): either parametrised,
 ///   X_WOf(θ) = M_k(θ_k) ⋯ M_1(θ_1) · N,
 /// or a discrete list of poses (e.g. predicted by a learned model).
@@ -71,6 +88,10 @@ class PlacingSet {
   /// or the pose list as it is.
   /// @throws std::invalid_argument for a wrong number of steps or a non-positive step.
   std::vector<Placement> Sample(const std::vector<double>& steps = {}) const;
+
+  /// The θ of Sample(steps), one at a time. @pre parametrised().
+  /// @throws as SampleCount does.
+  ThetaGrid Grid(const std::vector<double>& steps = {}) const;
 
   /// Number of placements Sample(steps) returns, without building them.
   /// @throws std::invalid_argument when it exceeds kMaxPlacements.

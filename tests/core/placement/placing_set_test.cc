@@ -95,6 +95,25 @@ TEST(PlacingSet, JacobianMatchesFiniteDifferences) {
   }
 }
 
+TEST(ThetaGrid, WalksTheSamplesInTheirOrderAndRefusesAnEmptyFactor) {
+  const PlacingSet set = PlacingSet::Parametrised(
+      Nominal(), {Linear(Eigen::Vector3d::UnitZ(), 0, 0.04, 0.01),
+                  Rotation(Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero(), -0.3, 0.3, 0.2)});
+  const std::vector<double> steps = {0.02, 0.3};
+  const std::vector<Placement> placements = set.Sample(steps);
+  ThetaGrid grid = set.Grid(steps);
+  ASSERT_EQ(grid.size(), placements.size());
+  size_t n = 0;
+  for (Eigen::VectorXd theta; grid.Next(&theta); ++n) {
+    ASSERT_LT(n, placements.size());
+    EXPECT_EQ(theta, placements[n].theta) << "θ " << n;
+  }
+  EXPECT_EQ(n, placements.size());
+  Eigen::VectorXd theta;
+  EXPECT_FALSE(grid.Next(&theta)) << "a finished grid stays finished";
+  EXPECT_THROW(ThetaGrid({{0.1, 0.2}, {}}), std::invalid_argument);
+}
+
 TEST(PlacingSet, DiscreteSetsSampleAsTheyAre) {
   Eigen::Isometry3d a = Nominal(), b = Nominal();
   b.translation().x() += 0.1;
