@@ -42,38 +42,68 @@ SampleTree SampleTree::Moved(const Eigen::Isometry3d& motion) const {
   return moved;
 }
 
-SampleTree SampleTree::Join(const SampleTree& a, const SampleTree& b) {
-  if (a.nodes_.empty()) return b;
-  if (b.nodes_.empty()) return a;
-  const Node &ra = a.nodes_[0], &rb = b.nodes_[0];
-  Node root;
-  // The smallest ball enclosing both roots' balls.
-  const double d = (rb.centre - ra.centre).norm();
-  if (d + rb.radius <= ra.radius) {
-    root.centre = ra.centre, root.radius = ra.radius;
-  } else if (d + ra.radius <= rb.radius) {
-    root.centre = rb.centre, root.radius = rb.radius;
+namespace {
+
+// The smallest ball enclosing the balls (a, ra) and (b, rb).
+void EnclosingBall(const Eigen::Vector3d& a, double ra, const Eigen::Vector3d& b, double rb,
+                   Eigen::Vector3d* centre, double* radius) {
+  const double d = (b - a).norm();
+  if (d + rb <= ra) {
+    *centre = a, *radius = ra;
+  } else if (d + ra <= rb) {
+    *centre = b, *radius = rb;
   } else {
-    root.radius = 0.5 * (d + ra.radius + rb.radius);
-    root.centre = ra.centre + (root.radius - ra.radius) / d * (rb.centre - ra.centre);
+    *radius = 0.5 * (d + ra + rb);
+    *centre = a + (*radius - ra) / d * (b - a);
   }
-  const int a_nodes = static_cast<int>(a.nodes_.size());
-  const int a_samples = static_cast<int>(a.samples_.size());
-  root.begin = 0, root.end = a_samples + static_cast<int>(b.samples_.size());
-  root.left = 1, root.right = 1 + a_nodes;
+}
+
+}  // namespace
+
+SampleTree SampleTree::Join(const std::vector<Part>& parts) {
+  std::vector<const Part*> kept;
+  size_t node_count = 0, sample_count = 0;
+  for (const Part& part : parts) {
+    if (part.tree->nodes_.empty()) continue;
+    kept.push_back(&part);
+    node_count += part.tree->nodes_.size();
+    sample_count += part.tree->samples_.size();
+  }
   SampleTree joined;
-  joined.nodes_.push_back(root);
-  for (Node node : a.nodes_) {
-    if (!node.leaf()) node.left += 1, node.right += 1;
-    joined.nodes_.push_back(node);
+  if (kept.empty()) return joined;
+  // Joining from the left puts the joins first, outermost first: [J_k−1, …, J_1, part 0, …].
+  const int joins = static_cast<int>(kept.size()) - 1;
+  joined.nodes_.resize(joins);
+  joined.nodes_.reserve(joins + node_count);
+  joined.samples_.reserve(sample_count);
+  std::vector<int> roots;
+  for (const Part* part : kept) {
+    const int node_offset = static_cast<int>(joined.nodes_.size());
+    const int sample_offset = static_cast<int>(joined.samples_.size());
+    roots.push_back(node_offset);
+    // A box jaw only slides, the palm stays: a shift is then all the motion does.
+    const bool shift_only = part->motion.linear() == Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d shift = part->motion.translation();
+    const auto move = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+      return shift_only ? Eigen::Vector3d(p + shift) : Eigen::Vector3d(part->motion * p);
+    };
+    for (Node node : part->tree->nodes_) {
+      node.centre = move(node.centre);
+      node.begin += sample_offset, node.end += sample_offset;
+      if (!node.leaf()) node.left += node_offset, node.right += node_offset;
+      joined.nodes_.push_back(node);
+    }
+    for (const Eigen::Vector3d& p : part->tree->samples_) joined.samples_.push_back(move(p));
   }
-  for (Node node : b.nodes_) {
-    if (!node.leaf()) node.left += 1 + a_nodes, node.right += 1 + a_nodes;
-    node.begin += a_samples, node.end += a_samples;
-    joined.nodes_.push_back(node);
+  // J_i (at index joins − i) joins J_i−1 (or part 0) with part i.
+  for (int i = 1; i <= joins; ++i) {
+    Node& join = joined.nodes_[joins - i];
+    const int left = i == 1 ? roots[0] : joins - i + 1;
+    const Node &l = joined.nodes_[left], &r = joined.nodes_[roots[i]];
+    EnclosingBall(l.centre, l.radius, r.centre, r.radius, &join.centre, &join.radius);
+    join.begin = l.begin, join.end = r.end;
+    join.left = left, join.right = roots[i];
   }
-  joined.samples_ = a.samples_;
-  joined.samples_.insert(joined.samples_.end(), b.samples_.begin(), b.samples_.end());
   return joined;
 }
 

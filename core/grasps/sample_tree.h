@@ -26,9 +26,15 @@ class SampleTree {
 
   /// The same tree moved rigidly (centres and samples; a rigid motion keeps the radii).
   SampleTree Moved(const Eigen::Isometry3d& motion) const;
-  /// One tree over both: a root whose ball encloses the two roots' balls, and `a` and `b` as its
-  /// children (samples of `a` first). An empty side gives the other tree back.
-  static SampleTree Join(const SampleTree& a, const SampleTree& b);
+  /// A tree moved rigidly, as one part of a joined tree.
+  struct Part {
+    const SampleTree* tree;
+    Eigen::Isometry3d motion;
+  };
+  /// One tree over the parts, each moved, in one pass: parts are joined from the left, each
+  /// join a node whose ball encloses its two children's balls (the tree so far, then the next
+  /// part; samples in the parts' order). Empty parts are left out.
+  static SampleTree Join(const std::vector<Part>& parts);
 
   const std::vector<Node>& nodes() const { return nodes_; }  ///< nodes()[0] is the root
   /// The samples, reordered so that every node's are contiguous.

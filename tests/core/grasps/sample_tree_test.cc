@@ -55,12 +55,28 @@ TEST(SampleTree, JoinAndTranslateKeepTheTreeWellFormed) {
   std::vector<Eigen::Vector3d> a(50), b(30);
   for (int i = 0; i < 50; ++i) a[i] = Eigen::Vector3d(0.001 * i, 0, 0);
   for (int i = 0; i < 30; ++i) b[i] = Eigen::Vector3d(0, 0.002 * i, 0.05);
-  const SampleTree joined = SampleTree::Join(
-      SampleTree(a, 4), SampleTree(b, 4).Moved(Eigen::Isometry3d(Eigen::Translation3d(0.3, 0, 0))));
+  const SampleTree ta(a, 4), tb(b, 4), empty;
+  const Eigen::Isometry3d shift(Eigen::Translation3d(0.3, 0, 0));
+  const SampleTree joined = SampleTree::Join({{&ta, Eigen::Isometry3d::Identity()}, {&tb, shift}});
   ExpectWellFormed(joined, 4);
   EXPECT_EQ(joined.samples().size(), 80u);
   for (int i = 50; i < 80; ++i) EXPECT_DOUBLE_EQ(joined.samples()[i].x(), 0.3);  // b, moved
-  EXPECT_EQ(SampleTree::Join(SampleTree(), SampleTree(a, 4)).samples().size(), 50u);
+  // Three parts, one empty: two joins, every part's samples moved by its own motion.
+  const SampleTree three = SampleTree::Join({{&ta, shift},
+                                             {&empty, shift},
+                                             {&tb, Eigen::Isometry3d::Identity()},
+                                             {&ta, shift.inverse()}});
+  ExpectWellFormed(three, 4);
+  ASSERT_EQ(three.samples().size(), 130u);
+  for (int i = 0; i < 130; ++i) {
+    const double x = three.samples()[i].x(), shift_x = i < 50 ? 0.3 : i < 80 ? 0.0 : -0.3;
+    EXPECT_GE(x, shift_x - 1e-12) << i;
+    EXPECT_LE(x, shift_x + 0.049 + 1e-12) << i;
+  }
+  EXPECT_EQ(
+      SampleTree::Join({{&empty, shift}, {&ta, Eigen::Isometry3d::Identity()}}).samples().size(),
+      50u);
+  EXPECT_TRUE(SampleTree::Join({}).nodes().empty());
   // A turn keeps every ball around its samples (a linkage's finger turns as it opens).
   const Eigen::Isometry3d turn(Eigen::Translation3d(0, 0.01, 0) *
                                Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
