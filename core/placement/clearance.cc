@@ -92,7 +92,11 @@ ClearanceChecker::Children ClearanceChecker::OrderedChildren(const SampleTree& t
 }
 
 double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double bound,
-                                       const Eigen::Isometry3d& X_WG, long* count) const {
+                                       double cutoff, const Eigen::Isometry3d& X_WG,
+                                       long* count) const {
+  // A value at or above the cutoff cannot lower the minimum an ancestor takes, so any such
+  // value serves: the node's own bound is one.
+  if (bound >= cutoff) return bound;
   const SampleTree::Node& node = tree.nodes()[index];
   if (node.leaf()) {
     double lowest = std::numeric_limits<double>::infinity();
@@ -103,13 +107,12 @@ double ClearanceChecker::NodeClearance(const SampleTree& tree, int index, double
     return std::max(bound, lowest - covering_radius_);
   }
   const Children c = OrderedChildren(tree, node, X_WG, count);
-  // Branch and bound, exact: a child's value is at least its bound, so once the minimum so far
-  // is at most the second child's bound (or this node's), the second child cannot change
-  // max(bound, min(children)).
-  const double lowest = NodeClearance(tree, c.first, c.first_bound, X_WG, count);
-  if (lowest <= bound || lowest <= c.second_bound) return std::max(bound, lowest);
-  return std::max(bound,
-                  std::min(lowest, NodeClearance(tree, c.second, c.second_bound, X_WG, count)));
+  // Branch and bound, exact below the cutoff: a child's value is at least its bound, and once
+  // the minimum so far is at most this node's bound, max(bound, min(children)) is the bound.
+  const double lowest = NodeClearance(tree, c.first, c.first_bound, cutoff, X_WG, count);
+  if (lowest <= bound) return bound;
+  return std::max(bound, std::min(lowest, NodeClearance(tree, c.second, c.second_bound,
+                                                        std::min(cutoff, lowest), X_WG, count)));
 }
 
 bool ClearanceChecker::NodeClear(const SampleTree& tree, int index, double bound,
@@ -162,8 +165,8 @@ double ClearanceChecker::Clearance(const PreparedGripper& gripper, const Eigen::
   double tree_bound = std::numeric_limits<double>::infinity();
   if (!gripper.tree.nodes().empty()) {
     ++count;
-    tree_bound =
-        NodeClearance(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG), X_WG, &count);
+    tree_bound = NodeClearance(gripper.tree, 0, NodeBound(gripper.tree.nodes()[0], X_WG),
+                               std::numeric_limits<double>::infinity(), X_WG, &count);
   }
   if (queries) *queries += count;
   // Both are lower bounds of the clearance, so is the larger; IsClear uses the same two.

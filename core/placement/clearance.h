@@ -120,7 +120,8 @@ class ClearanceChecker {
   struct Children;
   Children OrderedChildren(const SampleTree& tree, const SampleTree::Node& node,
                            const Eigen::Isometry3d& X_WG, long* count) const;
-  double NodeClearance(const SampleTree& tree, int node, double bound,
+  /// The node's value of bound H where it is below `cutoff`, else some value ≥ cutoff.
+  double NodeClearance(const SampleTree& tree, int node, double bound, double cutoff,
                        const Eigen::Isometry3d& X_WG, long* count) const;
   /// `failed` receives the sample that fails, when one does.
   bool NodeClear(const SampleTree& tree, int node, double bound, const Eigen::Isometry3d& X_WG,

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "core/geometry/mesh_io.h"
@@ -172,6 +173,49 @@ TEST(ClearanceChecker, ConservativeIsNeverLessCautiousThanNominal) {
     EXPECT_EQ(conservative.IsClear(prepared, X_WG), c >= 0.005);
     EXPECT_EQ(nominal.IsClear(prepared, X_WG), n >= 0.005);
   }
+}
+
+// Bound H by its definition, every node and sample visited: max(L(node), min over children), a
+// leaf's max(L, min of its samples' bounds).
+double BoundH(const ClearanceChecker& checker, const SampleTree& tree, int index,
+              const Eigen::Isometry3d& X_WG) {
+  const SampleTree::Node& node = tree.nodes()[index];
+  double lowest = std::numeric_limits<double>::infinity();
+  if (node.leaf()) {
+    for (int i = node.begin; i < node.end; ++i) {
+      lowest = std::min(lowest, checker.SampleBound(tree.samples()[i], X_WG));
+    }
+  } else {
+    lowest =
+        std::min(BoundH(checker, tree, node.left, X_WG), BoundH(checker, tree, node.right, X_WG));
+  }
+  return std::max(checker.NodeBound(node, X_WG), lowest);
+}
+
+// The pruned search (cutoffs passed down) returns bound H's exact value, not just a bound of it.
+TEST(ClearanceChecker, ClearanceIsBoundHExactly) {
+  const auto parts = MugHangingTask().environment;
+  const Environment environment(parts);
+  const GripperModel gripper(GripperGeometry{}, 0.004);
+  const auto grid = GridSdf::Build(environment.field(), test::AroundRack(parts), 0.003);
+  const ClearanceChecker checker(grid, environment.representative_points(), gripper,
+                                 ClearanceMode::kConservative, 0.005);
+  std::mt19937 rng(32);
+  std::uniform_real_distribution<double> width(gripper.min_opening(),
+                                               gripper.geometry().max_opening);
+  int compared = 0;
+  for (int i = 0; i < 300; ++i) {
+    const PreparedGripper prepared = checker.Prepare(width(rng));
+    const Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(parts));
+    if (checker.EnvironmentInside(prepared, X_WG)) continue;
+    const double sphere =
+        grid->LowerBound(X_WG * gripper.BoundingSphereCentre()) - gripper.BoundingSphereRadius();
+    EXPECT_EQ(checker.Clearance(prepared, X_WG),
+              std::max(sphere, BoundH(checker, prepared.tree, 0, X_WG)))
+        << "pose " << i;
+    ++compared;
+  }
+  EXPECT_GT(compared, 200);
 }
 
 // A collision hint (clearance.h) changes the work, never the verdict: sweeps of neighbouring
