@@ -4,6 +4,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <mutex>
 
@@ -13,8 +14,11 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// The problem as Ipopt's TNLP. Values and the Jacobian are computed together and cached per x,
-// since Ipopt asks for them separately at the same point.
+// The problem as Ipopt's TNLP, with one constraint: the soft minimum of every constraint
+// (PlacementProblem::SoftMinimum). With one row per gripper sample, each iteration factorised a
+// KKT system of ~5,000 rows in MUMPS, 15–90 ms before the first iteration and ~15 ms for each
+// after. The value and its gradient are computed together and cached per x, since Ipopt asks
+// for them separately at the same point.
 class PlacementTnlp final : public Ipopt::TNLP {
  public:
   PlacementTnlp(const PlacementProblem& problem, const Eigen::VectorXd& start, double max_seconds)
@@ -27,8 +31,8 @@ class PlacementTnlp final : public Ipopt::TNLP {
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
     n = problem_.num_variables();
-    m = problem_.num_constraints();
-    nnz_jac_g = n * m;
+    m = 1;
+    nnz_jac_g = n;
     nnz_h_lag = 0;  // limited-memory quasi-Newton
     index_style = C_STYLE;
     return true;
@@ -38,7 +42,7 @@ class PlacementTnlp final : public Ipopt::TNLP {
                        Number* g_u) override {
     Eigen::Map<Eigen::VectorXd>(x_l, n) = problem_.VariableLowerBounds();
     Eigen::Map<Eigen::VectorXd>(x_u, n) = problem_.VariableUpperBounds();
-    for (Index j = 0; j < m; ++j) g_l[j] = 0, g_u[j] = 2e19;  // c_j ≥ 0 (≥ 1e19 is +∞)
+    for (Index j = 0; j < m; ++j) g_l[j] = 0, g_u[j] = 2e19;  // s ≥ 0 (≥ 1e19 is +∞)
     return true;
   }
 
@@ -61,25 +65,21 @@ class PlacementTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
+  bool eval_g(Index n, const Number* x, bool new_x, Index, Number* g) override {
     Update(n, x, new_x);
-    Eigen::Map<Eigen::VectorXd>(g, m) = values_;
-    return values_.allFinite();
+    g[0] = soft_minimum_;
+    return std::isfinite(soft_minimum_);
   }
 
-  bool eval_jac_g(Index n, const Number* x, bool new_x, Index m, Index, Index* rows, Index* cols,
+  bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index, Index* rows, Index* cols,
                   Number* values) override {
-    if (!values) {  // structure: every row holds every variable (θ has 1 to 4 entries)
-      for (Index j = 0, k = 0; j < m; ++j) {
-        for (Index i = 0; i < n; ++i, ++k) rows[k] = j, cols[k] = i;
-      }
+    if (!values) {  // structure: the one row holds every variable (θ has 1 to 4 entries)
+      for (Index i = 0; i < n; ++i) rows[i] = 0, cols[i] = i;
       return true;
     }
     Update(n, x, new_x);
-    for (Index j = 0, k = 0; j < m; ++j) {
-      for (Index i = 0; i < n; ++i, ++k) values[k] = jacobian_(j, i);
-    }
-    return jacobian_.allFinite();
+    Eigen::Map<Eigen::VectorXd>(values, n) = gradient_;
+    return gradient_.allFinite();
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
@@ -107,11 +107,11 @@ class PlacementTnlp final : public Ipopt::TNLP {
 
  private:
   void Update(Index n, const Number* x, bool new_x) {
-    if (!new_x && values_.size() > 0) return;
+    if (!new_x && gradient_.size() > 0) return;
     const Eigen::Map<const Eigen::VectorXd> xv(x, n);
-    problem_.Constraints(xv, &values_, &jacobian_);
-    const double t = problem_.epigraph() ? xv[problem_.num_parameters()] : 0.0;
-    const double smallest = values_.size() ? values_.minCoeff() + t : 0.0;
+    double smallest = 0;
+    soft_minimum_ = problem_.SoftMinimum(xv, &gradient_, &smallest);
+    if (problem_.epigraph()) smallest += xv[problem_.num_parameters()];
     if (smallest > best_smallest_) {
       best_smallest_ = smallest;
       best_theta_ = problem_.Theta(xv);
@@ -121,8 +121,8 @@ class PlacementTnlp final : public Ipopt::TNLP {
   const PlacementProblem& problem_;
   Eigen::VectorXd start_;
   std::chrono::steady_clock::time_point deadline_;
-  Eigen::VectorXd values_, final_theta_, best_theta_;
-  Eigen::MatrixXd jacobian_;
+  double soft_minimum_ = 0;
+  Eigen::VectorXd gradient_, final_theta_, best_theta_;
   double best_smallest_ = -std::numeric_limits<double>::infinity();
   bool stopped_done_ = false;
 };

@@ -59,32 +59,18 @@ void Constraints(unsigned m, double* result, unsigned n, const double* x, double
 }
 
 // MMA and CCSAQ solve one dual subproblem per iteration whose size grows with the number of
-// constraints, so with ~2,000 gripper samples they reach any time cap. They get one constraint
-// instead, the Kreisselmeier–Steinhauser soft minimum
-//   s(x) = c_min − (1/ρ) ln Σ_j exp(−ρ (c_j − c_min)),   c_min − ln(m)/ρ ≤ s ≤ c_min,
-// so s ≥ 0 implies every c_j ≥ 0, at the price of at most ln(m)/ρ of margin. ρ is chosen so that
-// price is kSoftMinimumError. ∇s = Σ_j w_j ∇c_j with w_j = exp(−ρ (c_j − c_min)) / Σ_k ….
-constexpr double kSoftMinimumError = 0.0005;  // [m]
-
+// constraints, so with ~2,000 gripper samples they reach any time cap; they get the soft minimum
+// (PlacementProblem::SoftMinimum) as their one constraint, −s(x) ≤ 0.
 double SoftMinimumConstraint(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Callbacks*>(data);
   const Eigen::Map<const Eigen::VectorXd> xv(x, n);
-  c->problem->Constraints(xv, &c->values, grad ? &c->jacobian : nullptr);
-  const Eigen::Index m = c->values.size();
+  Eigen::VectorXd gradient;
+  double smallest = 0;
+  const double s = c->problem->SoftMinimum(xv, grad ? &gradient : nullptr, &smallest);
   const double t = c->problem->epigraph() ? x[c->problem->num_parameters()] : 0.0;
-  if (m == 0) {
-    if (grad) std::fill(grad, grad + n, 0.0);
-    return 0.0;
-  }
-  const double smallest = c->values.minCoeff();
   c->Track(xv, smallest + t);
-  const double rho = std::max(std::log(static_cast<double>(m)), 1e-3) / kSoftMinimumError;
-  const Eigen::ArrayXd weights = (-rho * (c->values.array() - smallest)).exp();
-  const double sum = weights.sum();
-  if (grad) {
-    Eigen::Map<Eigen::VectorXd>(grad, n) = -(c->jacobian.transpose() * weights.matrix()) / sum;
-  }
-  return -(smallest - std::log(sum) / rho);
+  if (grad) Eigen::Map<Eigen::VectorXd>(grad, n) = -gradient;
+  return -s;
 }
 
 // DIRECT's objective: −min_j c_j(θ), minimised.

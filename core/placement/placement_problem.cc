@@ -227,6 +227,26 @@ double PlacementProblem::SmallestConstraint(const Eigen::VectorXd& theta) const 
   return smallest;
 }
 
+double PlacementProblem::SoftMinimum(const Eigen::VectorXd& x, Eigen::VectorXd* gradient,
+                                     double* smallest) const {
+  Eigen::VectorXd values;
+  Eigen::MatrixXd jacobian;
+  Constraints(x, &values, gradient ? &jacobian : nullptr);
+  const Eigen::Index m = values.size();
+  if (m == 0) {
+    if (gradient) gradient->setZero(num_variables());
+    if (smallest) *smallest = std::numeric_limits<double>::infinity();
+    return 0;
+  }
+  const double lowest = values.minCoeff();
+  if (smallest) *smallest = lowest;
+  const double rho = std::max(std::log(static_cast<double>(m)), 1e-3) / kSoftMinimumError;
+  const Eigen::ArrayXd weights = (-rho * (values.array() - lowest)).exp();
+  const double sum = weights.sum();
+  if (gradient) *gradient = jacobian.transpose() * weights.matrix() / sum;
+  return lowest - std::log(sum) / rho;
+}
+
 double PlacementProblem::VerifiedClearance(const Eigen::VectorXd& theta) const {
   return checker_.Clearance(gripper_, GripperPose(theta), &evaluations_);
 }

@@ -76,6 +76,9 @@ struct PlacementMotions {
   std::vector<double> leg_offsets, retreat_offsets;  ///< [m], in (0, length]
 };
 
+/// The largest margin SoftMinimum gives up below the smallest constraint [m].
+inline constexpr double kSoftMinimumError = 0.0005;
+
 /// One grasp's placement problem (Eq. 1b, 1d, 1e) over a parametrised placing set, as a smooth
 /// nonlinear program that knows no solver (DESIGN §7):
 ///
@@ -150,6 +153,17 @@ class PlacementProblem {
 
   /// min_j c_j(θ) without t: ≥ 0 exactly when θ satisfies every constraint.
   double SmallestConstraint(const Eigen::VectorXd& theta) const;
+
+  /// All constraints as one, for solvers whose cost grows with their number (MMA, CCSAQ and
+  /// Ipopt solve a subproblem or a KKT system of that size per iteration): the
+  /// Kreisselmeier–Steinhauser soft minimum of c(x),
+  ///   s(x) = c_min − (1/ρ) ln Σ_j exp(−ρ (c_j − c_min)),   c_min − ln(m)/ρ ≤ s ≤ c_min,
+  /// with ρ = ln(m) / kSoftMinimumError, so s ≥ 0 implies every c_j ≥ 0 at the price of at most
+  /// kSoftMinimumError of margin. ∇s = Σ_j w_j ∇c_j with w_j = exp(−ρ (c_j − c_min)) / Σ_k w_k
+  /// (optional). `smallest` (optional) receives c_min. Without constraints: 0, a zero gradient
+  /// and c_min = +∞, as SmallestConstraint.
+  double SoftMinimum(const Eigen::VectorXd& x, Eigen::VectorXd* gradient = nullptr,
+                     double* smallest = nullptr) const;
 
   Eigen::Isometry3d ObjectPose(const Eigen::VectorXd& theta) const { return set_.Pose(theta); }
   Eigen::Isometry3d GripperPose(const Eigen::VectorXd& theta) const {

@@ -141,6 +141,40 @@ TEST(PlacementProblem, ConstraintJacobianOverTheCubicGridMatchesFiniteDifference
   }
 }
 
+// The soft minimum stays within kSoftMinimumError below the smallest constraint and never above
+// it, and its gradient is the derivative of its value.
+TEST(PlacementProblem, SoftMinimumBoundsTheSmallestConstraintWithItsGradient) {
+  Fixture f;
+  for (const auto& factors : FactorLists()) {
+    const PlacingSet set = PlacingSet::Parametrised(Translation(0, 0, 0.01), factors);
+    for (auto objective : {PlacementObjective::kFeasibility, PlacementObjective::kMaxMargin}) {
+      PlacementProblemOptions options;
+      options.objective = objective;
+      const PlacementProblem problem(set, f.X_WO0, f.X_WG0, f.checker, f.gripper,
+                                     f.environment.field(), options);
+      ASSERT_GT(problem.num_constraints(), 100);
+      for (double fraction : {0.0, 0.37, 1.0}) {
+        Eigen::VectorXd x = problem.InitialPoint(ThetaAt(set, fraction));
+        if (problem.epigraph()) x[problem.num_parameters()] = -0.01;
+        Eigen::VectorXd values, gradient;
+        problem.Constraints(x, &values);
+        double smallest = 0;
+        const double s = problem.SoftMinimum(x, &gradient, &smallest);
+        EXPECT_EQ(smallest, values.minCoeff());
+        EXPECT_LE(s, smallest);
+        EXPECT_GE(s, smallest - kSoftMinimumError - 1e-12);
+        const Eigen::MatrixXd numerical = test::NumericalJacobian(
+            [&](const Eigen::VectorXd& y) {
+              return Eigen::VectorXd::Constant(1, problem.SoftMinimum(y));
+            },
+            x);
+        EXPECT_TRUE(test::DerivativesMatch(gradient.transpose(), numerical, 1e-5))
+            << factors.size() << " factors, " << ToString(objective) << ", at " << fraction;
+      }
+    }
+  }
+}
+
 TEST(PlacementProblem, ConstraintsAreTheCheckersSampleBound) {
   Fixture f;
   const PlacingSet set = PlacingSet::Parametrised(Translation(0, 0, 0.01), FactorLists()[2]);
