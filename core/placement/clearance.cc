@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/sdf/grid_sdf.h"
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {

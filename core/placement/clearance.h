@@ -6,11 +6,12 @@
 
 #include "core/grasps/gripper.h"
 #include "core/grasps/sample_tree.h"
-#include "core/sdf/grid_sdf.h"
 #include "core/sdf/signed_distance_field.h"
 #include "core/util/enum_names.h"
 
 namespace placegrasp {
+
+class GridSdf;
 
 /// conservative: "clear" guarantees the exact clearance ≥ d_safe (bound C below).
 /// nominal: raw field values at the samples; faster decisions that may be wrong near thin

@@ -111,7 +111,8 @@ inline constexpr double kSoftMinimumError = 0.0005;
 /// (margin cap) can never bind and is left out. The C1 field is Lipschitz only up to its
 /// interpolation error, far below the default 1 cm; the verification sees every sample.
 ///
-/// Not thread-safe (it counts evaluations); use one problem per thread.
+/// Not thread-safe (it counts evaluations, gathers its points at first use and keeps a collision
+/// hint); use one problem per thread.
 class PlacementProblem {
  public:
   /// @pre `checker` and `gripper` outlive the problem; `gripper` was prepared by `checker`.

@@ -155,19 +155,26 @@ TEST(ClearanceChecker, FindsAnEnvironmentPartHiddenInsideThePalm) {
   EXPECT_EQ(ExactClearance({bolt}).Distance(gripper, 0.04, Eigen::Isometry3d::Identity()), 0.0);
 }
 
+// The primitive rack on a 3 mm grid, with the default gripper sampled at 4 mm.
+struct RackGrid {
+  std::vector<EnvironmentPart> parts = MugHangingTask().environment;
+  Environment environment{parts};
+  GripperModel gripper{GripperGeometry{}, 0.004};
+  std::shared_ptr<GridSdf> grid =
+      GridSdf::Build(environment.field(), test::AroundRack(parts), 0.003);
+  ClearanceChecker Checker(ClearanceMode mode) const {
+    return ClearanceChecker(grid, environment.representative_points(), gripper, mode, 0.005);
+  }
+};
+
 TEST(ClearanceChecker, ConservativeIsNeverLessCautiousThanNominal) {
-  const auto parts = MugHangingTask().environment;
-  const Environment environment(parts);
-  const GripperModel gripper(GripperGeometry{}, 0.004);
-  const auto grid = GridSdf::Build(environment.field(), test::AroundRack(parts), 0.003);
-  const ClearanceChecker conservative(grid, environment.representative_points(), gripper,
-                                      ClearanceMode::kConservative, 0.005);
-  const ClearanceChecker nominal(grid, environment.representative_points(), gripper,
-                                 ClearanceMode::kNominal, 0.005);
+  const RackGrid rack;
+  const ClearanceChecker conservative = rack.Checker(ClearanceMode::kConservative);
+  const ClearanceChecker nominal = rack.Checker(ClearanceMode::kNominal);
   std::mt19937 rng(24);
   const PreparedGripper prepared = conservative.Prepare(0.03);
   for (int i = 0; i < 2000; ++i) {
-    const Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(parts));
+    const Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(rack.parts));
     const double c = conservative.Clearance(prepared, X_WG), n = nominal.Clearance(prepared, X_WG);
     EXPECT_LE(c, n + 1e-12);
     EXPECT_EQ(conservative.IsClear(prepared, X_WG), c >= 0.005);
@@ -194,22 +201,19 @@ double BoundH(const ClearanceChecker& checker, const SampleTree& tree, int index
 
 // The pruned search (cutoffs passed down) returns bound H's exact value, not just a bound of it.
 TEST(ClearanceChecker, ClearanceIsBoundHExactly) {
-  const auto parts = MugHangingTask().environment;
-  const Environment environment(parts);
-  const GripperModel gripper(GripperGeometry{}, 0.004);
-  const auto grid = GridSdf::Build(environment.field(), test::AroundRack(parts), 0.003);
-  const ClearanceChecker checker(grid, environment.representative_points(), gripper,
-                                 ClearanceMode::kConservative, 0.005);
+  const RackGrid rack;
+  const ClearanceChecker checker = rack.Checker(ClearanceMode::kConservative);
+  const GripperModel& gripper = rack.gripper;
   std::mt19937 rng(32);
   std::uniform_real_distribution<double> width(gripper.min_opening(),
                                                gripper.geometry().max_opening);
   int compared = 0;
   for (int i = 0; i < 300; ++i) {
     const PreparedGripper prepared = checker.Prepare(width(rng));
-    const Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(parts));
+    const Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(rack.parts));
     if (checker.EnvironmentInside(prepared, X_WG)) continue;
-    const double sphere =
-        grid->LowerBound(X_WG * gripper.BoundingSphereCentre()) - gripper.BoundingSphereRadius();
+    const double sphere = rack.grid->LowerBound(X_WG * gripper.BoundingSphereCentre()) -
+                          gripper.BoundingSphereRadius();
     EXPECT_EQ(checker.Clearance(prepared, X_WG),
               std::max(sphere, BoundH(checker, prepared.tree, 0, X_WG)))
         << "pose " << i;
@@ -223,19 +227,17 @@ TEST(ClearanceChecker, ClearanceIsBoundHExactly) {
 // colliding poses' queries shrink (on these random sweeps about half the total goes); nominal
 // mode ignores hints.
 TEST(ClearanceChecker, ACollisionHintChangesTheWorkNotTheVerdict) {
-  const auto parts = MugHangingTask().environment;
-  const Environment environment(parts);
-  const GripperModel gripper(GripperGeometry{}, 0.004);
-  const auto grid = GridSdf::Build(environment.field(), test::AroundRack(parts), 0.003);
+  const RackGrid rack;
+  const GripperModel& gripper = rack.gripper;
   for (const ClearanceMode mode : {ClearanceMode::kConservative, ClearanceMode::kNominal}) {
-    const ClearanceChecker checker(grid, environment.representative_points(), gripper, mode, 0.005);
+    const ClearanceChecker checker = rack.Checker(mode);
     std::mt19937 rng(31);
     std::uniform_real_distribution<double> width(gripper.min_opening(),
                                                  gripper.geometry().max_opening);
     long plain_queries = 0, hinted_queries = 0, colliding = 0, poses = 0;
     for (int sweep = 0; sweep < 40; ++sweep) {
       const PreparedGripper prepared = checker.Prepare(width(rng));
-      Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(parts));
+      Eigen::Isometry3d X_WG = test::RandomPose(rng, test::AroundRack(rack.parts));
       const Eigen::Vector3d step = 0.002 * Eigen::Vector3d::Random().normalized();
       CollisionHint hint;
       for (int k = 0; k < 50; ++k, ++poses) {
