@@ -35,13 +35,6 @@ int SampleTree::Build(int begin, int end, int leaf_size) {
   return index;
 }
 
-SampleTree SampleTree::Moved(const Eigen::Isometry3d& motion) const {
-  SampleTree moved = *this;
-  for (Node& node : moved.nodes_) node.centre = motion * node.centre;
-  for (Eigen::Vector3d& p : moved.samples_) p = motion * p;
-  return moved;
-}
-
 namespace {
 
 // The smallest ball enclosing the balls (a, ra) and (b, rb).

@@ -24,9 +24,8 @@ class SampleTree {
   /// @param leaf_size at most this many samples in a leaf (≥ 1).
   SampleTree(std::vector<Eigen::Vector3d> samples, int leaf_size);
 
-  /// The same tree moved rigidly (centres and samples; a rigid motion keeps the radii).
-  SampleTree Moved(const Eigen::Isometry3d& motion) const;
-  /// A tree moved rigidly, as one part of a joined tree.
+  /// A tree moved rigidly (centres and samples; a rigid motion keeps the radii), as one part of
+  /// a joined tree.
   struct Part {
     const SampleTree* tree;
     Eigen::Isometry3d motion;

@@ -80,7 +80,7 @@ TEST(SampleTree, JoinAndTranslateKeepTheTreeWellFormed) {
   // A turn keeps every ball around its samples (a linkage's finger turns as it opens).
   const Eigen::Isometry3d turn(Eigen::Translation3d(0, 0.01, 0) *
                                Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
-  ExpectWellFormed(SampleTree(b, 4).Moved(turn), 4);
+  ExpectWellFormed(SampleTree::Join({{&tb, turn}}), 4);
 }
 
 // The checker's tree at a width holds exactly the gripper's samples at that width, so bound H
