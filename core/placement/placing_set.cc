@@ -131,21 +131,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> PlacingSet::Jacobian(const Eigen::Vecto
 }
 
 size_t PlacingSet::SampleCount(const std::vector<double>& steps) const {
-  if (!parametrised()) return poses_.size();
-  double count = 1;
-  const std::vector<double> s = ResolvedSteps(factors_, steps);
-  for (int i = 0; i < dimension(); ++i)
-    count *= static_cast<double>(factors_[i].Samples(s[i]).size());
-  if (count > kMaxPlacements) {
-    std::ostringstream m;
-    m << "the placing set sampled at steps [";
-    for (size_t i = 0; i < s.size(); ++i) m << (i ? ", " : "") << s[i];
-    m << "] has " << static_cast<long long>(count) << " placements, more than the cap of "
-      << static_cast<long long>(kMaxPlacements)
-      << "; use larger steps (--step-linear, --step-angle or the scene's `step:`)";
-    throw std::invalid_argument(m.str());
-  }
-  return static_cast<size_t>(count);
+  return parametrised() ? Grid(steps).size() : poses_.size();
 }
 
 std::vector<Placement> PlacingSet::Sample(const std::vector<double>& steps) const {
@@ -165,10 +151,22 @@ std::vector<Placement> PlacingSet::Sample(const std::vector<double>& steps) cons
 }
 
 ThetaGrid PlacingSet::Grid(const std::vector<double>& steps) const {
-  SampleCount(steps);  // refuses too many
   const std::vector<double> s = ResolvedSteps(factors_, steps);
   std::vector<std::vector<double>> axes;
-  for (int i = 0; i < dimension(); ++i) axes.push_back(factors_[i].Samples(s[i]));
+  double count = 1;
+  for (int i = 0; i < dimension(); ++i) {
+    axes.push_back(factors_[i].Samples(s[i]));
+    count *= static_cast<double>(axes.back().size());
+  }
+  if (count > kMaxPlacements) {
+    std::ostringstream m;
+    m << "the placing set sampled at steps [";
+    for (size_t i = 0; i < s.size(); ++i) m << (i ? ", " : "") << s[i];
+    m << "] has " << static_cast<long long>(count) << " placements, more than the cap of "
+      << static_cast<long long>(kMaxPlacements)
+      << "; use larger steps (--step-linear, --step-angle or the scene's `step:`)";
+    throw std::invalid_argument(m.str());
+  }
   return ThetaGrid(std::move(axes));
 }
 

@@ -59,8 +59,8 @@ class ThetaGrid {
 /// The task constraint x_f ∈ S_f (Eq. 1e): either parametrised,
 ///   X_WOf(θ) = M_k(θ_k) ⋯ M_1(θ_1) · N,
 /// or a discrete list of poses (e.g. predicted by a learned model).
-/// Most placements one sampling of a placing set may give (about 200 MB of poses): Sample() and
-/// SampleCount() refuse more, saying which steps to enlarge.
+/// Most placements one sampling of a placing set may give (about 200 MB of poses): Sample(),
+/// Grid() and SampleCount() refuse more, saying which steps to enlarge.
 inline constexpr double kMaxPlacements = 1e6;
 
 class PlacingSet {
@@ -90,7 +90,8 @@ class PlacingSet {
   std::vector<Placement> Sample(const std::vector<double>& steps = {}) const;
 
   /// The θ of Sample(steps), one at a time. @pre parametrised().
-  /// @throws as SampleCount does.
+  /// @throws std::invalid_argument for a wrong number of steps, a non-positive step, or more
+  /// than kMaxPlacements θ.
   ThetaGrid Grid(const std::vector<double>& steps = {}) const;
 
   /// Number of placements Sample(steps) returns, without building them.

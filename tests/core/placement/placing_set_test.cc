@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "core/geometry/pose.h"
@@ -112,6 +113,27 @@ TEST(ThetaGrid, WalksTheSamplesInTheirOrderAndRefusesAnEmptyFactor) {
   Eigen::VectorXd theta;
   EXPECT_FALSE(grid.Next(&theta)) << "a finished grid stays finished";
   EXPECT_THROW(ThetaGrid({{0.1, 0.2}, {}}), std::invalid_argument);
+}
+
+// Two factors of 2,001 samples each give 4,004,001 placements: Grid, Sample and SampleCount
+// refuse them alike, naming the steps to enlarge.
+TEST(PlacingSet, RefusesMorePlacementsThanTheCap) {
+  const PlacingSet set = PlacingSet::Parametrised(
+      Nominal(), {Linear(Eigen::Vector3d::UnitZ(), 0, 0.2, 0.01),
+                  Rotation(Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero(), -1, 1, 0.1)});
+  const std::vector<double> steps = {1e-4, 1e-3};
+  for (const auto& attempt : std::vector<std::function<void()>>{
+           [&] { set.Grid(steps); }, [&] { set.Sample(steps); }, [&] { set.SampleCount(steps); }}) {
+    try {
+      attempt();
+      ADD_FAILURE() << "4,004,001 placements were not refused";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("has 4004001 placements, more than the cap of 1000000"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(set.SampleCount({0.1, 1.0}), 9u);
 }
 
 TEST(PlacingSet, DiscreteSetsSampleAsTheyAre) {
