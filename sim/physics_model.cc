@@ -18,7 +18,7 @@ namespace placegrasp {
 namespace {
 
 constexpr const char* kModelFile = "placegrasp.xml";
-constexpr int kMaxContacts = 2000;  // see <size> below
+constexpr int kMaxContacts = 3000;  // see <size> below
 // Friction far harder than the normal direction (MuJoCo's impratio): with 10, soft friction let
 // 133 of 161 pinched scanned mugs turn 0.2 rad in the fingers while carried, with 100 two.
 constexpr double kImpRatio = 100;
@@ -213,9 +213,10 @@ PhysicsModel::PhysicsModel(const Scene& scene, const PhysicsSettings& settings)
       << "<default><geom solref=\"" << settings.contact_time
       << " 1\" solimp=\"0.95 0.99 0.001\"/></default>\n"
       // Room for kMaxContacts contacts of 4 rows on average (MuJoCo 2.2 also holds an njmax²
-      // matrix, 512 MB here); its default stack would be 1.4 GB, while a trial of the default
-      // task peaks at 16 k numbers. The scanned mug's thousands of box pieces settling on the
-      // rack's peg went over 1,000 contacts in 41 of 216 real hanging trials at 87da7aa.
+      // matrix, 1.15 GB here, and refuses to make the data at 3,500); its default stack would
+      // be 1.4 GB, while a trial of the default task peaks at 16 k numbers. The scanned mug's
+      // thousands of box pieces settling on the rack's peg went over 1,000 contacts in 41 of
+      // 216 real hanging trials at 87da7aa, and over 2,000 in 3 of 72 sensed ones at 07e6f9a.
       << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << 4 * kMaxContacts
       << "\" nstack=\"500000\"/>\n"
       << HandAssets(gripper) << "<worldbody>\n";
