@@ -285,8 +285,12 @@ TEST(PlacegraspCli, FilterRunsTheBranchAndBound) {
                 certificate == "undecided_below_resolution")
         << certificate;
     EXPECT_EQ(g["feasible"], certificate == "feasible") << g;
-    if (certificate == "infeasible_certified") EXPECT_FALSE(discrete["grasps"][i]["feasible"]);
-    if (g["feasible"]) EXPECT_EQ(g["witness"]["placement_index"], -1);
+    if (certificate == "infeasible_certified") {
+      EXPECT_FALSE(discrete["grasps"][i]["feasible"]);
+    }
+    if (g["feasible"]) {
+      EXPECT_EQ(g["witness"]["placement_index"], -1);
+    }
   }
   EXPECT_GT(certificates["feasible"], 0);
   EXPECT_GT(certificates["infeasible_certified"], 0);
