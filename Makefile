@@ -18,7 +18,7 @@ python: DEPS_OPTION = --python
 python: TESTS = OFF
 
 .PHONY: deps configure build python demo test sanitize clean format experiment-solvers \
-	experiment-paper experiment-trials experiment-sensing bench fuzz
+	experiment-paper experiment-trials experiment-sensing paper bench fuzz
 
 deps:
 	@scripts/install-deps $(DEPS_OPTION)
@@ -96,28 +96,32 @@ experiment-sensing: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/sensing.yaml \
 	  --out notebooks_data/sensing --commit $$(git rev-parse --short HEAD) --jobs $(EXPERIMENT_JOBS)
 
-# The paper's tables and the d_safe x step sweep (notebooks_data/paper_tables, notebooks_data/sweeps),
-# then the LaTeX tables and figures of paper/. Every experiment runs as shards and resumes a
-# killed run; after a new commit, remove the old shards/ folder, as the refusal says.
+# The geometric tables and the d_safe x step sweep (notebooks_data/paper_tables,
+# notebooks_data/sweeps), judged by the exact clearance check rather than by trials. Every
+# experiment runs as shards and resumes a killed run; after a new commit, remove the old shards/
+# folder, as the refusal says.
 experiment-paper: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/paper.yaml \
 	  --out notebooks_data/paper_tables --commit $$(git rev-parse --short HEAD) \
 	  --jobs $(EXPERIMENT_JOBS)
 	$(BUILD_DIR)/cli/placegrasp sweep experiments/configs/paper.yaml \
 	  --out notebooks_data/sweeps --commit $$(git rev-parse --short HEAD) --jobs $(EXPERIMENT_JOBS)
-	/usr/bin/python3 paper/make_paper.py
 
-# The paper's protocol on physics trials (notebooks_data/paper_trials; README "The paper's
+# The paper's protocol on physics trials (notebooks_data/paper_trials_full; README "The paper's
 # protocol on trials"): 360 shards, 2 (procedural) to 10 (real meshes) core-minutes each, so
 # about 21 hours; it resumes.
 # TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml runs the 30-shard pilot; TRIALS_OUT
 # names the output folder (solver_trials.yaml goes to notebooks_data/solver_trials).
 TRIALS_CONFIG ?= experiments/configs/paper_trials.yaml
-TRIALS_OUT ?= notebooks_data/paper_trials
+TRIALS_OUT ?= notebooks_data/paper_trials_full
 experiment-trials: build
 	$(BUILD_DIR)/cli/placegrasp experiment $(TRIALS_CONFIG) \
 	  --out $(TRIALS_OUT) --commit $$(git rev-parse --short HEAD) \
 	  --jobs $(EXPERIMENT_JOBS)
+
+# paper/'s LaTeX tables and figures from the trial tables (the full run's, else the pilots').
+paper:
+	/usr/bin/python3 paper/make_paper.py
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')

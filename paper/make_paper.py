@@ -1,15 +1,29 @@
 #!/usr/bin/python3
-"""Draws paper/'s LaTeX tables and figures from the measured CSVs.
+"""Draws paper/'s LaTeX tables and figures from the measured trial tables.
 
-Reads notebooks_data/paper_tables/{success,recall,ablation}.csv and, when present,
-notebooks_data/sweeps/sweep.csv (written by `make experiment-paper`), and writes
-paper/tables/*_{procedural,real}.tex (each measured figure beside the paper's) and
-paper/figures/*.pdf.
-Run from the repository root: /usr/bin/python3 paper/make_paper.py
+Reads the paper's protocol on physics trials (README "The paper's protocol on trials"):
+success.csv, recall.csv, ablation.csv, in_hand_noise.csv, quality.csv and manifest.json of
+each results folder, and success.csv / recall.csv of the solvers judged by trials. Writes
+paper/tables/*.tex (every rate with its 95 % interval, the paper's robot figures beside it),
+paper/tables/provenance.tex (the commit and config of every input) and paper/figures/*.pdf
+(and .png for the READMEs).
+
+    /usr/bin/python3 paper/make_paper.py [--trials DIR ...] [--solvers DIR] [--out DIR | --check]
+
+`--check` writes the tables to a temporary folder and fails unless they equal paper/tables (the
+committed tables are the committed results'); `--out` writes DIR/tables and DIR/figures.
+
+The default inputs are notebooks_data/paper_trials_full when its tables are there, else the
+two pilots (notebooks_data/paper_trials and notebooks_data/paper_trials_real), and
+notebooks_data/solver_trials. Run from anywhere; paths are relative to the repository.
 """
+import argparse
 import csv
+import filecmp
+import json
 import os
 import sys
+import tempfile
 
 import matplotlib
 
@@ -17,20 +31,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-TABLES = os.path.join(ROOT, "notebooks_data", "paper_tables")
-SWEEPS = os.path.join(ROOT, "notebooks_data", "sweeps")
-OUT_TABLES = os.path.join(ROOT, "paper", "tables")
-OUT_FIGURES = os.path.join(ROOT, "paper", "figures")
+DATA = os.path.join(ROOT, "notebooks_data")
+PAPER = os.path.join(ROOT, "paper")
 
 TASKS = ["mug-hanging", "mug-placing", "connector-insertion"]
 TASK_TITLES = {"mug-hanging": "Hanging", "mug-placing": "Placing",
                "connector-insertion": "Insertion"}
-# The paper's Tables I-III (robot experiments), as counts.
-PAPER_SUCCESS = {"vanilla": ["52/60", "40/60", "16/58"], "sodg": ["47/60", "43/60", "16/58"],
-                 "ours": ["58/60", "59/60", "57/58"]}
-PAPER_RECALL = {"sodg": ["22/52", "14/40", "15/16"], "ours": ["52/52", "39/40", "16/16"]}
-PAPER_ABLATION = {"mug-hanging": {"L": "57/60", "R": "58/60", "LxR": "58/60", "demo": "53/60"},
-                  "mug-placing": {"L": "14/60", "R": "18/60", "LxR": "59/60", "demo": "57/60"}}
+METHOD_TITLES = {"vanilla": "Vanilla", "sodg": "SODG rules (stand-in)",
+                 "discrete": "Ours, discrete", "hybrid": "Ours, hybrid"}
+SET_TITLES = {"L": "$L$", "R": "$R$", "LxR": "$L \\times R$", "ndf": "ndf (R-NDF stand-in)"}
 
 
 def read(path):
@@ -38,198 +47,285 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+def default_trials():
+    full = os.path.join(DATA, "paper_trials_full")
+    if os.path.exists(os.path.join(full, "success.csv")):
+        return [full]
+    return [os.path.join(DATA, "paper_trials"), os.path.join(DATA, "paper_trials_real")]
+
+
 def method_title(method):
-    if method == "vanilla":
-        return "Vanilla"
-    if method == "sodg":
-        return "SODG rules (stand-in)"
+    if method in METHOD_TITLES:
+        return METHOD_TITLES[method]
     return "Ours, " + method
 
 
-def paper_key(method):
-    return method if method in ("vanilla", "sodg") else "ours"
+def rate_cell(row, hits, total, low="ci_low", high="ci_high", value="success_rate"):
+    """'0.97 [0.92, 1.00] (35/36)', or '--' when nothing was executed."""
+    if int(row[total]) == 0:
+        return "--"
+    return f"{float(row[value]):.2f} [{float(row[low]):.2f}, {float(row[high]):.2f}] " \
+           f"({row[hits]}/{row[total]})"
 
 
-def count(hits, total):
-    return f"{hits}/{total}"
+def tex(text):
+    return text.replace("_", "\\_").replace("%", "\\%")
+
+
+class Output:
+    """Where the tables and figures go: OUT/tables and OUT/figures."""
+    tables = os.path.join(PAPER, "tables")
+    figures = os.path.join(PAPER, "figures")
+
+
+def write(name, text):
+    os.makedirs(Output.tables, exist_ok=True)
+    with open(os.path.join(Output.tables, name), "w") as f:
+        f.write(text)
 
 
 def save(fig, name):
     """Saves the figure as PDF (for report.tex) and PNG (for the READMEs)."""
+    os.makedirs(Output.figures, exist_ok=True)
     for ext in ("pdf", "png"):
-        fig.savefig(os.path.join(OUT_FIGURES, f"{name}.{ext}"), dpi=120)
+        fig.savefig(os.path.join(Output.figures, f"{name}.{ext}"), dpi=120)
     plt.close(fig)
 
 
-def write(name, text):
-    os.makedirs(OUT_TABLES, exist_ok=True)
-    with open(os.path.join(OUT_TABLES, name), "w") as f:
-        f.write(text)
+def tabular(columns, header, body):
+    """A booktabs tabular: a label column, then `columns` right-aligned ones."""
+    return "\n".join(["\\begin{tabular}{l" + "r" * columns + "}", "\\toprule", header,
+                      "\\midrule"] + body + ["\\bottomrule", "\\end{tabular}", ""])
 
 
-def table_success(rows, suffix):
-    by = {(r["task"], r["method"]): r for r in rows}
-    methods = list(dict.fromkeys(r["method"] for r in rows))
-    lines = ["\\begin{tabular}{l" + "rr" * len(TASKS) + "}", "\\toprule",
-             "Method & " + " & ".join(f"\\multicolumn{{2}}{{c}}{{{TASK_TITLES[t]}}}"
-                                      for t in TASKS) + " \\\\",
-             " & " + " & ".join(["measured & paper"] * len(TASKS)) + " \\\\", "\\midrule"]
-    for m in methods:
-        cells = []
-        for i, t in enumerate(TASKS):
-            r = by.get((t, m))
-            cells.append(count(r["successes"], r["executed"]) if r else "--")
-            paper = PAPER_SUCCESS.get(paper_key(m))
-            cells.append(paper[i] if paper and (m in ("vanilla", "sodg", "discrete")) else "")
-        lines.append(method_title(m) + " & " + " & ".join(cells) + " \\\\")
-    lines += ["\\bottomrule", "\\end{tabular}", ""]
-    write(f"table1_success_{suffix}.tex", "\n".join(lines))
-
-    noise = ["\\begin{tabular}{l" + "r" * len(TASKS) + "}", "\\toprule",
-             "Method & " + " & ".join(TASK_TITLES[t] for t in TASKS) + " \\\\", "\\midrule"]
-    for m in methods:
-        cells = []
-        for t in TASKS:
-            r = by.get((t, m))
-            cells.append(count(r["noise_successes"], r["noise_draws"]) if r else "--")
-        noise.append(method_title(m) + " & " + " & ".join(cells) + " \\\\")
-    noise += ["\\bottomrule", "\\end{tabular}", ""]
-    write(f"table1b_noise_{suffix}.tex", "\n".join(noise))
+def tasks_of(rows):
+    return [t for t in TASKS if any(r["task"] == t for r in rows)]
 
 
-def table_recall(rows, suffix):
-    by = {(r["task"], r["method"]): r for r in rows}
-    methods = [m for m in dict.fromkeys(r["method"] for r in rows) if m != "vanilla"]
-    lines = ["\\begin{tabular}{l" + "rrr" * len(TASKS) + "}", "\\toprule",
-             "Method & " + " & ".join(f"\\multicolumn{{3}}{{c}}{{{TASK_TITLES[t]}}}"
-                                      for t in TASKS) + " \\\\",
-             " & " + " & ".join(["of Vanilla's & paper & of all"] * len(TASKS)) + " \\\\",
-             "\\midrule"]
-    for m in methods:
-        cells = []
-        for i, t in enumerate(TASKS):
-            r = by.get((t, m))
-            cells.append(count(r["recall_vanilla_hits"], r["vanilla_successful"]) if r else "--")
-            paper = PAPER_RECALL.get(paper_key(m))
-            cells.append(paper[i] if paper and m in ("sodg", "discrete") else "")
-            cells.append(count(r["recall_all_hits"], r["all_successful"]) if r else "--")
-        lines.append(method_title(m) + " & " + " & ".join(cells) + " \\\\")
-    lines += ["\\bottomrule", "\\end{tabular}", ""]
-    write(f"table2_recall_{suffix}.tex", "\n".join(lines))
+def table_success(rows, meshes):
+    """Table I: task success per perception and method, the paper's counts last."""
+    tasks = tasks_of(rows)
+    by = {(r["task"], r["perception"], r["method"]): r for r in rows}
+    body = []
+    for perception in dict.fromkeys(r["perception"] for r in rows):
+        body.append(f"\\multicolumn{{{len(tasks) + 1}}}{{l}}{{\\emph{{{tex(perception)}}}}} \\\\")
+        for method in dict.fromkeys(r["method"] for r in rows if r["perception"] == perception):
+            cells = [rate_cell(by[(t, perception, method)], "successes", "executed")
+                     if (t, perception, method) in by else "--" for t in tasks]
+            body.append(tex(method_title(method)) + " & " + " & ".join(cells) + " \\\\")
+    papers = {}
+    for r in rows:
+        papers.setdefault(r["task"], {}).setdefault(r["method"], r["paper"])
+    body.append("\\midrule")
+    for method, title in (("vanilla", "Vanilla"), ("sodg", "SODG"), ("discrete", "Ours")):
+        body.append(f"paper's robot, {title} & " +
+                    " & ".join(papers.get(t, {}).get(method, "") for t in tasks) + " \\\\")
+    header = "Method & " + " & ".join(TASK_TITLES[t] for t in tasks) + " \\\\"
+    write(f"table1_success_{meshes}.tex", tabular(len(tasks), header, body))
 
 
-def table_ablation(rows, suffix):
-    sets = list(dict.fromkeys(r["placing_set"] for r in rows))
-    tasks = list(dict.fromkeys(r["task"] for r in rows))
-    by = {(r["task"], r["placing_set"]): r for r in rows}
-    names = {"L": "$L$", "R": "$R$", "LxR": "$L \\times R$", "demo": "demo (R-NDF stand-in)"}
-    lines = ["\\begin{tabular}{l" + "rr" * len(tasks) + "}", "\\toprule",
-             "$S_f$ & " + " & ".join(f"\\multicolumn{{2}}{{c}}{{{TASK_TITLES[t]}}}"
-                                     for t in tasks) + " \\\\",
-             " & " + " & ".join(["measured & paper"] * len(tasks)) + " \\\\", "\\midrule"]
-    for s in sets:
-        cells = []
-        for t in tasks:
-            r = by[(t, s)]
-            cells.append(count(r["successes"], r["executed"]))
-            cells.append(PAPER_ABLATION.get(t, {}).get(s, ""))
-        lines.append(names.get(s, s) + " & " + " & ".join(cells) + " \\\\")
-    lines += ["\\bottomrule", "\\end{tabular}", ""]
-    write(f"table3_ablation_{suffix}.tex", "\n".join(lines))
+def table_recall(rows, meshes):
+    """Table II: recall over Vanilla's achievable executed grasps (the paper's definition) and
+    over every achievable candidate."""
+    tasks = tasks_of(rows)
+    by = {(r["task"], r["perception"], r["method"]): r for r in rows}
+    body = []
+    for perception in dict.fromkeys(r["perception"] for r in rows):
+        body.append(f"\\multicolumn{{{2 * len(tasks) + 1}}}{{l}}"
+                    f"{{\\emph{{{tex(perception)}}}}} \\\\")
+        for method in dict.fromkeys(r["method"] for r in rows
+                                    if r["perception"] == perception and r["method"] != "vanilla"):
+            cells = []
+            for t in tasks:
+                r = by.get((t, perception, method))
+                cells.append(rate_cell(r, "recall_vanilla_hits", "vanilla_achievable",
+                                       "recall_vanilla_low", "recall_vanilla_high",
+                                       "recall_vanilla") if r else "--")
+                cells.append(rate_cell(r, "recall_all_hits", "achievable", "recall_all_low",
+                                       "recall_all_high", "recall_all") if r else "--")
+            body.append(tex(method_title(method)) + " & " + " & ".join(cells) + " \\\\")
+    papers = {}
+    for r in rows:
+        if r["paper"]:
+            papers.setdefault(r["task"], {}).setdefault(r["method"], r["paper"])
+    body.append("\\midrule")
+    for method, title in (("sodg", "SODG"), ("discrete", "Ours")):
+        body.append(f"paper's robot, {title} & " +
+                    " & ".join(f"{papers.get(t, {}).get(method, '')} & " for t in tasks) +
+                    " \\\\")
+    header = ("Method & " + " & ".join(f"\\multicolumn{{2}}{{c}}{{{TASK_TITLES[t]}}}"
+                                       for t in tasks) + " \\\\\n" +
+              " & " + " & ".join(["of Vanilla's & of all"] * len(tasks)) + " \\\\")
+    write(f"table2_recall_{meshes}.tex", tabular(2 * len(tasks), header, body))
 
 
-def rate(hits, total):
-    return float(hits) / float(total) if float(total) > 0 else float("nan")
+def table_ablation(rows, meshes):
+    """Table III: the discrete search on each placing set, success and recall over all."""
+    tasks = tasks_of(rows)
+    by = {(r["task"], r["perception"], r["placing_set"]): r for r in rows}
+    body = []
+    for perception in dict.fromkeys(r["perception"] for r in rows):
+        body.append(f"\\multicolumn{{{3 * len(tasks) + 1}}}{{l}}"
+                    f"{{\\emph{{{tex(perception)}}}}} \\\\")
+        for s in dict.fromkeys(r["placing_set"] for r in rows if r["perception"] == perception):
+            cells = []
+            for t in tasks:
+                r = by.get((t, perception, s))
+                cells += [rate_cell(r, "successes", "executed") if r else "--",
+                          rate_cell(r, "recall_all_hits", "achievable", "recall_all_low",
+                                    "recall_all_high", "recall_all") if r else "--",
+                          r["paper"] if r else ""]
+            body.append(SET_TITLES.get(s, tex(s)) + " & " + " & ".join(cells) + " \\\\")
+    header = ("$S_f$ & " + " & ".join(f"\\multicolumn{{3}}{{c}}{{{TASK_TITLES[t]}}}"
+                                      for t in tasks) + " \\\\\n" +
+              " & " + " & ".join(["success & recall & paper"] * len(tasks)) + " \\\\")
+    write(f"table3_ablation_{meshes}.tex", tabular(3 * len(tasks), header, body))
 
 
-def figures_sweep(rows):
-    os.makedirs(OUT_FIGURES, exist_ok=True)
-    rows = [r for r in rows if r["meshes"] == "procedural"]
-    methods = list(dict.fromkeys(r["method"] for r in rows))
-    for varied, fixed_key, fixed_value, xlabel, name in [
-            ("d_safe", "step_scale", 1.0, "$d_{safe}$ [mm]", "sweep_d_safe"),
-            ("step_scale", "d_safe", 0.005, "set step (multiple of the default)",
-             "sweep_step")]:
-        fig, axes = plt.subplots(2, len(TASKS), figsize=(11, 5.5), sharex=True, sharey=True)
-        for j, t in enumerate(TASKS):
-            for m in methods:
-                sel = sorted((r for r in rows if r["task"] == t and r["method"] == m
-                              and abs(float(r[fixed_key]) - fixed_value) < 1e-12),
-                             key=lambda r: float(r[varied]))
-                if not sel:
-                    continue
-                x = [float(r[varied]) * (1000 if varied == "d_safe" else 1) for r in sel]
-                axes[0][j].plot(x, [rate(r["successes"], r["executed"]) for r in sel], "o-",
-                                label=m)
-                axes[1][j].plot(x, [rate(r["recall_all_hits"], r["all_successful"]) for r in sel],
-                                "o-", label=m)
-            axes[0][j].set_title(TASK_TITLES[t])
-            axes[1][j].set_xlabel(xlabel)
-        axes[0][0].set_ylabel("task success")
-        axes[1][0].set_ylabel("recall over all candidates")
-        if axes[0][0].get_legend_handles_labels()[0]:
-            axes[0][0].legend()
-        for ax in axes.flat:
-            ax.set_ylim(-0.05, 1.05)
-            ax.grid(alpha=0.3)
-        fig.tight_layout()
-        save(fig, name)
+def table_in_hand(rows, meshes):
+    """Success against the in-hand error σ of x0 (the true environment)."""
+    sigmas = list(dict.fromkeys(r["sigma_translation"] for r in rows))
+    by = {(r["task"], r["sigma_translation"], r["method"]): r for r in rows}
+    body = []
+    for t in tasks_of(rows):
+        body.append(f"\\multicolumn{{{len(sigmas) + 1}}}{{l}}{{\\emph{{{TASK_TITLES[t]}}}}} \\\\")
+        for method in dict.fromkeys(r["method"] for r in rows if r["task"] == t):
+            cells = [rate_cell(by[(t, s, method)], "successes", "executed")
+                     if (t, s, method) in by else "--" for s in sigmas]
+            body.append(tex(method_title(method)) + " & " + " & ".join(cells) + " \\\\")
+    header = "Method & " + " & ".join(f"$\\sigma$ = {1000 * float(s):g}\\,mm"
+                                      for s in sigmas) + " \\\\"
+    write(f"table4_in_hand_{meshes}.tex", tabular(len(sigmas), header, body))
 
 
-def method_seconds(timings):
-    """Each (task, meshes, method)'s seconds over its scenarios, from timings.csv."""
-    total = {}
-    for r in timings:
-        key = (r["task"], r["meshes"], r["stage"])
-        total[key] = total.get(key, 0.0) + float(r["seconds"])
-    return total
-
-
-def figure_solver_time(rows, seconds, suffix):
-    os.makedirs(OUT_FIGURES, exist_ok=True)
-    fig, axes = plt.subplots(1, len(TASKS), figsize=(11, 3.6), sharey=True)
+def figure_quality(rows):
+    """The quality–success relation: the share of candidates achievable per quality bin."""
+    fig, axes = plt.subplots(1, len(TASKS), figsize=(11, 3.4), sharey=True)
     for j, t in enumerate(TASKS):
-        for r in rows:
-            if r["task"] != t or r["method"] in ("vanilla", "sodg"):
-                continue
-            spent = seconds[(r["task"], r["meshes"], r["method"])]
-            axes[j].scatter(spent, rate(r["successes"], r["executed"]))
-            axes[j].annotate(r["method"], (spent, rate(r["successes"], r["executed"])),
-                             fontsize=7)
-        axes[j].set_xscale("log")
+        for meshes in dict.fromkeys(r["meshes"] for r in rows):
+            sel = [r for r in rows if r["task"] == t and r["meshes"] == meshes
+                   and int(r["candidates"]) > 0]
+            x = [(float(r["quality_low"]) + float(r["quality_high"])) / 2 for r in sel]
+            y = [int(r["achievable"]) / int(r["candidates"]) for r in sel]
+            axes[j].plot(x, y, "o-", label=meshes)
         axes[j].set_title(TASK_TITLES[t])
-        axes[j].set_xlabel("time over the 5 scenarios [s]")
+        axes[j].set_xlabel("grasp quality (bin centre)")
+        axes[j].set_xlim(0, 1)
         axes[j].grid(alpha=0.3)
-    axes[0].set_ylabel("task success")
+    axes[0].set_ylabel("share achievable")
+    axes[0].set_ylim(-0.05, 1.05)
+    axes[0].legend()
     fig.tight_layout()
-    save(fig, f"solver_time_vs_success_{suffix}")
+    save(fig, "quality_vs_achievable")
+
+
+def figure_solvers(success, recall):
+    """Success and recall over every achievable candidate against each method's decision time
+    per grasp: the solvers judged by trials at equal time."""
+    recall_of = {(r["task"], r["perception"], r["method"]): r for r in recall}
+    methods = [m for m in dict.fromkeys(r["method"] for r in success)
+               if m not in ("vanilla", "sodg")]
+    markers = "osD^vP*Xh<>"
+    fig, axes = plt.subplots(2, len(TASKS), figsize=(11, 6.2), sharey=True)
+    for j, t in enumerate(TASKS):
+        for r in success:
+            if r["task"] != t or r["method"] not in methods:
+                continue
+            k = methods.index(r["method"])
+            style = dict(color=f"C{k % 10}", marker=markers[k % len(markers)], linestyle="")
+            seconds = 1000 * float(r["seconds_per_grasp"])
+            axes[0][j].plot(seconds, float(r["success_rate"]), label=r["method"], **style)
+            rr = recall_of.get((t, r["perception"], r["method"]))
+            if rr:
+                axes[1][j].plot(seconds, float(rr["recall_all"]), **style)
+        axes[0][j].set_title(TASK_TITLES[t])
+        axes[1][j].set_xlabel("decision time per grasp [ms]")
+        for row in (0, 1):
+            axes[row][j].set_xscale("log")
+            axes[row][j].grid(alpha=0.3)
+    axes[0][0].set_ylabel("task success")
+    axes[1][0].set_ylabel("recall over all achievable")
+    axes[0][0].set_ylim(-0.05, 1.05)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 5), fontsize=8)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    save(fig, "solvers_vs_time")
+
+
+def provenance(sources):
+    lines = ["% Written by paper/make_paper.py: where every table and figure comes from.",
+             "\\begin{itemize}"]
+    for label, folder in sources:
+        with open(os.path.join(folder, "manifest.json")) as f:
+            manifest = json.load(f)
+        lines.append(f"\\item {label}: \\texttt{{{tex(os.path.relpath(folder, ROOT))}}}, "
+                     f"config \\texttt{{{tex(manifest.get('config', '?'))}}}, commit "
+                     f"\\texttt{{{manifest.get('commit', '?')}}}, "
+                     f"{manifest.get('date', '?')[:10]}.")
+    lines += ["\\end{itemize}", ""]
+    write("provenance.tex", "\n".join(lines))
 
 
 def main():
-    if not os.path.exists(os.path.join(TABLES, "success.csv")):
-        sys.exit(f"make_paper.py: {TABLES}/success.csv is missing; run `make experiment-paper`")
-    success = read(os.path.join(TABLES, "success.csv"))
-    recall = read(os.path.join(TABLES, "recall.csv"))
-    ablation = read(os.path.join(TABLES, "ablation.csv"))
-    timings = os.path.join(TABLES, "timings.csv")
-    seconds = method_seconds(read(timings)) if os.path.exists(timings) else None
-    if seconds is None:
-        print(f"make_paper.py: no {timings}; the solver-time figures are not drawn")
-    for meshes in dict.fromkeys(r["meshes"] for r in success):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--trials", nargs="+", default=None,
+                        help="paper_trials results folders (default: the full run, else the "
+                             "two pilots)")
+    parser.add_argument("--solvers", default=os.path.join(DATA, "solver_trials"),
+                        help="solver_trials results folder")
+    output = parser.add_mutually_exclusive_group()
+    output.add_argument("--out", default=PAPER, help="folder of tables/ and figures/")
+    output.add_argument("--check", action="store_true",
+                        help="fail unless paper/tables is what the inputs give")
+    args = parser.parse_args()
+    if args.check:
+        with tempfile.TemporaryDirectory() as scratch:
+            Output.tables = os.path.join(scratch, "tables")
+            Output.figures = os.path.join(scratch, "figures")
+            make(args)
+            names = sorted(os.listdir(Output.tables))
+            committed = os.path.join(PAPER, "tables")
+            _, differ, missing = filecmp.cmpfiles(Output.tables, committed, names, shallow=False)
+            extra = sorted(set(os.listdir(committed)) - set(names))
+            if differ or missing or extra:
+                sys.exit("make_paper.py: paper/tables is not what the results give (differ: "
+                         f"{differ + missing}, extra: {extra}); run /usr/bin/python3 "
+                         "paper/make_paper.py and commit paper/")
+        print("paper/tables is what the results give")
+        return
+    Output.tables = os.path.join(args.out, "tables")
+    Output.figures = os.path.join(args.out, "figures")
+    make(args)
+
+
+def make(args):
+    folders = args.trials or default_trials()
+    for folder in folders + [args.solvers]:
+        if not os.path.exists(os.path.join(folder, "success.csv")):
+            sys.exit(f"make_paper.py: {folder}/success.csv is missing; run the experiment "
+                     "(README \"The paper's protocol on trials\") or name another folder")
+    tables = {name: [] for name in ("success", "recall", "ablation", "in_hand_noise", "quality")}
+    for folder in folders:
+        for name, rows in tables.items():
+            path = os.path.join(folder, f"{name}.csv")
+            if os.path.exists(path):
+                rows += read(path)
+    for meshes in dict.fromkeys(r["meshes"] for r in tables["success"]):
         def only(rows):
             return [r for r in rows if r["meshes"] == meshes]
-        table_success(only(success), meshes)
-        table_recall(only(recall), meshes)
-        if only(ablation):
-            table_ablation(only(ablation), meshes)
-        if seconds is not None:
-            figure_solver_time(only(success), seconds, meshes)
-    sweep = os.path.join(SWEEPS, "sweep.csv")
-    if os.path.exists(sweep):
-        figures_sweep(read(sweep))
-    else:
-        print(f"make_paper.py: no {sweep}; the sweep figures are not drawn")
-    print(f"wrote {OUT_TABLES} and {OUT_FIGURES}")
+        table_success(only(tables["success"]), meshes)
+        table_recall(only(tables["recall"]), meshes)
+        if only(tables["ablation"]):
+            table_ablation(only(tables["ablation"]), meshes)
+        if only(tables["in_hand_noise"]):
+            table_in_hand(only(tables["in_hand_noise"]), meshes)
+    if tables["quality"]:
+        figure_quality(tables["quality"])
+    figure_solvers(read(os.path.join(args.solvers, "success.csv")),
+                   read(os.path.join(args.solvers, "recall.csv")))
+    provenance([("trials", f) for f in folders] + [("solvers by trials", args.solvers)])
+    print(f"wrote {Output.tables} and {Output.figures} from " +
+          ", ".join(os.path.relpath(f, ROOT) for f in folders + [args.solvers]))
 
 
 if __name__ == "__main__":

@@ -55,6 +55,13 @@ add_test(NAME experiments.shards COMMAND ${Python3_EXECUTABLE} -m pytest -q -p n
   ${PROJECT_SOURCE_DIR}/tests/experiments/test_shards.py)
 set_tests_properties(cli.malformed_inputs cli.interrupts experiments.shards PROPERTIES ENVIRONMENT
   "${python_environment}")
+# paper/: the script on hand-made tables, and the committed tables against the committed results.
+add_test(NAME paper.make_paper COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+  ${PROJECT_SOURCE_DIR}/tests/experiments/test_make_paper.py)
+add_test(NAME paper.tables_match_results COMMAND ${Python3_EXECUTABLE}
+  ${PROJECT_SOURCE_DIR}/paper/make_paper.py --check)
+set_tests_properties(paper.make_paper paper.tables_match_results PROPERTIES ENVIRONMENT
+  "PYTHONDONTWRITEBYTECODE=1")
 add_test(NAME notebooks.demo_analysis COMMAND ${Python3_EXECUTABLE}
   ${PROJECT_SOURCE_DIR}/notebooks_data/demo_analysis.py)
 add_test(NAME notebooks.notebook_matches_script COMMAND ${Python3_EXECUTABLE}
