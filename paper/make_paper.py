@@ -98,6 +98,11 @@ def tabular(columns, header, body):
                       "\\midrule"] + body + ["\\bottomrule", "\\end{tabular}", ""])
 
 
+def heading(text, columns):
+    """A row naming the group of rows below it, across the label and `columns` columns."""
+    return f"\\multicolumn{{{columns + 1}}}{{l}}{{\\emph{{{tex(text)}}}}} \\\\"
+
+
 def tasks_of(rows):
     return [t for t in TASKS if any(r["task"] == t for r in rows)]
 
@@ -108,7 +113,7 @@ def table_success(rows, meshes):
     by = {(r["task"], r["perception"], r["method"]): r for r in rows}
     body = []
     for perception in dict.fromkeys(r["perception"] for r in rows):
-        body.append(f"\\multicolumn{{{len(tasks) + 1}}}{{l}}{{\\emph{{{tex(perception)}}}}} \\\\")
+        body.append(heading(perception, len(tasks)))
         for method in dict.fromkeys(r["method"] for r in rows if r["perception"] == perception):
             cells = [rate_cell(by[(t, perception, method)], "successes", "executed")
                      if (t, perception, method) in by else "--" for t in tasks]
@@ -131,8 +136,7 @@ def table_recall(rows, meshes):
     by = {(r["task"], r["perception"], r["method"]): r for r in rows}
     body = []
     for perception in dict.fromkeys(r["perception"] for r in rows):
-        body.append(f"\\multicolumn{{{2 * len(tasks) + 1}}}{{l}}"
-                    f"{{\\emph{{{tex(perception)}}}}} \\\\")
+        body.append(heading(perception, 2 * len(tasks)))
         for method in dict.fromkeys(r["method"] for r in rows
                                     if r["perception"] == perception and r["method"] != "vanilla"):
             cells = []
@@ -165,8 +169,7 @@ def table_ablation(rows, meshes):
     by = {(r["task"], r["perception"], r["placing_set"]): r for r in rows}
     body = []
     for perception in dict.fromkeys(r["perception"] for r in rows):
-        body.append(f"\\multicolumn{{{3 * len(tasks) + 1}}}{{l}}"
-                    f"{{\\emph{{{tex(perception)}}}}} \\\\")
+        body.append(heading(perception, 3 * len(tasks)))
         for s in dict.fromkeys(r["placing_set"] for r in rows if r["perception"] == perception):
             cells = []
             for t in tasks:
@@ -188,7 +191,7 @@ def table_in_hand(rows, meshes):
     by = {(r["task"], r["sigma_translation"], r["method"]): r for r in rows}
     body = []
     for t in tasks_of(rows):
-        body.append(f"\\multicolumn{{{len(sigmas) + 1}}}{{l}}{{\\emph{{{TASK_TITLES[t]}}}}} \\\\")
+        body.append(heading(TASK_TITLES[t], len(sigmas)))
         for method in dict.fromkeys(r["method"] for r in rows if r["task"] == t):
             cells = [rate_cell(by[(t, s, method)], "successes", "executed")
                      if (t, s, method) in by else "--" for s in sigmas]
