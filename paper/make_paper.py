@@ -88,7 +88,9 @@ def save(fig, name):
     """Saves the figure as PDF (for report.tex) and PNG (for the READMEs)."""
     os.makedirs(Output.figures, exist_ok=True)
     for ext in ("pdf", "png"):
-        fig.savefig(os.path.join(Output.figures, f"{name}.{ext}"), dpi=120)
+        # No creation date, so that the same results give the same files.
+        metadata = {"CreationDate": None} if ext == "pdf" else None
+        fig.savefig(os.path.join(Output.figures, f"{name}.{ext}"), dpi=120, metadata=metadata)
     plt.close(fig)
 
 
