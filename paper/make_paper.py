@@ -8,10 +8,11 @@ paper/tables/*.tex (every rate with its 95 % interval, the paper's robot figures
 paper/tables/provenance.tex (the commit and config of every input) and paper/figures/*.pdf
 (and .png for the READMEs).
 
-    /usr/bin/python3 paper/make_paper.py [--trials DIR ...] [--solvers DIR] [--out DIR | --check]
+    /usr/bin/python3 paper/make_paper.py [--trials DIR ...] [--solvers DIR] [--out DIR] [--check]
 
-`--check` writes the tables to a temporary folder and fails unless they equal paper/tables (the
-committed tables are the committed results'); `--out` writes DIR/tables and DIR/figures.
+`--out` writes DIR/tables and DIR/figures (default paper/). `--check` writes nothing: it makes
+the tables in a temporary folder and fails unless they equal OUT/tables, so that the committed
+tables are the committed results'. Every input is read and checked before anything is written.
 
 The default inputs are notebooks_data/paper_trials_full when its tables are there, else the
 two pilots (notebooks_data/paper_trials and notebooks_data/paper_trials_real), and
@@ -42,9 +43,82 @@ METHOD_TITLES = {"vanilla": "Vanilla", "sodg": "SODG rules (stand-in)",
 SET_TITLES = {"L": "$L$", "R": "$R$", "LxR": "$L \\times R$", "ndf": "ndf (R-NDF stand-in)"}
 
 
-def read(path):
+# The columns each input must have (a results folder's CSVs; README "The paper's protocol on
+# trials" describes them).
+SUCCESS_COLUMNS = ["task", "meshes", "perception", "method", "executed", "successes",
+                   "success_rate", "ci_low", "ci_high", "paper"]
+RECALL_COLUMNS = ["task", "meshes", "perception", "method", "vanilla_achievable",
+                  "recall_vanilla_hits", "recall_vanilla", "recall_vanilla_low",
+                  "recall_vanilla_high", "achievable", "recall_all_hits", "recall_all",
+                  "recall_all_low", "recall_all_high", "paper"]
+INPUTS = {
+    "success": SUCCESS_COLUMNS,
+    "recall": RECALL_COLUMNS,
+    "ablation": ["task", "meshes", "perception", "placing_set", "executed", "successes",
+                 "success_rate", "ci_low", "ci_high", "achievable", "recall_all_hits",
+                 "recall_all", "recall_all_low", "recall_all_high", "paper"],
+    "in_hand_noise": ["task", "meshes", "sigma_translation", "method", "executed", "successes",
+                      "success_rate", "ci_low", "ci_high"],
+    "quality": ["task", "meshes", "quality_low", "quality_high", "candidates", "achievable"],
+}
+# Keys that name one row; two input folders giving the same one are refused.
+ROW_KEYS = {"success": ("task", "meshes", "perception", "method"),
+            "recall": ("task", "meshes", "perception", "method"),
+            "ablation": ("task", "meshes", "perception", "placing_set"),
+            "in_hand_noise": ("task", "meshes", "sigma_translation", "method"),
+            "quality": ("task", "meshes", "quality_low")}
+
+
+def fail(sentence):
+    sys.exit(f"make_paper.py: {sentence}")
+
+
+def read(path, columns):
+    """The rows of a CSV that has at least `columns`."""
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        reader = csv.DictReader(f)
+        missing = [c for c in columns if c not in (reader.fieldnames or [])]
+        if missing:
+            fail(f"{path} has no column {', '.join(missing)}; it is not a table of the "
+                 "protocol on trials, or predates this column (rerun it or name another folder)")
+        return list(reader)
+
+
+def read_manifest(folder):
+    path = os.path.join(folder, "manifest.json")
+    if not os.path.exists(path):
+        fail(f"{path} is missing; a results folder holds the manifest its run wrote")
+    with open(path) as f:
+        return json.load(f)
+
+
+def read_inputs(folders, solvers):
+    """Every table of the trial folders (rows of one key from one folder only), the solvers'
+    success and recall, and each folder's manifest; refuses what it cannot read."""
+    for folder in folders + [solvers]:
+        for name in ("success", "recall"):
+            if not os.path.exists(os.path.join(folder, f"{name}.csv")):
+                fail(f"{folder}/{name}.csv is missing; run the experiment (README \"The "
+                     "paper's protocol on trials\") or name another folder")
+    tables = {name: [] for name in INPUTS}
+    for name, rows in tables.items():
+        seen = {}
+        for folder in folders:
+            path = os.path.join(folder, f"{name}.csv")
+            if not os.path.exists(path):
+                continue
+            for row in read(path, INPUTS[name]):
+                key = tuple(row[k] for k in ROW_KEYS[name])
+                if key in seen:
+                    fail(f"{seen[key]} and {path} both have the {name} row {', '.join(key)}; "
+                         "name folders of different tasks or meshes")
+                seen[key] = path
+                rows.append(row)
+    solver_tables = (read(os.path.join(solvers, "success.csv"),
+                          SUCCESS_COLUMNS + ["seconds_per_grasp"]),
+                     read(os.path.join(solvers, "recall.csv"), RECALL_COLUMNS))
+    manifests = [(folder, read_manifest(folder)) for folder in folders + [solvers]]
+    return tables, solver_tables, manifests
 
 
 def default_trials():
@@ -68,8 +142,14 @@ def rate_cell(row, hits, total, low="ci_low", high="ci_high", value="success_rat
            f"({row[hits]}/{row[total]})"
 
 
+TEX_SPECIAL = {"\\": "\\textbackslash{}", "&": "\\&", "%": "\\%", "$": "\\$", "#": "\\#",
+               "_": "\\_", "{": "\\{", "}": "\\}", "~": "\\textasciitilde{}",
+               "^": "\\textasciicircum{}"}
+
+
 def tex(text):
-    return text.replace("_", "\\_").replace("%", "\\%")
+    """`text` as LaTeX prints it."""
+    return "".join(TEX_SPECIAL.get(c, c) for c in str(text))
 
 
 class Output:
@@ -126,7 +206,7 @@ def table_success(rows, meshes):
     body.append("\\midrule")
     for method, title in (("vanilla", "Vanilla"), ("sodg", "SODG"), ("discrete", "Ours")):
         body.append(f"paper's robot, {title} & " +
-                    " & ".join(papers.get(t, {}).get(method, "") for t in tasks) + " \\\\")
+                    " & ".join(tex(papers.get(t, {}).get(method, "")) for t in tasks) + " \\\\")
     header = "Method & " + " & ".join(TASK_TITLES[t] for t in tasks) + " \\\\"
     write(f"table1_success_{meshes}.tex", tabular(len(tasks), header, body))
 
@@ -157,7 +237,7 @@ def table_recall(rows, meshes):
     body.append("\\midrule")
     for method, title in (("sodg", "SODG"), ("discrete", "Ours")):
         body.append(f"paper's robot, {title} & " +
-                    " & ".join(f"{papers.get(t, {}).get(method, '')} & " for t in tasks) +
+                    " & ".join(f"{tex(papers.get(t, {}).get(method, ''))} & " for t in tasks) +
                     " \\\\")
     header = ("Method & " + " & ".join(f"\\multicolumn{{2}}{{c}}{{{TASK_TITLES[t]}}}"
                                        for t in tasks) + " \\\\\n" +
@@ -179,7 +259,7 @@ def table_ablation(rows, meshes):
                 cells += [rate_cell(r, "successes", "executed") if r else "--",
                           rate_cell(r, "recall_all_hits", "achievable", "recall_all_low",
                                     "recall_all_high", "recall_all") if r else "--",
-                          r["paper"] if r else ""]
+                          tex(r["paper"]) if r else ""]
             body.append(SET_TITLES.get(s, tex(s)) + " & " + " & ".join(cells) + " \\\\")
     header = ("$S_f$ & " + " & ".join(f"\\multicolumn{{3}}{{c}}{{{TASK_TITLES[t]}}}"
                                       for t in tasks) + " \\\\\n" +
@@ -257,18 +337,51 @@ def figure_solvers(success, recall):
     save(fig, "solvers_vs_time")
 
 
-def provenance(sources):
+def provenance(manifests):
+    """Where every table and figure comes from, and whether the trials are pilots."""
     lines = ["% Written by paper/make_paper.py: where every table and figure comes from.",
              "\\begin{itemize}"]
-    for label, folder in sources:
-        with open(os.path.join(folder, "manifest.json")) as f:
-            manifest = json.load(f)
-        lines.append(f"\\item {label}: \\texttt{{{tex(os.path.relpath(folder, ROOT))}}}, "
-                     f"config \\texttt{{{tex(manifest.get('config', '?'))}}}, commit "
-                     f"\\texttt{{{manifest.get('commit', '?')}}}, "
-                     f"{manifest.get('date', '?')[:10]}.")
-    lines += ["\\end{itemize}", ""]
-    write("provenance.tex", "\n".join(lines))
+    for folder, manifest in manifests:
+        lines.append(f"\\item \\texttt{{{tex(os.path.relpath(folder, ROOT))}}}: config "
+                     f"\\texttt{{{tex(manifest.get('config', '?'))}}}, commit "
+                     f"\\texttt{{{tex(manifest.get('commit', '?'))}}}, "
+                     f"{tex(str(manifest.get('date', '?'))[:10])}.")
+    lines.append("\\end{itemize}")
+    pilots = [m for _, m in manifests[:-1] if "pilot" in os.path.basename(m.get("config", ""))]
+    if pilots:
+        lines.append("The trial tables are pilots' (their configs above), not the full protocol "
+                     "of \\texttt{experiments/configs/paper\\_trials.yaml}: fewer scenarios "
+                     "and one grasp seed.")
+    write("provenance.tex", "\n".join(lines + [""]))
+
+
+def files_ending(folder, endings):
+    if not os.path.isdir(folder):
+        return []
+    return [os.path.join(folder, n) for n in sorted(os.listdir(folder)) if n.endswith(endings)]
+
+
+def make(folders, solvers):
+    """Reads every input, then writes the tables and figures (after removing the ones an
+    earlier run wrote, so none outlives its input)."""
+    tables, (solver_success, solver_recall), manifests = read_inputs(folders, solvers)
+    for path in files_ending(Output.tables, ".tex") + files_ending(Output.figures,
+                                                                   (".pdf", ".png")):
+        os.remove(path)
+    for meshes in dict.fromkeys(r["meshes"] for r in tables["success"]):
+        def only(rows):
+            return [r for r in rows if r["meshes"] == meshes]
+        table_success(only(tables["success"]), meshes)
+        if only(tables["recall"]):
+            table_recall(only(tables["recall"]), meshes)
+        if only(tables["ablation"]):
+            table_ablation(only(tables["ablation"]), meshes)
+        if only(tables["in_hand_noise"]):
+            table_in_hand(only(tables["in_hand_noise"]), meshes)
+    if tables["quality"]:
+        figure_quality(tables["quality"])
+    figure_solvers(solver_success, solver_recall)
+    provenance(manifests)
 
 
 def main():
@@ -278,57 +391,30 @@ def main():
                              "two pilots)")
     parser.add_argument("--solvers", default=os.path.join(DATA, "solver_trials"),
                         help="solver_trials results folder")
-    output = parser.add_mutually_exclusive_group()
-    output.add_argument("--out", default=PAPER, help="folder of tables/ and figures/")
-    output.add_argument("--check", action="store_true",
-                        help="fail unless paper/tables is what the inputs give")
+    parser.add_argument("--out", default=PAPER, help="folder of tables/ and figures/")
+    parser.add_argument("--check", action="store_true",
+                        help="write nothing; fail unless OUT/tables is what the inputs give")
     args = parser.parse_args()
+    folders = args.trials or default_trials()
+    committed = os.path.join(args.out, "tables")
     if args.check:
         with tempfile.TemporaryDirectory() as scratch:
             Output.tables = os.path.join(scratch, "tables")
             Output.figures = os.path.join(scratch, "figures")
-            make(args)
+            make(folders, args.solvers)
             names = sorted(os.listdir(Output.tables))
-            committed = os.path.join(PAPER, "tables")
+            present = os.listdir(committed) if os.path.isdir(committed) else []
             _, differ, missing = filecmp.cmpfiles(Output.tables, committed, names, shallow=False)
-            extra = sorted(set(os.listdir(committed)) - set(names))
+            extra = sorted(set(present) - set(names))
             if differ or missing or extra:
-                sys.exit("make_paper.py: paper/tables is not what the results give (differ: "
-                         f"{differ + missing}, extra: {extra}); run /usr/bin/python3 "
-                         "paper/make_paper.py and commit paper/")
-        print("paper/tables is what the results give")
+                fail(f"{committed} is not what the results give (differ: {differ + missing}, "
+                     f"extra: {extra}); run /usr/bin/python3 paper/make_paper.py and commit "
+                     "paper/")
+        print(f"{committed} is what the results give")
         return
-    Output.tables = os.path.join(args.out, "tables")
+    Output.tables = committed
     Output.figures = os.path.join(args.out, "figures")
-    make(args)
-
-
-def make(args):
-    folders = args.trials or default_trials()
-    for folder in folders + [args.solvers]:
-        if not os.path.exists(os.path.join(folder, "success.csv")):
-            sys.exit(f"make_paper.py: {folder}/success.csv is missing; run the experiment "
-                     "(README \"The paper's protocol on trials\") or name another folder")
-    tables = {name: [] for name in ("success", "recall", "ablation", "in_hand_noise", "quality")}
-    for folder in folders:
-        for name, rows in tables.items():
-            path = os.path.join(folder, f"{name}.csv")
-            if os.path.exists(path):
-                rows += read(path)
-    for meshes in dict.fromkeys(r["meshes"] for r in tables["success"]):
-        def only(rows):
-            return [r for r in rows if r["meshes"] == meshes]
-        table_success(only(tables["success"]), meshes)
-        table_recall(only(tables["recall"]), meshes)
-        if only(tables["ablation"]):
-            table_ablation(only(tables["ablation"]), meshes)
-        if only(tables["in_hand_noise"]):
-            table_in_hand(only(tables["in_hand_noise"]), meshes)
-    if tables["quality"]:
-        figure_quality(tables["quality"])
-    figure_solvers(read(os.path.join(args.solvers, "success.csv")),
-                   read(os.path.join(args.solvers, "recall.csv")))
-    provenance([("trials", f) for f in folders] + [("solvers by trials", args.solvers)])
+    make(folders, args.solvers)
     print(f"wrote {Output.tables} and {Output.figures} from " +
           ", ".join(os.path.relpath(f, ROOT) for f in folders + [args.solvers]))
 
