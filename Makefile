@@ -109,7 +109,7 @@ experiment-paper: build
 
 # The paper's protocol on physics trials (notebooks_data/paper_trials_full; README "The paper's
 # protocol on trials"): 360 shards, 2 (procedural) to 10 (real meshes) core-minutes each, so
-# about 21 hours; it resumes.
+# about 24 hours (README "Cost"); it resumes.
 # TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml runs the 30-shard pilot; TRIALS_OUT
 # names the output folder (solver_trials.yaml goes to notebooks_data/solver_trials).
 TRIALS_CONFIG ?= experiments/configs/paper_trials.yaml

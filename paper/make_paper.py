@@ -185,6 +185,21 @@ def heading(text, columns):
     return f"\\multicolumn{{{columns + 1}}}{{l}}{{\\emph{{{tex(text)}}}}} \\\\"
 
 
+def paper_rows(rows, tasks, methods, cells_per_task=1):
+    """The paper's robot figures of `methods` (its column `paper`), one row each below a rule,
+    in the first of each task's `cells_per_task` columns."""
+    papers = {}
+    for r in rows:
+        if r["paper"]:
+            papers.setdefault((r["task"], r["method"]), r["paper"])
+    titles = {"vanilla": "Vanilla", "sodg": "SODG", "discrete": "Ours"}
+    padding = " & " * (cells_per_task - 1)
+    return ["\\midrule"] + [
+        f"paper's robot, {titles[m]} & " +
+        " & ".join(tex(papers.get((t, m), "")) + padding for t in tasks) + " \\\\"
+        for m in methods]
+
+
 def tasks_of(rows):
     return [t for t in TASKS if any(r["task"] == t for r in rows)]
 
@@ -200,13 +215,7 @@ def table_success(rows, meshes):
             cells = [rate_cell(by[(t, perception, method)], "successes", "executed")
                      if (t, perception, method) in by else "--" for t in tasks]
             body.append(tex(method_title(method)) + " & " + " & ".join(cells) + " \\\\")
-    papers = {}
-    for r in rows:
-        papers.setdefault(r["task"], {}).setdefault(r["method"], r["paper"])
-    body.append("\\midrule")
-    for method, title in (("vanilla", "Vanilla"), ("sodg", "SODG"), ("discrete", "Ours")):
-        body.append(f"paper's robot, {title} & " +
-                    " & ".join(tex(papers.get(t, {}).get(method, "")) for t in tasks) + " \\\\")
+    body += paper_rows(rows, tasks, ("vanilla", "sodg", "discrete"))
     header = "Method & " + " & ".join(TASK_TITLES[t] for t in tasks) + " \\\\"
     write(f"table1_success_{meshes}.tex", tabular(len(tasks), header, body))
 
@@ -230,15 +239,7 @@ def table_recall(rows, meshes):
                 cells.append(rate_cell(r, "recall_all_hits", "achievable", "recall_all_low",
                                        "recall_all_high", "recall_all") if r else "--")
             body.append(tex(method_title(method)) + " & " + " & ".join(cells) + " \\\\")
-    papers = {}
-    for r in rows:
-        if r["paper"]:
-            papers.setdefault(r["task"], {}).setdefault(r["method"], r["paper"])
-    body.append("\\midrule")
-    for method, title in (("sodg", "SODG"), ("discrete", "Ours")):
-        body.append(f"paper's robot, {title} & " +
-                    " & ".join(f"{tex(papers.get(t, {}).get(method, ''))} & " for t in tasks) +
-                    " \\\\")
+    body += paper_rows(rows, tasks, ("sodg", "discrete"), cells_per_task=2)
     header = ("Method & " + " & ".join(f"\\multicolumn{{2}}{{c}}{{{TASK_TITLES[t]}}}"
                                        for t in tasks) + " \\\\\n" +
               " & " + " & ".join(["of Vanilla's & of all"] * len(tasks)) + " \\\\")
