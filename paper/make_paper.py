@@ -2,11 +2,11 @@
 """Draws paper/'s LaTeX tables and figures from the measured trial tables.
 
 Reads the paper's protocol on physics trials (README "The paper's protocol on trials"):
-success.csv, recall.csv, ablation.csv, in_hand_noise.csv, quality.csv and manifest.json of
-each results folder, and success.csv / recall.csv of the solvers judged by trials. Writes
-paper/tables/*.tex (every rate with its 95 % interval, the paper's robot figures beside it),
-paper/tables/provenance.tex (the commit and config of every input) and paper/figures/*.pdf
-(and .png for the READMEs).
+success.csv, recall.csv, ablation.csv, in_hand_noise.csv, quality.csv, trials.csv and
+manifest.json of each results folder, and success.csv / recall.csv of the solvers judged by
+trials. Writes paper/tables/*.tex (every rate with its 95 % interval, the paper's robot figures
+beside it; how each method's failed trials end), paper/tables/provenance.tex (the commit and
+config of every input) and paper/figures/*.pdf (and .png for the READMEs).
 
     /usr/bin/python3 paper/make_paper.py [--trials DIR ...] [--solvers DIR] [--out DIR] [--check]
 
@@ -23,8 +23,10 @@ import csv
 import filecmp
 import json
 import os
+import re
 import sys
 import tempfile
+from collections import Counter
 
 import matplotlib
 
@@ -60,13 +62,17 @@ INPUTS = {
     "in_hand_noise": ["task", "meshes", "sigma_translation", "method", "executed", "successes",
                       "success_rate", "ci_low", "ci_high"],
     "quality": ["task", "meshes", "quality_low", "quality_high", "candidates", "achievable"],
+    "trials": ["task", "meshes", "scenario", "grasp_seed", "perception", "method", "grasp",
+               "success", "stage", "reason"],
 }
 # Keys that name one row; two input folders giving the same one are refused.
 ROW_KEYS = {"success": ("task", "meshes", "perception", "method"),
             "recall": ("task", "meshes", "perception", "method"),
             "ablation": ("task", "meshes", "perception", "placing_set"),
             "in_hand_noise": ("task", "meshes", "sigma_translation", "method"),
-            "quality": ("task", "meshes", "quality_low")}
+            "quality": ("task", "meshes", "quality_low"),
+            "trials": ("task", "meshes", "scenario", "grasp_seed", "perception", "method",
+                       "grasp")}
 
 
 def fail(sentence):
@@ -174,9 +180,10 @@ def save(fig, name):
     plt.close(fig)
 
 
-def tabular(columns, header, body):
-    """A booktabs tabular: a label column, then `columns` right-aligned ones."""
-    return "\n".join(["\\begin{tabular}{l" + "r" * columns + "}", "\\toprule", header,
+def tabular(columns, header, body, spec=None):
+    """A booktabs tabular: a label column, then `columns` right-aligned ones (or `spec`)."""
+    spec = spec or "l" + "r" * columns
+    return "\n".join(["\\begin{tabular}{" + spec + "}", "\\toprule", header,
                       "\\midrule"] + body + ["\\bottomrule", "\\end{tabular}", ""])
 
 
@@ -284,6 +291,44 @@ def table_in_hand(rows, meshes):
     write(f"table4_in_hand_{meshes}.tex", tabular(len(sigmas), header, body))
 
 
+def failure_cause(reason):
+    """A failed trial's reason without its measurements and part numbers, so that trials that
+    end alike count together: 'the gripper hits rack_peg_3' -> 'the gripper hits rack_peg',
+    'fell: rests on table' -> 'fell'."""
+    return re.sub(r"_[0-9]+$", "", reason.split(":")[0])
+
+
+def table_failures(rows, meshes):
+    """How the failed trials of each method end: each cause (the trial's reason, see
+    failure_cause) with the stage it ended in, most frequent first."""
+    executed, causes = Counter(), {}
+    for r in rows:
+        if r["method"] not in METHOD_TITLES:
+            continue  # the ablation's sets are the discrete search's, counted in its row
+        key = (r["task"], r["perception"], r["method"])
+        executed[key] += 1
+        causes.setdefault(key, Counter())
+        if r["success"] != "1":
+            causes[key][(failure_cause(r["reason"]), r["stage"])] += 1
+    perceptions = list(dict.fromkeys(r["perception"] for r in rows))
+    methods = list(METHOD_TITLES)
+    body = []
+    for t in tasks_of(rows):
+        body.append(heading(TASK_TITLES[t], 2))
+        for (task, perception, method), ends in sorted(
+                causes.items(), key=lambda item: (perceptions.index(item[0][1]),
+                                                  methods.index(item[0][2]))):
+            if task != t:
+                continue
+            listed = "; ".join(f"{n} {tex(cause)} ({tex(stage)})" for (cause, stage), n in
+                               sorted(ends.items(), key=lambda item: (-item[1], item[0])))
+            body.append(f"{tex(perception)}, {tex(method_title(method))} & "
+                        f"{sum(ends.values())}/{executed[(task, perception, method)]} & "
+                        f"{listed or '--'} \\\\")
+    header = "Perception, method & failed & how they end (stage) \\\\"
+    write(f"table5_failures_{meshes}.tex", tabular(2, header, body, "lrp{0.55\\textwidth}"))
+
+
 def figure_quality(rows):
     """The quality–success relation: the share of candidates achievable per quality bin."""
     fig, axes = plt.subplots(1, len(TASKS), figsize=(11, 3.4), sharey=True)
@@ -379,6 +424,8 @@ def make(folders, solvers):
             table_ablation(only(tables["ablation"]), meshes)
         if only(tables["in_hand_noise"]):
             table_in_hand(only(tables["in_hand_noise"]), meshes)
+        if only(tables["trials"]):
+            table_failures(only(tables["trials"]), meshes)
     if tables["quality"]:
         figure_quality(tables["quality"])
     figure_solvers(solver_success, solver_recall)

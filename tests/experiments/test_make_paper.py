@@ -1,7 +1,7 @@
 """paper/make_paper.py on hand-made trial tables: every rate with its interval and count in its
-task's column, the paper's figures beside them, the ablation and in-hand tables, the provenance
-of each input, --check passing on its own output and failing on a changed table, and clear
-refusals of a folder without tables, a table without a column and a row given twice."""
+task's column, the paper's figures beside them, the ablation, in-hand and failure tables, the
+provenance of each input, --check passing on its own output and failing on a changed table, and
+clear refusals of a folder without tables, a table without a column and a row given twice."""
 import csv
 import json
 import os
@@ -22,6 +22,8 @@ ABLATION = ["task", "meshes", "perception", "placing_set", "executed", "successe
             "recall_all_low", "recall_all_high", "paper"]
 IN_HAND = ["task", "meshes", "sigma_translation", "method", "executed", "successes",
            "success_rate", "ci_low", "ci_high"]
+TRIALS = ["task", "meshes", "scenario", "grasp_seed", "perception", "method", "grasp", "quality",
+          "achievable", "success", "stage", "reason", "position_error"]
 
 
 def write_csv(path, header, rows):
@@ -46,6 +48,16 @@ def results(folder, commit, meshes="procedural", success_header=SUCCESS):
          "57/60"]])
     write_csv(os.path.join(folder, "in_hand_noise.csv"), IN_HAND, [
         ["connector-insertion", meshes, 0.002, "discrete", 8, 2, 0.25, 0.1, 0.4]])
+    write_csv(os.path.join(folder, "trials.csv"), TRIALS, [
+        ["mug-hanging", meshes, 0, 0, "perfect", "discrete", 0, 0.9, 1, 1, "done", "ok", 0.01],
+        ["mug-hanging", meshes, 0, 0, "perfect", "discrete", 1, 0.8, 1, 0, "place",
+         "the gripper hits rack_peg_3", 0.02],
+        ["mug-hanging", meshes, 1, 0, "perfect", "discrete", 1, 0.8, 0, 0, "place",
+         "the gripper hits rack_peg_0", 0.02],
+        ["mug-hanging", meshes, 1, 0, "perfect", "discrete", 2, 0.7, 1, 0, "settle",
+         "fell: rests on table", 0.2],
+        ["mug-hanging", meshes, 1, 0, "perfect", "ablation L", 2, 0.7, 1, 0, "settle",
+         "fell: rests on table", 0.2]])
     with open(os.path.join(folder, "manifest.json"), "w") as f:
         json.dump({"config": "experiments/configs/tiny_pilot.yaml", "commit": commit,
                    "date": "2026-12-23T20:00:00Z"}, f)
@@ -79,6 +91,12 @@ def test_tables_hold_each_rate_with_its_interval_count_and_the_papers_figure(mad
     assert "$L$ & 0.50 [0.30, 0.70] (3/6) & 0.40 [0.20, 0.60] (4/10) & 57/60" in ablation
     in_hand = (out / "tables" / "table4_in_hand_procedural.tex").read_text()
     assert "$\\sigma$ = 2\\,mm" in in_hand and "0.25 [0.10, 0.40] (2/8)" in in_hand
+    # Failures count by cause, without part numbers and measurements; the ablation's sets are
+    # not methods of their own.
+    failures = (out / "tables" / "table5_failures_procedural.tex").read_text()
+    assert ("perfect, Ours, discrete & 3/4 & 2 the gripper hits rack\\_peg (place); "
+            "1 fell (settle) \\\\") in failures
+    assert "ablation" not in failures
     provenance = (out / "tables" / "provenance.tex").read_text()
     assert "abc1234" in provenance and "def5678" in provenance
     assert "tiny\\_pilot.yaml" in provenance and "pilots'" in provenance
