@@ -22,8 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void Fail(const UrdfGripperSpec& spec, const std::string& what) {
-  throw std::invalid_argument("gripper URDF " + spec.urdf + ": " + what);
+[[noreturn]] void Fail(const UrdfGripperSpec& spec, const std::string& what,
+                       const std::string& field = "") {
+  throw UrdfGripperError(field, "gripper URDF " + spec.urdf + ": " + what);
 }
 
 // urdfdom reports parse errors through console_bridge; the first one becomes our sentence's
@@ -229,17 +230,19 @@ MeshGripper ReadUrdfGripper(const UrdfGripperSpec& spec) {
   }
   const double q_lower = actuated->limits->lower, q_upper = actuated->limits->upper;
 
-  auto link_named = [&](const std::string& name, const char* role) {
+  auto link_named = [&](const std::string& name, const char* role, const char* field) {
     const auto it = link_index.find(name);
-    if (name.empty()) Fail(spec, std::string("no ") + role + " link is given");
+    if (name.empty()) Fail(spec, std::string("no ") + role + " link is given", field);
     if (it == link_index.end()) {
-      Fail(spec, std::string(role) + " link '" + name + "' is not a link of this URDF");
+      Fail(spec, std::string(role) + " link '" + name + "' is not a link of this URDF", field);
     }
     return it->second;
   };
-  const int tcp = link_named(spec.tcp_link, "tcp");
-  const FingerPad left{link_named(spec.left_finger, "left finger"), spec.left_pad};
-  const FingerPad right{link_named(spec.right_finger, "right finger"), spec.right_pad};
+  const int tcp = link_named(spec.tcp_link, "tcp", "tcp.link");
+  const FingerPad left{link_named(spec.left_finger, "left finger", "fingers[0].link"),
+                       spec.left_pad};
+  const FingerPad right{link_named(spec.right_finger, "right finger", "fingers[1].link"),
+                        spec.right_pad};
   std::optional<GripperKinematics> kinematics;
   try {
     kinematics.emplace(links, joints, q_lower, q_upper, left, right, tcp, spec.X_LT);
@@ -251,14 +254,14 @@ MeshGripper ReadUrdfGripper(const UrdfGripperSpec& spec) {
     m << "the limits [" << q_lower << ", " << q_upper << "] of joint '" << actuated->name
       << "' open the pads at most " << kinematics->max_opening()
       << " m apart, less than max_opening " << spec.max_opening << " m";
-    Fail(spec, m.str());
+    Fail(spec, m.str(), "max_opening");
   }
 
   if (spec.max_opening != 0 && !(spec.max_opening > kinematics->min_opening())) {
     std::ostringstream m;
     m << "max_opening " << spec.max_opening << " m is not wider than the closed pads, "
       << kinematics->min_opening() << " m apart";
-    Fail(spec, m.str());
+    Fail(spec, m.str(), "max_opening");
   }
 
   // Parts: collision geometry, or visual geometry on a link without any. A part whose link moves

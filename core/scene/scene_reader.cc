@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/mesh_report.h"
 #include "core/geometry/procedural_meshes.h"
+#include "core/grasps/urdf_gripper.h"
 #include "core/io/yaml_reader.h"
 #include "core/placement/clearance.h"
 #include "core/scene/scene.h"
@@ -288,6 +290,15 @@ GripperGeometry ReadMeshGripper(const YamlReader& in, const YAML::Node& node) {
     }
     try {
       mesh = std::make_shared<MeshGripper>(ReadUrdfGripper(spec));
+    } catch (const UrdfGripperError& e) {
+      // The key at fault: a link the URDF lacks, a max_opening it cannot reach, or the URDF.
+      const std::map<std::string, YAML::Node> keys = {{"tcp.link", tcp["link"]},
+                                                      {"fingers[0].link", fingers[0]["link"]},
+                                                      {"fingers[1].link", fingers[1]["link"]},
+                                                      {"max_opening", node["max_opening"]}};
+      const auto key = keys.find(e.field());
+      if (key == keys.end()) in.Fail(node["urdf"], "gripper.urdf", e.what());
+      in.Fail(key->second, "gripper." + e.field(), e.what());
     } catch (const std::invalid_argument& e) {
       in.Fail(node["urdf"], "gripper.urdf", e.what());
     }

@@ -134,6 +134,45 @@ TEST_F(SceneFile, MeshGrippersRoundTripThroughSceneToYaml) {
   EXPECT_EQ(LoadScene(Write(list)).gripper.preset, "meshes");
 }
 
+// A URDF gripper's error names the key at fault: the link the URDF lacks, the max_opening its
+// joints cannot reach, else the urdf key.
+TEST_F(SceneFile, UrdfGripperErrorsPointAtTheKeyAtFault) {
+  std::ofstream(dir_.File("jaws.urdf")) << test::PrismaticUrdf(0.04);
+  std::ofstream(dir_.File("broken.urdf")) << "<robot name=\"x\"><link name=\"palm\"></robot>";
+  const std::string gripper =
+      "gripper:\n  urdf: jaws.urdf\n  tcp: {link: palm, pose: {xyz: [0, 0, 0.02]}}\n"
+      "  fingers: [{link: left, pad: [0, 0, 0.02]}, {link: right, pad: [0, 0, 0.02]}]\n"
+      "  max_opening: 0.06";
+  const struct {
+    std::string old_text, new_text, line_snippet, key_and_message;
+  } cases[] = {
+      {"tcp: {link: palm", "tcp: {link: flange", "tcp:",
+       "gripper.tcp.link: gripper URDF " + dir_.File("jaws.urdf") +
+           ": tcp link 'flange' is not a link of this URDF"},
+      {"{link: right,", "{link: thumb,", "fingers:",
+       "gripper.fingers[1].link: gripper URDF " + dir_.File("jaws.urdf") +
+           ": right finger link 'thumb' is not a link of this URDF"},
+      {"max_opening: 0.06", "max_opening: 0.5", "max_opening:",
+       "gripper.max_opening: gripper URDF " + dir_.File("jaws.urdf") +
+           ": the limits [0, 0.04] of joint 'j1' open the pads at most 0.08 m apart"},
+      {"urdf: jaws.urdf", "urdf: broken.urdf", "urdf:",
+       "gripper.urdf: gripper URDF " + dir_.File("broken.urdf") + ": is not a valid URDF ("},
+  };
+  for (const auto& c : cases) {
+    std::string text = Replace("gripper: {preset: franka_panda, finger_length: 0.05}", gripper);
+    text.replace(text.find(c.old_text), c.old_text.size(), c.new_text);
+    const std::string path = Write(text);
+    try {
+      LoadScene(path);
+      ADD_FAILURE() << c.new_text << ": accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string expected =
+          path + ":" + std::to_string(LineOf(text, c.line_snippet)) + ": " + c.key_and_message;
+      EXPECT_EQ(std::string(e.what()).substr(0, expected.size()), expected);
+    }
+  }
+}
+
 TEST_F(SceneFile, TaskAndMotionRoundTripThroughSceneToYaml) {
   for (const std::string task :
        {"task: {type: hanging, support: [table, rack]}",
