@@ -152,8 +152,8 @@ CASES = [
      "joint of this URDF"),
     ("gripper: URDF limits cannot reach max_opening",
      {"g.urdf": jaws_urdf(upper="0.02"), "s.yaml": with_urdf_gripper("\n  max_opening: 0.08")},
-     ["filter", "s.yaml"], "s.yaml:13: gripper.urdf: gripper URDF g.urdf: the limits [0, 0.02] of joint 'j1' open "
-     "the pads at most 0.04 m apart, less than max_opening 0.08 m"),
+     ["filter", "s.yaml"], "s.yaml:16: gripper.max_opening: gripper URDF g.urdf: the limits [0, 0.02] of joint "
+     "'j1' open the pads at most 0.04 m apart, less than max_opening 0.08 m"),
     ("gripper: URDF without a tcp", {"g.urdf": jaws_urdf(), "s.yaml": scene(
         {"gripper: {preset: generic}": "gripper: {urdf: g.urdf}"})}, ["filter", "s.yaml"],
      "s.yaml:12: gripper.tcp: missing; this key is required"),
