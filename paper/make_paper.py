@@ -294,8 +294,10 @@ def table_in_hand(rows, meshes):
 def failure_cause(reason):
     """A failed trial's reason without its measurements and part numbers, so that trials that
     end alike count together: 'the gripper hits rack_peg_3' -> 'the gripper hits rack_peg',
-    'fell: rests on table' -> 'fell'."""
-    return re.sub(r"_[0-9]+$", "", reason.split(":")[0])
+    'fell: rests on table' -> 'fell', 'the gripper pushed the object 5.6 mm, 0.10 rad' -> 'the
+    gripper pushed the object'."""
+    head = re.sub(r"_[0-9]+$", "", reason.split(":")[0])
+    return re.sub(r"\s*-?[0-9.]+\s*(mm|m|rad|deg)\b.*$", "", head)
 
 
 def table_failures(rows, meshes):

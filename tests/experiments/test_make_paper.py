@@ -56,6 +56,8 @@ def results(folder, commit, meshes="procedural", success_header=SUCCESS):
          "the gripper hits rack_peg_0", 0.02],
         ["mug-hanging", meshes, 1, 0, "perfect", "discrete", 2, 0.7, 1, 0, "settle",
          "fell: rests on table", 0.2],
+        ["mug-hanging", meshes, 1, 0, "perfect", "discrete", 3, 0.7, 1, 0, "approach",
+         "the gripper pushed the object 5.6 mm, 0.10 rad", 0.01],
         ["mug-hanging", meshes, 1, 0, "perfect", "ablation L", 2, 0.7, 1, 0, "settle",
          "fell: rests on table", 0.2]])
     with open(os.path.join(folder, "manifest.json"), "w") as f:
@@ -94,8 +96,8 @@ def test_tables_hold_each_rate_with_its_interval_count_and_the_papers_figure(mad
     # Failures count by cause, without part numbers and measurements; the ablation's sets are
     # not methods of their own.
     failures = (out / "tables" / "table5_failures_procedural.tex").read_text()
-    assert ("perfect, Ours, discrete & 3/4 & 2 the gripper hits rack\\_peg (place); "
-            "1 fell (settle) \\\\") in failures
+    assert ("perfect, Ours, discrete & 4/5 & 2 the gripper hits rack\\_peg (place); "
+            "1 fell (settle); 1 the gripper pushed the object (approach) \\\\") in failures
     assert "ablation" not in failures
     provenance = (out / "tables" / "provenance.tex").read_text()
     assert "abc1234" in provenance and "def5678" in provenance
