@@ -26,7 +26,7 @@ import os
 import re
 import sys
 import tempfile
-from collections import Counter
+from collections import Counter, defaultdict
 
 import matplotlib
 
@@ -303,30 +303,27 @@ def failure_cause(reason):
 def table_failures(rows, meshes):
     """How the failed trials of each method end: each cause (the trial's reason, see
     failure_cause) with the stage it ended in, most frequent first."""
-    executed, causes = Counter(), {}
+    executed, causes = Counter(), defaultdict(Counter)
     for r in rows:
         if r["method"] not in METHOD_TITLES:
             continue  # the ablation's sets are the discrete search's, counted in its row
         key = (r["task"], r["perception"], r["method"])
         executed[key] += 1
-        causes.setdefault(key, Counter())
         if r["success"] != "1":
             causes[key][(failure_cause(r["reason"]), r["stage"])] += 1
-    perceptions = list(dict.fromkeys(r["perception"] for r in rows))
-    methods = list(METHOD_TITLES)
     body = []
     for t in tasks_of(rows):
         body.append(heading(TASK_TITLES[t], 2))
-        for (task, perception, method), ends in sorted(
-                causes.items(), key=lambda item: (perceptions.index(item[0][1]),
-                                                  methods.index(item[0][2]))):
-            if task != t:
-                continue
-            listed = "; ".join(f"{n} {tex(cause)} ({tex(stage)})" for (cause, stage), n in
-                               sorted(ends.items(), key=lambda item: (-item[1], item[0])))
-            body.append(f"{tex(perception)}, {tex(method_title(method))} & "
-                        f"{sum(ends.values())}/{executed[(task, perception, method)]} & "
-                        f"{listed or '--'} \\\\")
+        for perception in dict.fromkeys(r["perception"] for r in rows):
+            for method in METHOD_TITLES:
+                if (t, perception, method) not in executed:
+                    continue
+                ends = causes[(t, perception, method)]
+                listed = "; ".join(f"{n} {tex(cause)} ({tex(stage)})" for (cause, stage), n in
+                                   sorted(ends.items(), key=lambda item: (-item[1], item[0])))
+                body.append(f"{tex(perception)}, {tex(method_title(method))} & "
+                            f"{sum(ends.values())}/{executed[(t, perception, method)]} & "
+                            f"{listed or '--'} \\\\")
     header = "Perception, method & failed & how they end (stage) \\\\"
     write(f"table5_failures_{meshes}.tex", tabular(2, header, body, "lrp{0.55\\textwidth}"))
 
