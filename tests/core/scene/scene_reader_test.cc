@@ -67,6 +67,22 @@ class SceneFile : public ::testing::Test {
     return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
   }
 
+  // Writes `text`, expects LoadScene to refuse it with one line that starts
+  // "FILE:LINE: key_and_message", LINE being the line holding `line_snippet`.
+  void ExpectRefused(const std::string& text, const std::string& line_snippet,
+                     const std::string& key_and_message, const std::string& name) {
+    const std::string path = Write(text);
+    try {
+      LoadScene(path);
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string expected =
+          path + ":" + std::to_string(LineOf(text, line_snippet)) + ": " + key_and_message;
+      EXPECT_EQ(std::string(e.what()).substr(0, expected.size()), expected) << name;
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << name << ": one line";
+    }
+  }
+
   test::TemporaryDirectory dir_;
 };
 
@@ -161,15 +177,7 @@ TEST_F(SceneFile, UrdfGripperErrorsPointAtTheKeyAtFault) {
   for (const auto& c : cases) {
     std::string text = Replace("gripper: {preset: franka_panda, finger_length: 0.05}", gripper);
     text.replace(text.find(c.old_text), c.old_text.size(), c.new_text);
-    const std::string path = Write(text);
-    try {
-      LoadScene(path);
-      ADD_FAILURE() << c.new_text << ": accepted";
-    } catch (const std::invalid_argument& e) {
-      const std::string expected =
-          path + ":" + std::to_string(LineOf(text, c.line_snippet)) + ": " + c.key_and_message;
-      EXPECT_EQ(std::string(e.what()).substr(0, expected.size()), expected);
-    }
+    ExpectRefused(text, c.line_snippet, c.key_and_message, c.new_text);
   }
 }
 
@@ -373,19 +381,8 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
        "step: 0.1}",
        "factors: []", "placing_set.factors: expected a non-empty list of factors", "factors: []"},
   };
-  for (const Malformed& c : cases) {
-    const std::string text = Replace(c.old_line, c.new_line);
-    const std::string path = Write(text);
-    try {
-      LoadScene(path);
-      ADD_FAILURE() << c.name << ": accepted";
-    } catch (const std::invalid_argument& e) {
-      const std::string expected =
-          path + ":" + std::to_string(LineOf(text, c.line_snippet)) + ": " + c.key_and_message;
-      EXPECT_EQ(std::string(e.what()).substr(0, expected.size()), expected) << c.name;
-      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << c.name << ": one line";
-    }
-  }
+  for (const Malformed& c : cases)
+    ExpectRefused(Replace(c.old_line, c.new_line), c.line_snippet, c.key_and_message, c.name);
 }
 
 TEST_F(SceneFile, MillimetreMeshesAskForAScale) {
