@@ -51,6 +51,7 @@ struct EnumArguments {
   std::string mode = ToString(ClearanceMode::kConservative);
   std::string objective = ToString(PlacementProblemOptions{}.objective);
   std::string solver_field = ToString(SolverField::kCubic);
+  std::string placement_order = ToString(PlacementOrder::kGrid);
   std::optional<std::string> motion;            // unset: the scene's
   std::optional<std::string> object_clearance;  // unset: the scene's
 };
@@ -100,6 +101,7 @@ void ApplyEnums(const EnumArguments& e, bool quiet, FilterSettings* s, MethodSet
   }
   m->problem.objective = FieldValue(kPlacementObjectiveNames, e.objective, "objective");
   m->field = FieldValue(kSolverFieldNames, e.solver_field, "solver_field");
+  m->placement_order = FieldValue(kPlacementOrderNames, e.placement_order, "placement_order");
 }
 
 struct FilterArguments {
@@ -473,6 +475,12 @@ int Main(int argc, char** argv) {
   AddSettingsOptions(filter_cmd, &filter.request.settings, &filter.enums, &filter.quiet);
   filter_cmd->add_flag("--all-placements", filter.request.method_settings.all_placements,
                        "check every placement instead of stopping at the first feasible one");
+  filter_cmd
+      ->add_option("--placement-order", filter.enums.placement_order,
+                   "the order the discrete search tries placements in, so which clear one is "
+                   "the witness: " +
+                       NameList(kPlacementOrderNames) + " (the set's nominal first, then outward)")
+      ->capture_default_str();
   filter_cmd->add_option("--export-ply", filter.export_ply,
                          "also write a coloured PLY of the result");
   filter_cmd->add_option("--gripper", filter.gripper,

@@ -201,12 +201,14 @@ FilterSettings MakeSettings(const std::string& mode, std::optional<double> d_saf
   return settings;
 }
 
-MethodSettings MakeMethodSettings(bool all_placements, const std::string& objective,
-                                  double margin_cap, double buffer, const std::string& solver_field,
-                                  int max_iterations, double max_seconds, double tolerance,
-                                  int starts, const std::string& local) {
+MethodSettings MakeMethodSettings(bool all_placements, const std::string& placement_order,
+                                  const std::string& objective, double margin_cap, double buffer,
+                                  const std::string& solver_field, int max_iterations,
+                                  double max_seconds, double tolerance, int starts,
+                                  const std::string& local) {
   MethodSettings m;
   m.all_placements = all_placements;
+  m.placement_order = FieldValue(kPlacementOrderNames, placement_order, "placement_order");
   m.problem.objective = FieldValue(kPlacementObjectiveNames, objective, "objective");
   m.problem.margin_cap = margin_cap;
   m.problem.buffer = buffer;
@@ -596,17 +598,17 @@ PYBIND11_MODULE(_placegrasp, m) {
          const std::string& mode, std::optional<double> d_safe, std::optional<double> step_linear,
          std::optional<double> step_angle, const std::optional<std::string>& motion,
          const std::optional<std::string>& object_clearance, std::optional<double> object_margin,
-         bool all_placements, const std::string& objective, double margin_cap, double buffer,
-         const std::string& solver_field, int max_iterations, double max_seconds, double tolerance,
-         int starts, const std::string& local, const std::optional<std::string>& gripper,
-         bool progress) {
+         bool all_placements, const std::string& placement_order, const std::string& objective,
+         double margin_cap, double buffer, const std::string& solver_field, int max_iterations,
+         double max_seconds, double tolerance, int starts, const std::string& local,
+         const std::optional<std::string>& gripper, bool progress) {
         FilterRequest request;
         request.method = method;
         request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, motion,
                                         object_clearance, object_margin, progress);
         request.method_settings =
-            MakeMethodSettings(all_placements, objective, margin_cap, buffer, solver_field,
-                               max_iterations, max_seconds, tolerance, starts, local);
+            MakeMethodSettings(all_placements, placement_order, objective, margin_cap, buffer,
+                               solver_field, max_iterations, max_seconds, tolerance, starts, local);
         request.Validate();
         SceneRun out{scene, {}};
         // The scene's candidates, proposed with its own gripper, judged with `gripper`'s.
@@ -620,6 +622,7 @@ PYBIND11_MODULE(_placegrasp, m) {
       py::arg("step_linear") = py::none(), py::arg("step_angle") = py::none(),
       py::arg("motion") = py::none(), py::arg("object_clearance") = py::none(),
       py::arg("object_margin") = py::none(), py::arg("all_placements") = method.all_placements,
+      py::arg("placement_order") = ToString(method.placement_order),
       py::arg("objective") = ToString(method.problem.objective),
       py::arg("margin_cap") = method.problem.margin_cap, py::arg("buffer") = method.problem.buffer,
       py::arg("solver_field") = ToString(method.field),
@@ -649,9 +652,9 @@ PYBIND11_MODULE(_placegrasp, m) {
         request.reference_refinement = reference_refinement;
         request.settings = MakeSettings(mode, d_safe, step_linear, step_angle, motion,
                                         object_clearance, object_margin, progress);
-        request.method_settings =
-            MakeMethodSettings(false, objective, margin_cap, buffer, solver_field, max_iterations,
-                               max_seconds, tolerance, starts, local);
+        request.method_settings = MakeMethodSettings(
+            false, ToString(PlacementOrder::kGrid), objective, margin_cap, buffer, solver_field,
+            max_iterations, max_seconds, tolerance, starts, local);
         ComparisonResult result;
         {
           py::gil_scoped_release release;

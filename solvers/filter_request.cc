@@ -20,6 +20,7 @@ FilterRun RunFilter(const Scene& scene, std::vector<Grasp> grasps, const FilterR
                                         PlacingSteps(scene.placing_set, request.settings)));
   }
   FilterRun run = PrepareFilter(scene, std::move(grasps), request.settings);
+  run.placement_order = request.method_settings.placement_order;
   const auto search = MakePlacementSearch(request.method, scene, run, request.method_settings);
   DecideGrasps(scene, *search, request.settings.progress, &run);
   return run;

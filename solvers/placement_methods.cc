@@ -164,6 +164,9 @@ void MethodSettings::Validate(const std::string& method) const {
   if (all_placements && m.kind != MethodKind::kSampling) {
     throw InvalidField("all_placements", "applies to --method discrete only");
   }
+  if (placement_order != PlacementOrder::kGrid && m.kind != MethodKind::kSampling) {
+    throw InvalidField("placement_order", "applies to --method discrete only");
+  }
 }
 
 std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method, const Scene& scene,
@@ -180,6 +183,12 @@ std::unique_ptr<PlacementSearch> MakePlacementSearch(const std::string& method, 
     if (run.object) {
       object = solver.discrete_steps.empty() ? run.object_at_placements
                                              : run.object->CheckAll(placements);
+    }
+    if (settings.placement_order != PlacementOrder::kGrid) {
+      const std::vector<size_t> order =
+          PlacementPermutation(scene.placing_set, placements, settings.placement_order);
+      placements = Permuted(placements, order);
+      if (!object.empty()) object = Permuted(object, order);
     }
     return std::make_unique<DiscreteSearch>(std::move(placements), settings.all_placements,
                                             std::move(object));

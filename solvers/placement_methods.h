@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/filter/filter_run.h"
+#include "core/placement/placement_order.h"
 #include "core/placement/placement_search.h"
 #include "solvers/placement_solver.h"
 
@@ -56,13 +57,18 @@ struct MethodSettings {
   /// Discrete search: check every placement (and count the feasible ones) instead of stopping
   /// at the first; the witness is then the placement with the largest clearance.
   bool all_placements = false;
+  /// Discrete search: the order it walks the placements in, which decides its witness (with
+  /// all_placements the witness is the largest clearance whatever the order).
+  PlacementOrder placement_order = PlacementOrder::kGrid;
   /// @throws InvalidField naming the field that is wrong, `local` included (it must name a
-  /// continuous method), and all_placements with a continuous `method`.
+  /// continuous method), and all_placements or a placement order other than grid with a
+  /// `method` that is not the discrete search.
   void Validate(const std::string& method) const;
 };
 
 /// The search `method` stands for on the prepared run: the discrete search over the run's
-/// placements (or over the set sampled at solver.discrete_steps); branch and bound down to the
+/// placements (or over the set sampled at solver.discrete_steps) in settings.placement_order;
+/// branch and bound down to the
 /// run's steps (or solver.discrete_steps), rejecting cells by the run's grid (its exact field
 /// without one), with the run's object check; or a continuous backend over the run's placing
 /// set whose constraints read SolverFieldFor(run, settings.field); the hybrid seeds at twice

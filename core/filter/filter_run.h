@@ -7,6 +7,7 @@
 
 #include "core/filter/filter_grasps.h"
 #include "core/placement/clearance.h"
+#include "core/placement/placement_order.h"
 #include "core/scene/scene.h"
 #include "core/sdf/grid_sdf.h"
 
@@ -46,7 +47,9 @@ struct FilterRun {
   ClearanceMode mode = ClearanceMode::kConservative;
   double d_safe = 0;
   double covering_radius = 0;
-  std::vector<double> steps;            ///< per placing-set factor
+  std::vector<double> steps;  ///< per placing-set factor
+  /// The order the discrete search walked `placements` in (the other methods do not walk them).
+  PlacementOrder placement_order = PlacementOrder::kGrid;
   std::shared_ptr<const GridSdf> grid;  ///< null when no query region met the environment
   /// The environment's exact field (the grid's source).
   std::shared_ptr<const SignedDistanceField> exact_field;

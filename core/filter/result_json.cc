@@ -115,27 +115,28 @@ nlohmann::json ResultToJson(const Scene& scene, const FilterRun& run) {
     counts_json[verdict == GraspVerdict::kOk ? "feasible" : name] =
         counts[static_cast<int>(verdict)];
   }
-  return {
-      {"method", run.method},
-      {"mode", ToString(run.mode)},
-      {"d_safe", run.d_safe},
-      {"checks", checks},
-      {"motion", run.motions ? MotionsToJson(run.motions->settings()) : json("none")},
-      {"object_clearance", ObjectClearanceToJson(run)},
-      {"scene", scene.path},
-      {"gripper",
-       {{"preset", scene.gripper.preset},
-        {"file", scene.gripper.file.empty() ? json(nullptr) : json(scene.gripper.file)}}},
-      {"selected", run.filter.selected >= 0 ? grasps[run.filter.selected] : json(nullptr)},
-      {"counts", counts_json},
-      {"placing_set",
-       {{"kind", scene.placing_set.parametrised() ? "parametrised" : "poses"}, {"steps", steps}}},
-      {"sdf", sdf},
-      {"timings",
-       {{"grid_build_s", run.grid_seconds},
-        {"filter_s", run.filter.seconds},
-        {"total_s", run.total_seconds}}},
-      {"grasps", grasps}};
+  return {{"method", run.method},
+          {"mode", ToString(run.mode)},
+          {"d_safe", run.d_safe},
+          {"checks", checks},
+          {"motion", run.motions ? MotionsToJson(run.motions->settings()) : json("none")},
+          {"object_clearance", ObjectClearanceToJson(run)},
+          {"scene", scene.path},
+          {"gripper",
+           {{"preset", scene.gripper.preset},
+            {"file", scene.gripper.file.empty() ? json(nullptr) : json(scene.gripper.file)}}},
+          {"selected", run.filter.selected >= 0 ? grasps[run.filter.selected] : json(nullptr)},
+          {"counts", counts_json},
+          {"placing_set",
+           {{"kind", scene.placing_set.parametrised() ? "parametrised" : "poses"},
+            {"steps", steps},
+            {"order", ToString(run.placement_order)}}},
+          {"sdf", sdf},
+          {"timings",
+           {{"grid_build_s", run.grid_seconds},
+            {"filter_s", run.filter.seconds},
+            {"total_s", run.total_seconds}}},
+          {"grasps", grasps}};
 }
 
 }  // namespace placegrasp

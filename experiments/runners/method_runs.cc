@@ -14,7 +14,8 @@ bool SodgFeasible(const std::string& task, const std::string& part) {
 }
 
 MethodRun RunMethod(const std::string& method, const std::string& task, const Scene& scene,
-                    const FilterRun& prepared, double max_seconds, double step_scale) {
+                    const FilterRun& prepared, double max_seconds, double step_scale,
+                    PlacementOrder order) {
   const std::vector<Grasp>& grasps = prepared.grasps;
   MethodRun run;
   const auto start = std::chrono::steady_clock::now();
@@ -38,6 +39,7 @@ MethodRun RunMethod(const std::string& method, const std::string& task, const Sc
   }
   MethodSettings settings;
   settings.solver.max_seconds = max_seconds;
+  settings.placement_order = order;
   if (step_scale != 1) {
     for (const double step : prepared.steps)
       settings.solver.discrete_steps.push_back(step_scale * step);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/filter/filter_run.h"
+#include "core/placement/placement_order.h"
 #include "core/scene/scene.h"
 #include "core/util/enum_names.h"
 
@@ -36,8 +37,10 @@ struct MethodRun {
 /// The method's decisions on the candidates of `prepared` (PrepareFilter of `scene`, whose
 /// placing set may be any kind; the methods share it, so its grid build is not in their
 /// times). Continuous solvers are capped at `max_seconds` per grasp. A `step_scale` other than
-/// 1 has the discrete search sample the set at that multiple of the run's steps.
+/// 1 has the discrete search sample the set at that multiple of the run's steps, and `order`
+/// sets the order it walks them in.
 MethodRun RunMethod(const std::string& method, const std::string& task, const Scene& scene,
-                    const FilterRun& prepared, double max_seconds, double step_scale = 1);
+                    const FilterRun& prepared, double max_seconds, double step_scale = 1,
+                    PlacementOrder order = PlacementOrder::kGrid);
 
 }  // namespace placegrasp

@@ -49,15 +49,25 @@ PoseError ReadPoseError(const YamlReader& in, const YAML::Node& node, const std:
 }
 
 void ReadTrials(const YamlReader& in, const YAML::Node& t, TrialProtocol* p) {
-  in.ExpectMap(t, "trials",
-               {"grasp_seeds", "placements", "perception", "object_error", "target_error",
-                "sensing", "in_hand_noise", "discrete_step_scales", "bootstrap"});
+  in.ExpectMap(
+      t, "trials",
+      {"grasp_seeds", "placements", "perception", "object_error", "target_error", "sensing",
+       "in_hand_noise", "discrete_step_scales", "discrete_placement_orders", "bootstrap"});
   if (t["discrete_step_scales"]) {
     p->discrete_step_scales =
         in.PositiveList(t["discrete_step_scales"], "trials.discrete_step_scales");
   }
   if (t["grasp_seeds"]) p->grasp_seeds = in.Integer(t["grasp_seeds"], "trials.grasp_seeds", 1, 100);
-  if (t["placements"]) p->placements = in.Integer(t["placements"], "trials.placements", 1, 100);
+  if (t["placements"]) p->placements = in.Integer(t["placements"], "trials.placements", 0, 100);
+  if (t["discrete_placement_orders"]) {
+    std::vector<std::string> names;
+    for (const auto& entry : kPlacementOrderNames) names.push_back(entry.name);
+    for (const std::string& name :
+         ReadNames(in, t["discrete_placement_orders"], "trials.discrete_placement_orders", names,
+                   "placement order", true)) {
+      p->discrete_placement_orders.push_back(*FindValue(kPlacementOrderNames, name));
+    }
+  }
   if (t["perception"]) {
     std::vector<std::string> names;
     for (const auto& entry : kPerceptionNames) names.push_back(entry.name);

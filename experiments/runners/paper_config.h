@@ -23,7 +23,8 @@ namespace placegrasp {
 ///
 ///   trials:
 ///     grasp_seeds: 3          # candidate sets per scenario (the scenario's grasp seed + k)
-///     placements: 3           # K: the exact search's placements a candidate is tried at
+///     placements: 3           # K: the exact search's placements a candidate is tried at;
+///                             # 0: no truth trials (achievable reads 0, recall stays empty)
 ///     perception: [perfect, sensed]
 ///     object_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}  # x0's estimate [m, rad]
 ///     target_error: {sigma_translation: 0.002, sigma_rotation: 0.0175}  # the target frame's
@@ -31,6 +32,7 @@ namespace placegrasp {
 ///     in_hand_noise: {tasks: [connector-insertion], sigma_translation: [0, 0.0005, 0.001, 0.002]}
 ///                             # tasks: [] for none; likewise ablation_tasks: []
 ///     discrete_step_scales: [0.5, 2]  # more rows: the discrete search at other steps (none)
+///     discrete_placement_orders: [nominal-outward]  # more rows: other witness orders (none)
 ///     bootstrap: {resamples: 2000, seed: 1}
 struct TrialProtocol {
   int grasp_seeds = 3;
@@ -42,6 +44,9 @@ struct TrialProtocol {
   /// The discrete search again at these multiples of the set's steps, each its own method row
   /// ("discrete step_x2"): the solvers against the discrete search at several costs.
   std::vector<double> discrete_step_scales;
+  /// The discrete search again in these orders (placement_order.h), each its own method row
+  /// ("discrete nominal-outward"): the same grasps executed at another clear placement.
+  std::vector<PlacementOrder> discrete_placement_orders;
   int resamples = 2000;
   std::uint64_t bootstrap_seed = 1;
   PhysicsSettings physics;

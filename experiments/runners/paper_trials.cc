@@ -240,21 +240,27 @@ class PaperTrials : public ShardedExperiment {
     throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
   }
 
-  // A row of the methods' tables: its name there, the method it runs and at what multiple of
-  // the set's steps.
+  // A row of the methods' tables: its name there, the method it runs, at what multiple of the
+  // set's steps and in which placement order.
   struct MethodRow {
     std::string name, method;
     double step_scale = 1;
+    PlacementOrder order = PlacementOrder::kGrid;
   };
   // Each listed method at the set's steps, then the discrete search at each of
-  // trials.discrete_step_scales ("discrete step_x2").
+  // trials.discrete_step_scales ("discrete step_x2") and in each of
+  // trials.discrete_placement_orders ("discrete nominal-outward").
   std::vector<MethodRow> MethodRows() const {
     std::vector<MethodRow> rows;
-    for (const std::string& method : c_.methods) rows.push_back({method, method, 1});
+    for (const std::string& method : c_.methods) rows.push_back({method, method});
     for (const double scale : c_.trials.discrete_step_scales) {
       char name[48];
       std::snprintf(name, sizeof name, "%s step_x%g", kDiscreteMethod, scale);
       rows.push_back({name, kDiscreteMethod, scale});
+    }
+    for (const PlacementOrder order : c_.trials.discrete_placement_orders) {
+      rows.push_back(
+          {std::string(kDiscreteMethod) + " " + ToString(order), kDiscreteMethod, 1, order});
     }
     return rows;
   }
@@ -287,7 +293,9 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
   std::vector<std::vector<int>> placements(n);
   tbb::parallel_for(size_t{0}, n, [&](size_t i) {
     pick[i] = oracle.Pick(grasps[i]);
-    if (pick[i].ok) placements[i] = oracle.AchievingPlacements(grasps[i], p.placements);
+    if (pick[i].ok && p.placements > 0) {
+      placements[i] = oracle.AchievingPlacements(grasps[i], p.placements);
+    }
   });
   time("exact search", start);
 
@@ -377,11 +385,11 @@ json PaperTrials::RunShard(const std::string& id, ProgressBar& log) const {
     // Vanilla's executed grasps, for the paper's recall of every method (listed or not).
     const MethodRun vanilla_run = RunMethod("vanilla", u.task, seen.scene, prepared, 0);
     const std::vector<int> vanilla = ExecutedGrasps(grasps, vanilla_run.feasible, c_.top_k);
-    for (const auto& [method, runs, step_scale] : MethodRows()) {
+    for (const auto& [method, runs, step_scale, order] : MethodRows()) {
       start = Clock::now();
       const MethodRun run = runs == "vanilla" ? vanilla_run
                                               : RunMethod(runs, u.task, seen.scene, prepared,
-                                                          c_.max_seconds, step_scale);
+                                                          c_.max_seconds, step_scale, order);
       if (!run.skipped.empty()) {
         methods.push_back({variant.name, method, {{"skipped", run.skipped}}});
         continue;
@@ -574,6 +582,8 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
   const TrialProtocol& p = c_.trials;
   json perception = json::array();
   for (const Perception q : p.perception) perception.push_back(NameOf(kPerceptionNames, q));
+  json orders = json::array();
+  for (const PlacementOrder order : p.discrete_placement_orders) orders.push_back(ToString(order));
   merged.manifest = {
       {"seed", c_.seed},
       {"scenarios_per_task", c_.scenarios},
@@ -602,6 +612,7 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
         {"voxel", p.settings.sensing.tsdf.voxel}}},
       {"in_hand_noise", {{"tasks", p.noise_tasks}, {"sigma_translation", p.in_hand_noise}}},
       {"discrete_step_scales", p.discrete_step_scales},
+      {"discrete_placement_orders", orders},
       {"bootstrap",
        {{"resamples", p.resamples},
         {"seed", p.bootstrap_seed},

@@ -140,6 +140,29 @@ TEST(PlacegraspCli, FilterOptionsChangeTheRun) {
   EXPECT_TRUE(Exists(dir.File("r.ply")));
 }
 
+// --placement-order is recorded, and moves the built-in task's witnesses off the set's lower
+// corner (the grid order's first placement) without changing a decision.
+TEST(PlacegraspCli, PlacementOrderMovesTheWitnessNotTheDecision) {
+  test::TemporaryDirectory dir;
+  ASSERT_EQ(Cli("demo --out " + dir.File("demo"), dir).exit_code, 0);
+  const CliRun run = Cli("filter " + dir.File("demo") + "/scene.yaml --placement-order " +
+                             "nominal-outward --out " + dir.File("r.json"),
+                         dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto grid = nlohmann::json::parse(ReadFile(dir.File("demo") + "/result.json"));
+  const auto outward = nlohmann::json::parse(ReadFile(dir.File("r.json")));
+  EXPECT_EQ(grid["placing_set"]["order"], "grid");
+  EXPECT_EQ(outward["placing_set"]["order"], "nominal-outward");
+  ASSERT_EQ(grid["grasps"].size(), outward["grasps"].size());
+  int moved = 0;
+  for (size_t i = 0; i < grid["grasps"].size(); ++i) {
+    const auto &a = grid["grasps"][i], &b = outward["grasps"][i];
+    ASSERT_EQ(a["feasible"], b["feasible"]) << "grasp " << i;
+    if (a["feasible"].get<bool>()) moved += a["witness"]["theta"] != b["witness"]["theta"];
+  }
+  EXPECT_GT(moved, 0);
+}
+
 // Every bad input: one sentence on stderr, a non-zero exit below 128, no output file.
 TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
   test::TemporaryDirectory dir;
@@ -165,6 +188,10 @@ TEST(PlacegraspCli, BadInputsFailCleanlyWithoutOutput) {
        "nlopt-ccsaq, nlopt-cobyla, nlopt-auglag, nlopt-direct, ceres, hybrid"},
       {"filter " + scene + " --method ipopt --all-placements",
        "--all-placements applies to --method discrete only"},
+      {"filter " + scene + " --placement-order random",
+       "--placement-order 'random' is unknown; use grid or nominal-outward"},
+      {"filter " + scene + " --method ipopt --placement-order nominal-outward",
+       "--placement-order applies to --method discrete only"},
       {"filter " + scene + " --method ceres --objective best",
        "--objective 'best' is unknown; use feasibility, max-margin or closest"},
       {"filter " + scene + " --method ceres --margin-cap 0",

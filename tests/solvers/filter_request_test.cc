@@ -33,6 +33,10 @@ TEST(FilterRequest, NamesTheFieldThatIsWrong) {
   request.method_settings.all_placements = true;
   EXPECT_EQ(FieldOf(request), "all_placements");
   request = {};
+  request.method = "ipopt";
+  request.method_settings.placement_order = PlacementOrder::kNominalOutward;
+  EXPECT_EQ(FieldOf(request), "placement_order");
+  request = {};
   request.method_settings.solver.local = "discrete";
   EXPECT_EQ(FieldOf(request), "local");
   request = {};
@@ -101,6 +105,38 @@ TEST(RunFilter, MmaAndCcsaqConvergeOnTheBuiltInTask) {
     }
     EXPECT_GE(found, 0.9 * wanted) << method;
   }
+}
+
+// The placement order changes which clear placement is the witness, never whether there is
+// one: nominal-outward keeps every decision of the grid order, and its witness is never farther
+// from the nominal (in units of each factor's range) than the grid order's, which is also clear.
+// On the built-in task (every check on) the grid's witnesses start at the set's lower corner,
+// so some move.
+TEST(RunFilter, NominalOutwardKeepsTheDecisionsAndMovesTheWitnessTowardsTheNominal) {
+  const Scene scene = DefaultTask("mug-hanging");
+  const std::vector<Grasp> grasps = CandidateGrasps(scene);
+  FilterRequest grid;
+  grid.settings.motion = MotionMode::kChecked;
+  grid.settings.object_clearance = true;
+  FilterRequest outward = grid;
+  outward.method_settings.placement_order = PlacementOrder::kNominalOutward;
+  const FilterRun a = RunFilter(scene, grasps, grid), b = RunFilter(scene, grasps, outward);
+  const Eigen::VectorXd width = scene.placing_set.UpperBounds() - scene.placing_set.LowerBounds();
+  const auto from_nominal = [&](const Eigen::VectorXd& theta) {
+    return theta.cwiseQuotient(width).norm();  // the built-in set's ranges contain θ = 0
+  };
+  int feasible = 0, closer = 0;
+  for (size_t i = 0; i < grasps.size(); ++i) {
+    const GraspDecision &da = a.filter.decisions[i], &db = b.filter.decisions[i];
+    ASSERT_EQ(da.feasible(), db.feasible()) << "grasp " << i;
+    if (!da.feasible()) continue;
+    ++feasible;
+    const double ra = from_nominal(da.witness()->theta), rb = from_nominal(db.witness()->theta);
+    EXPECT_LE(rb, ra + 1e-9) << "grasp " << i;
+    closer += rb < ra - 1e-9;
+  }
+  EXPECT_GT(feasible, 0);
+  EXPECT_GT(closer, 0);
 }
 
 // A list of poses (a learned model's predictions) is searched by sampling only.

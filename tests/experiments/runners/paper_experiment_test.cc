@@ -49,6 +49,7 @@ TEST(PaperExperimentConfig, DefaultsAndEveryKey) {
       "  perception: [sensed]\n  object_error: {sigma_translation: 0.001}\n"
       "  target_error: {sigma_rotation: 0.03}\n  sensing: {cameras: 3, noise: 0, voxel: 0.005}\n"
       "  in_hand_noise: {tasks: [mug-placing], sigma_translation: [0, 0.001]}\n"
+      "  discrete_placement_orders: [nominal-outward]\n"
       "  bootstrap: {resamples: 100, seed: 9}\n"));
   EXPECT_EQ(t.kind, "paper_trials");
   const PaperExperimentConfig g = LoadPaperExperimentConfig(
@@ -77,6 +78,8 @@ TEST(PaperExperimentConfig, DefaultsAndEveryKey) {
   EXPECT_EQ(t.trials.settings.sensing.tsdf.voxel, 0.005);
   EXPECT_EQ(t.trials.noise_tasks, std::vector<std::string>{"mug-placing"});
   EXPECT_EQ(t.trials.in_hand_noise, (std::vector<double>{0, 0.001}));
+  EXPECT_EQ(t.trials.discrete_placement_orders,
+            std::vector<PlacementOrder>{PlacementOrder::kNominalOutward});
   EXPECT_EQ(t.trials.resamples, 100);
   EXPECT_EQ(t.trials.bootstrap_seed, 9u);
 }
@@ -116,8 +119,11 @@ TEST(PaperExperimentConfig, MalformedConfigsNameLineAndKey) {
             "2: trials: belongs to `experiment: paper_trials`");
   EXPECT_EQ(ErrorOf("experiment: paper_trials\ntrials: {perception: [xray]}\n"),
             "2: trials.perception: unknown perception 'xray'; use perfect or sensed");
-  EXPECT_EQ(ErrorOf("experiment: paper_trials\ntrials:\n  placements: 0\n"),
-            "3: trials.placements: expected a whole number in [1, 100], got 0");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ntrials:\n  placements: -1\n"),
+            "3: trials.placements: expected a whole number in [0, 100], got -1");
+  EXPECT_EQ(ErrorOf("experiment: paper_trials\ntrials:\n  discrete_placement_orders: [random]\n"),
+            "3: trials.discrete_placement_orders: unknown placement order 'random'; use grid or "
+            "nominal-outward");
   EXPECT_EQ(ErrorOf("experiment: paper_trials\ntrials:\n  object_error: {sigma_rotation: -1}\n"),
             "3: trials.object_error.sigma_rotation: must be ≥ 0, got -1");
   EXPECT_EQ(

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "experiments/runners/experiment_runner.h"
 #include "test_utilities/test_data.h"
@@ -118,6 +119,36 @@ TEST(PaperTrials, TheProtocolOnATinyConfigEndToEnd) {
   EXPECT_EQ(ablation[1].at("placing_set"), "ndf");
   EXPECT_EQ(ReadCsv(dir.File("out/quality.csv")).size(), 5u);
   EXPECT_TRUE(std::filesystem::exists(dir.File("out/manifest.json")));
+}
+
+// Without truth trials (placements: 0) nothing is achievable and recall is empty; the
+// nominal-outward row executes the very grasps of the grid-order row, since the order decides
+// only which clear placement is the witness.
+TEST(PaperTrials, ANominalOutwardRowExecutesTheSameGraspsAndTruthCanBeSkipped) {
+  test::TemporaryDirectory dir;
+  std::ofstream(dir.File("c.yaml"))
+      << "experiment: paper_trials\ntasks: [mug-hanging]\nmeshes: [procedural]\nscenarios: 1\n"
+         "prior_breaking: 0\ngrasps: 16\ntop_k: 3\nmethods: [discrete]\nablation_tasks: []\n"
+         "trials:\n  grasp_seeds: 1\n  placements: 0\n  perception: [perfect]\n"
+         "  in_hand_noise: {tasks: []}\n  discrete_placement_orders: [nominal-outward]\n"
+         "  bootstrap: {resamples: 50}\n";
+  RunExperiment(dir.File("c.yaml"), dir.File("out"), "test", false);
+  std::map<std::string, std::set<std::string>> executed;  // method → grasp ids
+  for (const auto& t : ReadCsv(dir.File("out/trials.csv"))) {
+    executed[t.at("method")].insert(t.at("grasp"));
+    EXPECT_EQ(t.at("achievable"), "0");
+  }
+  ASSERT_EQ(executed.size(), 2u);
+  EXPECT_FALSE(executed.at("discrete").empty());
+  EXPECT_EQ(executed.at("discrete"), executed.at("discrete nominal-outward"));
+  for (const auto& g : ReadCsv(dir.File("out/per_grasp.csv"))) {
+    EXPECT_EQ(g.at("truth_trials"), "0");
+    EXPECT_EQ(g.at("clear_placements"), "0");
+  }
+  for (const auto& row : ReadCsv(dir.File("out/recall.csv"))) {
+    EXPECT_EQ(row.at("achievable"), "0");
+    EXPECT_EQ(row.at("recall_all"), "");
+  }
 }
 
 }  // namespace
