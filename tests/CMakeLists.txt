@@ -60,8 +60,11 @@ add_test(NAME paper.make_paper COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:
   ${PROJECT_SOURCE_DIR}/tests/experiments/test_make_paper.py)
 add_test(NAME paper.tables_match_results COMMAND ${Python3_EXECUTABLE}
   ${PROJECT_SOURCE_DIR}/paper/make_paper.py --check)
-set_tests_properties(paper.make_paper paper.tables_match_results PROPERTIES ENVIRONMENT
-  "PYTHONDONTWRITEBYTECODE=1")
+# The pairing of two method rows' trials (experiments/evaluation/paired_trials.py).
+add_test(NAME experiments.paired_trials COMMAND ${Python3_EXECUTABLE} -m pytest -q
+  -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/experiments/test_paired_trials.py)
+set_tests_properties(paper.make_paper paper.tables_match_results experiments.paired_trials
+  PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 add_test(NAME notebooks.demo_analysis COMMAND ${Python3_EXECUTABLE}
   ${PROJECT_SOURCE_DIR}/notebooks_data/demo_analysis.py)
 add_test(NAME notebooks.notebook_matches_script COMMAND ${Python3_EXECUTABLE}
