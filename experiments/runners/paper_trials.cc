@@ -595,9 +595,10 @@ MergedTables PaperTrials::Merge(const std::vector<json>& results) const {
       {"variants_not_run", skipped_},
       {"achievable",
        {{"placements_per_candidate", p.placements},
-        {"search",
-         "the exact check (FCL) of the true LxR at the oracle's refinement; "
-         "best gripper clearance first; a trial each until one succeeds"}}},
+        {"search", p.placements == 0
+                       ? "none: no truth trials (trials.placements: 0), so recall is not measured"
+                       : "the exact check (FCL) of the true LxR at the oracle's refinement; "
+                         "best gripper clearance first; a trial each until one succeeds"}}},
       {"perception", perception},
       {"object_error",
        {{"sigma_translation", p.settings.object.sigma_translation},

@@ -149,6 +149,9 @@ TEST(PaperTrials, ANominalOutwardRowExecutesTheSameGraspsAndTruthCanBeSkipped) {
     EXPECT_EQ(row.at("achievable"), "0");
     EXPECT_EQ(row.at("recall_all"), "");
   }
+  std::ifstream manifest(dir.File("out/manifest.json"));
+  const std::string text((std::istreambuf_iterator<char>(manifest)), {});
+  EXPECT_NE(text.find("no truth trials (trials.placements: 0)"), std::string::npos);
 }
 
 }  // namespace
