@@ -36,6 +36,20 @@ std::vector<std::string> ReadNames(const YamlReader& in, const YAML::Node& node,
   return names;
 }
 
+// A list of names of `table`'s values, as those values (ReadNames against the table's names).
+template <typename Enum, size_t N>
+std::vector<Enum> ReadValues(const YamlReader& in, const YAML::Node& node, const std::string& key,
+                             const EnumName<Enum> (&table)[N], const std::string& what,
+                             bool none_allowed = false) {
+  std::vector<std::string> known;
+  for (const EnumName<Enum>& entry : table) known.push_back(entry.name);
+  std::vector<Enum> values;
+  for (const std::string& name : ReadNames(in, node, key, known, what, none_allowed)) {
+    values.push_back(*FindValue(table, name));
+  }
+  return values;
+}
+
 PoseError ReadPoseError(const YamlReader& in, const YAML::Node& node, const std::string& key,
                         PoseError error) {
   in.ExpectMap(node, key, {"sigma_translation", "sigma_rotation"});
@@ -60,22 +74,13 @@ void ReadTrials(const YamlReader& in, const YAML::Node& t, TrialProtocol* p) {
   if (t["grasp_seeds"]) p->grasp_seeds = in.Integer(t["grasp_seeds"], "trials.grasp_seeds", 1, 100);
   if (t["placements"]) p->placements = in.Integer(t["placements"], "trials.placements", 0, 100);
   if (t["discrete_placement_orders"]) {
-    std::vector<std::string> names;
-    for (const auto& entry : kPlacementOrderNames) names.push_back(entry.name);
-    for (const std::string& name :
-         ReadNames(in, t["discrete_placement_orders"], "trials.discrete_placement_orders", names,
-                   "placement order", true)) {
-      p->discrete_placement_orders.push_back(*FindValue(kPlacementOrderNames, name));
-    }
+    p->discrete_placement_orders =
+        ReadValues(in, t["discrete_placement_orders"], "trials.discrete_placement_orders",
+                   kPlacementOrderNames, "placement order", true);
   }
   if (t["perception"]) {
-    std::vector<std::string> names;
-    for (const auto& entry : kPerceptionNames) names.push_back(entry.name);
-    p->perception.clear();
-    for (const std::string& name :
-         ReadNames(in, t["perception"], "trials.perception", names, "perception")) {
-      p->perception.push_back(*FindValue(kPerceptionNames, name));
-    }
+    p->perception =
+        ReadValues(in, t["perception"], "trials.perception", kPerceptionNames, "perception");
   }
   if (t["object_error"]) {
     p->settings.object =
@@ -180,13 +185,8 @@ PaperExperimentConfig ReadConfig(const YamlReader& in) {
     c.methods = ReadNames(in, root["methods"], "methods", DefaultMethods(), "method");
   }
   if (root["ablation_sets"]) {
-    std::vector<std::string> names;
-    for (const auto& entry : kPlacingSetKindNames) names.push_back(entry.name);
-    c.ablation_sets.clear();
-    for (const std::string& name :
-         ReadNames(in, root["ablation_sets"], "ablation_sets", names, "placing set")) {
-      c.ablation_sets.push_back(PlacingSetKindFromString(name));
-    }
+    c.ablation_sets =
+        ReadValues(in, root["ablation_sets"], "ablation_sets", kPlacingSetKindNames, "placing set");
   }
   if (const YAML::Node o = root["oracle"]) {
     in.ExpectMap(o, "oracle", {"refinement", "motion_step", "pregrasp_distance", "friction"});
