@@ -406,6 +406,11 @@ Scene ReadSceneFile(const YamlReader& in) {
                                 ":1: the scene must be a mapping with object, "
                                 "environment, placing_set and grasps");
   }
+  if (root["experiment"]) {
+    in.Fail(root["experiment"], "experiment",
+            "this is an experiment config, not a scene; run it with `placegrasp experiment " +
+                path + " --out DIR`");
+  }
   in.ExpectMap(root, "",
                {"object", "environment", "placing_set", "gripper", "d_safe", "grasps", "sdf",
                 "sensing", "task", "motion", "object_clearance"});

@@ -23,6 +23,11 @@ constexpr EnumName<ExperimentKind> kExperimentKindNames[] = {
 ExperimentKind ReadKind(const std::string& path) {
   const YamlReader in(path, "experiment");
   if (!in.root().IsMap()) in.Fail(in.root(), "(top level)", "expected a mapping of keys");
+  if (!in.root()["experiment"] && in.root()["object"] && in.root()["placing_set"]) {
+    in.Fail(in.root(), "experiment",
+            "missing; this is a scene file, not an experiment config; run it with `placegrasp "
+            "filter " + path + " --out FILE`");
+  }
   const YAML::Node node = in.Required(in.root(), "experiment", "");
   try {
     return ValueOf(kExperimentKindNames, in.String(node, "experiment"), "experiment");

@@ -95,6 +95,13 @@ CASES = [
     ("scene: unknown key", {"s.yaml": scene(append="colour: red\n")}, ["filter", "s.yaml"],
      "s.yaml:16: colour: unknown key; expected one of d_safe, environment, grasps, gripper, "
      "motion, object, object_clearance, placing_set, sdf, sensing, task"),
+    ("scene: an experiment config given to filter",
+     {"e.yaml": "experiment: paper_trials\ntasks: []\n"}, ["filter", "e.yaml"],
+     "e.yaml:1: experiment: this is an experiment config, not a scene; run it with "
+     "`placegrasp experiment e.yaml --out DIR`"),
+    ("experiment: a scene file given to experiment", {"s.yaml": scene()}, ["experiment", "s.yaml"],
+     "s.yaml:1: experiment: missing; this is a scene file, not an experiment config; run it with "
+     "`placegrasp filter s.yaml --out FILE`"),
     ("scene: object_clearance excepts a part that is not there",
      {"s.yaml": scene(append="object_clearance: {except: peg}\n")}, ["filter", "s.yaml"],
      "s.yaml:16: object_clearance.except: no environment part is named 'peg'; the parts are: "
