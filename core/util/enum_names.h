@@ -35,12 +35,18 @@ inline std::string JoinAlternatives(const std::vector<std::string>& names) {
   return list;
 }
 
+/// Every name of the table, in its order.
+template <typename Enum, size_t N>
+std::vector<std::string> NamesOf(const EnumName<Enum> (&table)[N]) {
+  std::vector<std::string> names;
+  for (const EnumName<Enum>& entry : table) names.push_back(entry.name);
+  return names;
+}
+
 /// "a, b or c": every name of the table, in its order.
 template <typename Enum, size_t N>
 std::string NameList(const EnumName<Enum> (&table)[N]) {
-  std::vector<std::string> names;
-  for (const EnumName<Enum>& entry : table) names.push_back(entry.name);
-  return JoinAlternatives(names);
+  return JoinAlternatives(NamesOf(table));
 }
 
 /// The value called `name`, or none when the table has no such name.

@@ -15,8 +15,7 @@ namespace placegrasp {
 namespace {
 
 std::vector<std::string> DefaultMethods() {
-  std::vector<std::string> methods;
-  for (const auto& baseline : kBaselineNames) methods.push_back(baseline.name);
+  std::vector<std::string> methods = NamesOf(kBaselineNames);
   for (const std::string& m : PlacementMethodNames()) methods.push_back(m);
   return methods;
 }
@@ -41,10 +40,8 @@ template <typename Enum, size_t N>
 std::vector<Enum> ReadValues(const YamlReader& in, const YAML::Node& node, const std::string& key,
                              const EnumName<Enum> (&table)[N], const std::string& what,
                              bool none_allowed = false) {
-  std::vector<std::string> known;
-  for (const EnumName<Enum>& entry : table) known.push_back(entry.name);
   std::vector<Enum> values;
-  for (const std::string& name : ReadNames(in, node, key, known, what, none_allowed)) {
+  for (const std::string& name : ReadNames(in, node, key, NamesOf(table), what, none_allowed)) {
     values.push_back(*FindValue(table, name));
   }
   return values;
