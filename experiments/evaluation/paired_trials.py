@@ -19,6 +19,7 @@ import io
 import json
 import math
 import os
+import signal
 import sys
 from collections import Counter
 
@@ -115,4 +116,6 @@ def main(argv):
 
 
 if __name__ == "__main__":
+    # Output cut short by `| head` ends the script quietly, as it does a command line tool.
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     main(sys.argv[1:])
