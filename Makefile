@@ -84,7 +84,7 @@ bench: build
 	$(BUILD_DIR)/bench/placegrasp_trial_bench --out notebooks_data/bench/trials.json \
 	  --commit $$(git rev-parse --short HEAD)
 
-# The solver comparison of notebooks_data/solver_comparison (about 9 minutes on 2 cores), one shard
+# The solver comparison of notebooks_data/solver_comparison (about 7 minutes on 2 cores), one shard
 # at a time: its tables are times, which shards running side by side would distort.
 experiment-solvers: build
 	$(BUILD_DIR)/cli/placegrasp experiment experiments/configs/solver_comparison.yaml \
@@ -108,10 +108,11 @@ experiment-paper: build
 	  --out notebooks_data/sweeps --commit $$(git rev-parse --short HEAD) --jobs $(EXPERIMENT_JOBS)
 
 # The paper's protocol on physics trials (notebooks_data/paper_trials_full; README "The paper's
-# protocol on trials"): 360 shards, 2 (procedural) to 10 (real meshes) core-minutes each, so
-# about 24 hours (README "Cost"); it resumes.
+# protocol on trials"): 360 shards of 2 (procedural insertion) to 17 (real placing) minutes each
+# two at a time, so about 24 hours (README "Cost"); it resumes.
 # TRIALS_CONFIG=experiments/configs/paper_trials_pilot.yaml runs the 30-shard pilot; TRIALS_OUT
-# names the output folder (solver_trials.yaml goes to notebooks_data/solver_trials).
+# names the output folder (notebooks_data/paper_trials for it, notebooks_data/solver_trials for
+# solver_trials.yaml).
 TRIALS_CONFIG ?= experiments/configs/paper_trials.yaml
 TRIALS_OUT ?= notebooks_data/paper_trials_full
 experiment-trials: build
