@@ -25,6 +25,7 @@
 #include "core/placement/grasp_motions.h"
 #include "core/scene/grasp_proposals.h"
 #include "core/sdf/cubic_grid_sdf.h"
+#include "core/util/wall_clock.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "experiments/fixtures/task_scenarios.h"
 #include "solvers/filter_request.h"
@@ -34,10 +35,6 @@ namespace placegrasp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Every grasp × placement pair at g_f (Eq. 1d), decided by one checker, each grasp's placements
 // in order with one collision hint, as the discrete search decides them.

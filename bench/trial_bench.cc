@@ -8,6 +8,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/scene/grasp_proposals.h"
+#include "core/util/wall_clock.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "sim/physics_model.h"
 #include "sim/trial.h"
@@ -17,9 +18,6 @@ namespace placegrasp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 int Run(int trials, const std::string& out, const std::string& commit) {
   const Scene scene = MugHangingTask();

@@ -2,11 +2,8 @@
 // stderr and a non-zero exit; outputs appear whole or not at all.
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
-#include <map>
 #include <optional>
 #include <sstream>
 #include <string>

@@ -3,8 +3,6 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>

@@ -1,7 +1,5 @@
 #include "solvers/nlopt_solver.h"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 #include <nlopt.hpp>
 #include <string>

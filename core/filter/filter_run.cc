@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 
 #include "core/grasps/held_grasp.h"
 #include "core/sdf/environment.h"

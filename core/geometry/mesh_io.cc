@@ -8,7 +8,6 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <functional>
-#include <memory>
 #include <stdexcept>
 
 namespace placegrasp {

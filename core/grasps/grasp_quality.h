@@ -25,8 +25,6 @@ class AntipodalQuality {
   double operator()(double cos_theta, const Eigen::Vector3d& contact_a,
                     const Eigen::Vector3d& contact_b) const;
 
-  const Eigen::Vector3d& centre_of_mass() const { return centre_; }
-
  private:
   Eigen::Vector3d centre_;
   double radius_ = 0, cos_cone_ = 1;

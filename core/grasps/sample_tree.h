@@ -5,6 +5,10 @@
 
 namespace placegrasp {
 
+/// Samples per leaf of the clearance checks' trees (the gripper's and the placed object's):
+/// smaller leaves cull more finely but cost more node lookups (bench/ measures the trade).
+inline constexpr int kClearanceLeafSize = 8;
+
 /// A bounding-ball hierarchy over a gripper's surface samples (frame G), for Lipschitz early
 /// outs: a node holds the samples [begin, end) of samples() in a ball of `radius` about
 /// `centre`. If the clearance field's lower bound at the centre exceeds the radius (plus the

@@ -1,6 +1,5 @@
 #include "core/placement/branch_and_bound.h"
 
-#include <cmath>
 #include <deque>
 #include <stdexcept>
 #include <string>

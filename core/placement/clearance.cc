@@ -1,18 +1,11 @@
 #include "core/placement/clearance.h"
 
-#include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "core/sdf/grid_sdf.h"
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {
-namespace {
-// Samples per leaf of the tree: smaller leaves cull more finely but cost more node lookups
-// (bench/ measures the trade).
-constexpr int kLeafSize = 8;
-}  // namespace
 
 void CheckDSafe(double d_safe) { RequireNonNegativeLength(d_safe, "d_safe"); }
 
@@ -43,7 +36,7 @@ ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> fi
     group_samples[group].insert(group_samples[group].end(), samples.begin(), samples.end());
   }
   for (std::vector<Eigen::Vector3d>& samples : group_samples) {
-    group_trees_.emplace_back(std::move(samples), kLeafSize);
+    group_trees_.emplace_back(std::move(samples), kClearanceLeafSize);
   }
 }
 

@@ -3,7 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "core/geometry/pose.h"
 #include "core/geometry/surface_samples.h"
@@ -11,9 +10,6 @@
 #include "core/util/invalid_field.h"
 
 namespace placegrasp {
-namespace {
-constexpr int kLeafSize = 8;  // as the gripper's trees (clearance.cc)
-}  // namespace
 
 void ObjectClearanceSettings::Validate() const {
   RequireNonNegativeLength(margin, "object_clearance.margin");
@@ -39,7 +35,7 @@ ObjectClearanceChecker::ObjectClearanceChecker(std::shared_ptr<const SignedDista
   SurfaceSamples samples = SampleSurface(mesh_O, settings_.spacing);
   sample_covering_radius_ = samples.covering_radius;
   covering_radius_ = mode == ClearanceMode::kConservative ? samples.covering_radius : 0.0;
-  tree_ = SampleTree(std::move(samples.points), kLeafSize);
+  tree_ = SampleTree(std::move(samples.points), kClearanceLeafSize);
   solid_O_ = std::make_unique<MeshSdf>(mesh_O, "the object mesh");
 }
 

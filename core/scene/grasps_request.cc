@@ -2,7 +2,6 @@
 
 #include <tbb/parallel_for.h>
 
-#include <cmath>
 #include <filesystem>
 
 #include "core/geometry/mesh_io.h"

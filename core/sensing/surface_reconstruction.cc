@@ -22,7 +22,6 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <unordered_set>
 #include <utility>

@@ -12,16 +12,6 @@
 #include "experiments/fixtures/pose_error.h"
 
 namespace placegrasp {
-namespace {
-
-Eigen::Isometry3d Shift(const Eigen::Vector3d& t) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = t;
-  return pose;
-}
-
-}  // namespace
-
 void OracleOptions::Validate() const {
   const auto positive = [](double v, const char* name) {
     if (!(v > 0) || !std::isfinite(v)) {
@@ -65,7 +55,8 @@ PickTruth ClearanceOracle::Pick(const Grasp& grasp) const {
   const Eigen::Vector3d back = -grasp.X_WG.linear().col(2);  // the approach runs along +z_G
   const bool free =
       StraightMotionKeeps(options_.pregrasp_distance, options_.motion_step, 0, [&](double s) {
-        return environment_.Distance(gripper_, grasp.width, Shift(s * back) * grasp.X_WG);
+        return environment_.Distance(gripper_, grasp.width,
+                                     Eigen::Translation3d(s * back) * grasp.X_WG);
       });
   return free ? PickTruth{true, "ok"} : PickTruth{false, "collision_on_approach"};
 }
@@ -73,7 +64,7 @@ PickTruth ClearanceOracle::Pick(const Grasp& grasp) const {
 bool ClearanceOracle::ObjectFitsAt(const Eigen::Isometry3d& X_WOf) const {
   const Eigen::Vector3d back = -scenario_.approach_W;
   return StraightMotionKeeps(scenario_.approach_distance, options_.motion_step, 0, [&](double s) {
-    return environment_.BodyDistance(object_, Shift(s * back) * X_WOf);
+    return environment_.BodyDistance(object_, Eigen::Translation3d(s * back) * X_WOf);
   });
 }
 
@@ -90,7 +81,7 @@ bool ClearanceOracle::GripperApproachFree(const Grasp& grasp,
                                           const Eigen::Isometry3d& X_WGf) const {
   const Eigen::Vector3d back = -scenario_.approach_W;
   return StraightMotionKeeps(scenario_.approach_distance, options_.motion_step, 0, [&](double s) {
-    return environment_.Distance(gripper_, grasp.width, Shift(s * back) * X_WGf);
+    return environment_.Distance(gripper_, grasp.width, Eigen::Translation3d(s * back) * X_WGf);
   });
 }
 

@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <stdexcept>
 
 #include "core/filter/filter_run.h"
@@ -144,22 +142,14 @@ class ScenarioShards : public ShardedExperiment {
     }
     return files;
   }
-  std::vector<std::string> shards() const override {
-    std::vector<std::string> ids;
-    for (const ScenarioShard& u : units_) ids.push_back(u.id());
-    return ids;
-  }
+  std::vector<std::string> shards() const override { return UnitIds(units_); }
 
  protected:
   const ScenarioShard& Unit(const std::string& id) const {
-    for (const ScenarioShard& u : units_) {
-      if (u.id() == id) return u;
-    }
-    throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path +
-                                (skipped_.contains("real")
-                                     ? " here (skipping the real-mesh variants: " +
-                                           skipped_.at("real").get<std::string>() + ")"
-                                     : std::string()));
+    return UnitOfShard(units_, id, c_.path,
+                       skipped_.contains("real") ? " here (skipping the real-mesh variants: " +
+                                                       skipped_.at("real").get<std::string>() + ")"
+                                                 : std::string());
   }
   // The results of consecutive shards of one task × meshes, in order.
   template <typename Visit>

@@ -224,21 +224,12 @@ class PaperTrials : public ShardedExperiment {
     }
     return files;
   }
-  std::vector<std::string> shards() const override {
-    std::vector<std::string> ids;
-    for (const TrialShard& u : units_) ids.push_back(u.id());
-    return ids;
-  }
+  std::vector<std::string> shards() const override { return UnitIds(units_); }
   json RunShard(const std::string& id, ProgressBar& log) const override;
   MergedTables Merge(const std::vector<json>& results) const override;
 
  private:
-  const TrialShard& Unit(const std::string& id) const {
-    for (const TrialShard& u : units_) {
-      if (u.id() == id) return u;
-    }
-    throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
-  }
+  const TrialShard& Unit(const std::string& id) const { return UnitOfShard(units_, id, c_.path); }
 
   // A row of the methods' tables: its name there, the method it runs, at what multiple of the
   // set's steps and in which placement order.

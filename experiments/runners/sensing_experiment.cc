@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -158,11 +157,7 @@ class SensingShards : public ShardedExperiment {
   }
   std::string kind() const override { return "sensing"; }
   std::vector<std::string> inputs() const override { return {c_.path}; }
-  std::vector<std::string> shards() const override {
-    std::vector<std::string> ids;
-    for (const SensingShard& u : units_) ids.push_back(u.id());
-    return ids;
-  }
+  std::vector<std::string> shards() const override { return UnitIds(units_); }
   nlohmann::json RunShard(const std::string& id, ProgressBar& log) const override;
   MergedTables Merge(const std::vector<nlohmann::json>& results) const override;
 
@@ -172,11 +167,7 @@ class SensingShards : public ShardedExperiment {
 };
 
 nlohmann::json SensingShards::RunShard(const std::string& id, ProgressBar& log) const {
-  const auto unit = std::find_if(units_.begin(), units_.end(),
-                                 [&id](const SensingShard& u) { return u.id() == id; });
-  if (unit == units_.end())
-    throw std::invalid_argument("'" + id + "' is not a shard of " + c_.path);
-  const SensingShard& u = *unit;
+  const SensingShard& u = UnitOfShard(units_, id, c_.path);
   const Scene scene = TaskScene(u.task, c_.grasps, c_.real);
   const std::vector<Grasp> grasps = CandidateGrasps(scene);
   SenseOptions sense;

@@ -2,9 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>

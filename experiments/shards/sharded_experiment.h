@@ -1,6 +1,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,5 +40,24 @@ class ShardedExperiment {
   /// The tables from every shard's result, in shards() order.
   virtual MergedTables Merge(const std::vector<nlohmann::json>& results) const = 0;
 };
+
+/// shards() of an experiment whose shards are a list of units, each with its id().
+template <typename Unit>
+std::vector<std::string> UnitIds(const std::vector<Unit>& units) {
+  std::vector<std::string> ids;
+  for (const Unit& u : units) ids.push_back(u.id());
+  return ids;
+}
+
+/// The unit of shard `id`.
+/// @throws std::invalid_argument "'<id>' is not a shard of <config><why>".
+template <typename Unit>
+const Unit& UnitOfShard(const std::vector<Unit>& units, const std::string& id,
+                        const std::string& config, const std::string& why = "") {
+  for (const Unit& u : units) {
+    if (u.id() == id) return u;
+  }
+  throw std::invalid_argument("'" + id + "' is not a shard of " + config + why);
+}
 
 }  // namespace placegrasp
