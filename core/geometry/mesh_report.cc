@@ -1,20 +1,14 @@
 #include "core/geometry/mesh_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/util/disjoint_sets.h"
+
 namespace placegrasp {
-namespace {
-
-int FindRoot(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-}  // namespace
 
 MeshReport AnalyseMesh(const TriangleMesh& mesh) {
   MeshReport report;
@@ -31,8 +25,7 @@ MeshReport AnalyseMesh(const TriangleMesh& mesh) {
 
   // Directed edge counts: a closed, consistently oriented mesh uses each edge once per direction.
   std::map<std::pair<int, int>, int> directed;
-  std::vector<int> parent(welded.faces.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets connected_faces(welded.faces.size());
   std::map<std::pair<int, int>, int> first_face_of_edge;
   for (int fi = 0; fi < static_cast<int>(welded.faces.size()); ++fi) {
     const auto& f = welded.faces[fi];
@@ -41,7 +34,7 @@ MeshReport AnalyseMesh(const TriangleMesh& mesh) {
       const int a = f[k], b = f[(k + 1) % 3];
       ++directed[{a, b}];
       auto [it, inserted] = first_face_of_edge.emplace(std::minmax(a, b), fi);
-      if (!inserted) parent[FindRoot(parent, fi)] = FindRoot(parent, it->second);
+      if (!inserted) connected_faces.Join(fi, it->second);
     }
     const Eigen::Vector3d &p0 = welded.vertices[f[0]], &p1 = welded.vertices[f[1]],
                           &p2 = welded.vertices[f[2]];
@@ -57,8 +50,8 @@ MeshReport AnalyseMesh(const TriangleMesh& mesh) {
     if (uses > 2) ++report.nonmanifold_edges;
     if (uses == 2 && reverse_count != 1) ++report.inconsistent_edges;
   }
-  for (int fi = 0; fi < static_cast<int>(parent.size()); ++fi) {
-    if (FindRoot(parent, fi) == fi) ++report.components;
+  for (size_t fi = 0; fi < welded.faces.size(); ++fi) {
+    if (connected_faces.Find(fi) == fi) ++report.components;
   }
   report.closed = report.boundary_edges == 0 && !welded.faces.empty();
   return report;

@@ -1,33 +1,28 @@
 #include "core/sdf/environment.h"
 
-#include <numeric>
 #include <stdexcept>
 
 #include "core/geometry/procedural_meshes.h"
 #include "core/sdf/composite_sdf.h"
 #include "core/sdf/mesh_sdf.h"
 #include "core/sdf/primitive_sdf.h"
+#include "core/util/disjoint_sets.h"
 
 namespace placegrasp {
 namespace {
 
 // One vertex index per vertex-connected component of the mesh.
 std::vector<int> ComponentVertices(const TriangleMesh& mesh) {
-  std::vector<int> parent(mesh.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto root = [&](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  DisjointSets components(mesh.vertices.size());
   std::vector<bool> used(mesh.vertices.size(), false);
   for (const auto& f : mesh.faces) {
     for (int k = 0; k < 3; ++k) used[f[k]] = true;
-    parent[root(f[1])] = root(f[0]);
-    parent[root(f[2])] = root(f[0]);
+    components.Join(f[1], f[0]);
+    components.Join(f[2], f[0]);
   }
   std::vector<int> out;
-  for (int i = 0; i < static_cast<int>(parent.size()); ++i) {
-    if (used[i] && root(i) == i) out.push_back(i);
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (used[i] && components.Find(i) == i) out.push_back(static_cast<int>(i));
   }
   return out;
 }

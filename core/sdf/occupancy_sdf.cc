@@ -1,11 +1,11 @@
 #include "core/sdf/occupancy_sdf.h"
 
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 #include <unordered_map>
 
 #include "core/sdf/distance_transform.h"
+#include "core/util/disjoint_sets.h"
 
 namespace placegrasp {
 namespace {
@@ -38,12 +38,7 @@ OccupancySdf::OccupancySdf(const GridLattice& lattice, const std::vector<std::ui
   // With no free voxel at all, inside values are as deep as the lattice is wide.
   const double deepest = lattice.voxel * lattice.dims.cast<double>().norm();
   values_.resize(occupied.size());
-  std::vector<size_t> parent(occupied.size());
-  std::iota(parent.begin(), parent.end(), size_t{0});
-  const auto root = [&](size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  DisjointSets components(occupied.size());
   for (int k = 0; k < lattice.dims.z(); ++k) {
     for (int j = 0; j < lattice.dims.y(); ++j) {
       for (int i = 0; i < lattice.dims.x(); ++i) {
@@ -59,12 +54,12 @@ OccupancySdf::OccupancySdf(const GridLattice& lattice, const std::vector<std::ui
         const Eigen::Vector3d centre = lattice.Node(i, j, k);
         bounds_.extend(centre - half);
         bounds_.extend(centre + half);
-        if (i > 0 && occupied[n - 1]) parent[root(n - 1)] = root(n);
+        if (i > 0 && occupied[n - 1]) components.Join(n - 1, n);
         if (j > 0 && occupied[lattice.Index(i, j - 1, k)]) {
-          parent[root(lattice.Index(i, j - 1, k))] = root(n);
+          components.Join(lattice.Index(i, j - 1, k), n);
         }
         if (k > 0 && occupied[lattice.Index(i, j, k - 1)]) {
-          parent[root(lattice.Index(i, j, k - 1))] = root(n);
+          components.Join(lattice.Index(i, j, k - 1), n);
         }
       }
     }
@@ -77,7 +72,9 @@ OccupancySdf::OccupancySdf(const GridLattice& lattice, const std::vector<std::ui
     for (int j = 0; j < lattice.dims.y(); ++j) {
       for (int i = 0; i < lattice.dims.x(); ++i) {
         const size_t n = lattice.Index(i, j, k);
-        if (occupied[n] && root(n) == n) representatives_.push_back(lattice.Node(i, j, k));
+        if (occupied[n] && components.Find(n) == n) {
+          representatives_.push_back(lattice.Node(i, j, k));
+        }
       }
     }
   }
