@@ -13,7 +13,8 @@ function(core_part part)
     CGAL_SOURCES ${cgal_sources} PUBLIC_LINK ${ARG_PUBLIC_LINK} PRIVATE_LINK ${ARG_PRIVATE_LINK})
 endfunction()
 
-# util: progress bars, clocks, enum names, field errors, the host name, union-find.
+# util: progress bars, clocks, enum names, field errors, the host name, union-find, input
+# file checks.
 core_part(util)
 # geometry: poses, triangle meshes, mesh files and reports, procedural meshes.
 core_part(geometry USES placegrasp_util PUBLIC_LINK Eigen3::Eigen PRIVATE_LINK assimp::assimp)

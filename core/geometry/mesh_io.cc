@@ -6,17 +6,15 @@
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
-#include <filesystem>
 #include <functional>
 #include <stdexcept>
+
+#include "core/util/input_file.h"
 
 namespace placegrasp {
 
 TriangleMesh LoadMesh(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw std::invalid_argument("mesh file '" + path + "' does not exist or is not a file");
-  }
+  RequireRegularFile(path, "mesh file");
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -5,15 +5,13 @@
 #include <stdexcept>
 
 #include "core/geometry/pose.h"
+#include "core/util/input_file.h"
 
 namespace placegrasp {
 
 YamlReader::YamlReader(const std::string& path, const std::string& kind, const std::string& format)
     : file_(path), directory_(std::filesystem::path(path).parent_path()) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw std::invalid_argument(kind + " file '" + path + "' does not exist or is not a file");
-  }
+  RequireRegularFile(path, kind + " file");
   try {
     root_ = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {

@@ -2,16 +2,15 @@
 
 #include <png.h>
 
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/io/npy_array.h"
+#include "core/util/input_file.h"
 
 namespace placegrasp {
 namespace {
@@ -25,11 +24,7 @@ constexpr double kMaxPixels = 1e8;
   throw std::invalid_argument("image '" + path + "' " + what);
 }
 
-bool IsPng(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".png";
-}
+bool IsPng(const std::string& path) { return LowerCaseExtension(path) == ".png"; }
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }

@@ -4,14 +4,13 @@
 
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
-#include <cctype>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/io/npy_array.h"
+#include "core/util/input_file.h"
 
 namespace placegrasp {
 namespace {
@@ -105,12 +104,8 @@ void ValidatePointCloud(const PointCloud& cloud, const std::string& what) {
 }
 
 PointCloud LoadPointCloud(const std::string& path, double scale) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw std::invalid_argument("point cloud '" + path + "' does not exist or is not a file");
-  }
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  RequireRegularFile(path, "point cloud");
+  const std::string ext = LowerCaseExtension(path);
   if (ext != ".ply" && ext != ".npy") {
     throw std::invalid_argument("point cloud '" + path + "' is neither .ply nor .npy");
   }

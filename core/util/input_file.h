@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string>
+
+namespace placegrasp {
+
+/// @throws std::invalid_argument "<what> '<path>' does not exist or is not a file" unless `path`
+/// names a regular file (a folder, a missing file or an unreadable parent all fail).
+void RequireRegularFile(const std::string& path, const std::string& what);
+
+/// `path`'s extension with its dot, in lower case: "scan.PLY" gives ".ply".
+std::string LowerCaseExtension(const std::string& path);
+
+}  // namespace placegrasp
