@@ -464,11 +464,7 @@ Scene ReadSceneFile(const YamlReader& in) {
 
 void SdfOptions::Validate() const {
   for (const auto& [name, member] : kSdfFields) {
-    const double value = this->*member;
-    if (!(value > 0) || !std::isfinite(value)) {
-      throw InvalidField(std::string("sdf.") + name,
-                         "must be positive, got " + FormatNumber(value));
-    }
+    RequirePositive(this->*member, std::string("sdf.") + name);
   }
 }
 
