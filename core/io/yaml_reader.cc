@@ -128,6 +128,12 @@ Eigen::Vector3d YamlReader::Vector3(const YAML::Node& node, const std::string& k
   return {v[0], v[1], v[2]};
 }
 
+Eigen::Vector3d YamlReader::Sides(const YAML::Node& node, const std::string& key) const {
+  const Eigen::Vector3d v = Vector3(node, key);
+  if (!(v.minCoeff() > 0)) Fail(node, key, "every side must be positive");
+  return v;
+}
+
 Eigen::Vector3d YamlReader::Direction(const YAML::Node& node, const std::string& key) const {
   const Eigen::Vector3d v = Vector3(node, key);
   if (std::abs(v.norm() - 1.0) > 1e-6) {

@@ -52,6 +52,8 @@ class YamlReader {
   /// A non-empty list of non-empty strings.
   std::vector<std::string> StringList(const YAML::Node& node, const std::string& key) const;
   Eigen::Vector3d Vector3(const YAML::Node& node, const std::string& key) const;
+  /// Three positive numbers: the sides of a box.
+  Eigen::Vector3d Sides(const YAML::Node& node, const std::string& key) const;
   /// A unit vector, as written: a direction of another length is an input error, not rescaled.
   Eigen::Vector3d Direction(const YAML::Node& node, const std::string& key) const;
   /// A 64-bit seed, read as an integer (doubles cannot hold every seed).

@@ -151,12 +151,7 @@ EnvironmentPart ReadEnvironmentPart(const YamlReader& in, const YAML::Node& node
   } else if (node["box"]) {
     part.shape = EnvironmentPart::Shape::kBox;
     in.ExpectMap(node["box"], key + ".box", {"size"});
-    part.size = in.Vector3(in.Required(node["box"], "size", key + ".box"), key + ".box.size");
-    for (int i = 0; i < 3; ++i) {
-      if (!(part.size[i] > 0)) {
-        in.Fail(node["box"]["size"], key + ".box.size", "every side must be positive");
-      }
-    }
+    part.size = in.Sides(in.Required(node["box"], "size", key + ".box"), key + ".box.size");
   } else if (node["sphere"]) {
     part.shape = EnvironmentPart::Shape::kSphere;
     in.ExpectMap(node["sphere"], key + ".sphere", {"radius"});
@@ -344,12 +339,7 @@ GripperGeometry ReadGripper(const YamlReader& in, const YAML::Node& node) {
   }
   in.ReadLengths(node, "gripper", kGripperFields, &g);
   if (node["palm_size"]) {
-    g.palm_size = in.Vector3(node["palm_size"], "gripper.palm_size");
-    for (int i = 0; i < 3; ++i) {
-      if (!(g.palm_size[i] > 0)) {
-        in.Fail(node["palm_size"], "gripper.palm_size", "every side must be positive");
-      }
-    }
+    g.palm_size = in.Sides(node["palm_size"], "gripper.palm_size");
   }
   try {
     g.Validate();

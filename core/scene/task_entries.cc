@@ -35,10 +35,7 @@ TaskSpec ReadTask(const YamlReader& in, const YAML::Node& node) {
     case TaskSpec::Type::kPlacing: {
       const YAML::Node region = in.Required(node, "region", "task");
       in.ExpectMap(region, "task.region", {"size", "pose"});
-      task.region_size = in.Vector3(in.Required(region, "size", "task.region"), "task.region.size");
-      if (!(task.region_size.minCoeff() > 0)) {
-        in.Fail(region["size"], "task.region.size", "every side must be positive");
-      }
+      task.region_size = in.Sides(in.Required(region, "size", "task.region"), "task.region.size");
       task.region_pose = in.Pose(in.Required(region, "pose", "task.region"), "task.region.pose");
       break;
     }
