@@ -552,12 +552,8 @@ TEST(PlacegraspCli, InspectReportsAMesh) {
 TEST(PlacegraspCli, FilterRunsTheRealMeshConfig) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
   test::TemporaryDirectory dir;
-  std::string text =
-      ReadFile(std::string(PLACEGRASP_SOURCE_DIR) + "/experiments/configs/ycb_mug_ndf_rack.yaml");
-  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
-  std::ofstream(dir.File("real.yaml")) << text;
   const CliRun run =
-      Cli("filter " + dir.File("real.yaml") + " --out " + dir.File("real.json"), dir);
+      Cli("filter " + test::RealMeshConfigFile(data, dir) + " --out " + dir.File("real.json"), dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto result = nlohmann::json::parse(ReadFile(dir.File("real.json")));
   EXPECT_GT(result["counts"]["grasps"].get<int>(), 50);

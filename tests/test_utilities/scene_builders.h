@@ -1,9 +1,6 @@
 #pragma once
 
-#include <fstream>
-#include <iterator>
 #include <random>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -55,12 +52,7 @@ inline Eigen::Isometry3d RandomPose(std::mt19937& rng, const Eigen::AlignedBox3d
 /// The real-mesh config (experiments/configs/ycb_mug_ndf_rack.yaml, the YCB mug on the NDF rack)
 /// with its mesh paths pointed at `data`, the shared data folder; written into `dir` and loaded.
 inline Scene LoadRealMeshConfig(const std::string& data, const TemporaryDirectory& dir) {
-  std::ifstream in(std::string(PLACEGRASP_SOURCE_DIR) +
-                   "/experiments/configs/ycb_mug_ndf_rack.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
-  std::ofstream(dir.File("scene.yaml")) << text;
-  return LoadScene(dir.File("scene.yaml"));
+  return LoadScene(RealMeshConfigFile(data, dir));
 }
 
 }  // namespace placegrasp::test

@@ -5,6 +5,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
 #include <string>
 
 namespace placegrasp::test {
@@ -37,6 +40,23 @@ class TemporaryDirectory {
   static inline int counter_ = 0;
   std::filesystem::path path_;
 };
+
+/// The text of the real-mesh config (experiments/configs/ycb_mug_ndf_rack.yaml, the YCB mug on
+/// the NDF rack) with its mesh paths, written relative to the config as ../shared/data beside
+/// the repository, pointed at `data`, the shared data folder.
+inline std::string RealMeshConfigText(const std::string& data) {
+  std::ifstream in(std::string(PLACEGRASP_SOURCE_DIR) +
+                   "/experiments/configs/ycb_mug_ndf_rack.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), data);
+}
+
+/// RealMeshConfigText(data) written into `dir`: its path.
+inline std::string RealMeshConfigFile(const std::string& data, const TemporaryDirectory& dir) {
+  const std::string path = dir.File("ycb_mug_ndf_rack.yaml");
+  std::ofstream(path) << RealMeshConfigText(data);
+  return path;
+}
 
 }  // namespace placegrasp::test
 
