@@ -552,8 +552,8 @@ TEST(PlacegraspCli, InspectReportsAMesh) {
 TEST(PlacegraspCli, FilterRunsTheRealMeshConfig) {
   PLACEGRASP_REQUIRE_SHARED_DATA(data);
   test::TemporaryDirectory dir;
-  const CliRun run =
-      Cli("filter " + test::RealMeshConfigFile(data, dir) + " --out " + dir.File("real.json"), dir);
+  const std::string config = test::RealMeshConfigFile(data, dir);
+  const CliRun run = Cli("filter " + config + " --out " + dir.File("real.json"), dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto result = nlohmann::json::parse(ReadFile(dir.File("real.json")));
   EXPECT_GT(result["counts"]["grasps"].get<int>(), 50);
@@ -565,8 +565,8 @@ TEST(PlacegraspCli, FilterRunsTheRealMeshConfig) {
       hand, std::regex("urdf: franka_hand.urdf"),
       "urdf: " + std::string(PLACEGRASP_SOURCE_DIR) + "/experiments/grippers/franka_hand.urdf");
   std::ofstream(dir.File("hand.yaml")) << hand;
-  const CliRun urdf = Cli("filter " + dir.File("real.yaml") + " --gripper " +
-                              dir.File("hand.yaml") + " --out " + dir.File("urdf.json"),
+  const CliRun urdf = Cli("filter " + config + " --gripper " + dir.File("hand.yaml") + " --out " +
+                              dir.File("urdf.json"),
                           dir);
   ASSERT_EQ(urdf.exit_code, 0) << urdf.err;
   const auto judged = nlohmann::json::parse(ReadFile(dir.File("urdf.json")));
