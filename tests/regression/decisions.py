@@ -71,6 +71,16 @@ def run(args):
         sys.exit("command failed: %s\n%s" % (" ".join(args), done.stderr))
 
 
+def real_config(tmp):
+    """The real-mesh config with its mesh paths (../shared/data beside the repository) at DATA."""
+    with open(REAL_CONFIG) as f:
+        text = f.read().replace("../../../shared/data", os.path.abspath(DATA))
+    path = os.path.join(tmp, "real.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
 def digests(tmp):
     out = {}
     run(["demo", "--out", os.path.join(tmp, "demo")])
@@ -87,7 +97,7 @@ def digests(tmp):
          "--per-grasp", os.path.join(tmp, "p.csv")] + COMPARE_FLAGS)
     out["demo_compare"] = compare_digest(os.path.join(tmp, "p.csv"))
     if os.path.isdir(os.path.join(DATA, "meshes")):
-        run(["filter", REAL_CONFIG, "--out", os.path.join(tmp, "real.json")])
+        run(["filter", real_config(tmp), "--out", os.path.join(tmp, "real.json")])
         out["real_mesh"] = filter_digest(os.path.join(tmp, "real.json"))
     else:
         print("decisions: the real-mesh config is skipped: no meshes under " + DATA)
