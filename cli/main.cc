@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -157,6 +158,7 @@ void WriteRunOutputs(const Scene& scene, const FilterRun& run, const std::string
 }
 
 int RunFilterCommand(FilterArguments a) {
+  CheckOutputPaths({a.scene, a.gripper}, {a.out, a.export_ply});
   ApplyEnums(a.enums, a.quiet, &a.request.settings, &a.request.method_settings);
   a.request.Validate();  // before the scene is loaded
   Scene scene = LoadScene(a.scene, !a.quiet);
@@ -174,6 +176,7 @@ int RunFilterCommand(FilterArguments a) {
 }
 
 int RunDemo(const std::string& task, const std::string& out_dir, bool quiet) {
+  CheckOutputFolder(out_dir, "--out");
   Scene scene = DefaultTask(task);
   const std::filesystem::path dir(out_dir);
   scene.path = (dir / "scene.yaml").string();
@@ -216,6 +219,7 @@ std::vector<std::string> SplitMethods(const std::string& list) {
 }
 
 int RunCompareCommand(CompareArguments a) {
+  CheckOutputPaths({a.scene}, {a.out, a.per_grasp});
   ApplyEnums(a.enums, a.quiet, &a.request.settings, &a.request.method_settings);
   a.request.methods = SplitMethods(a.methods);
   a.request.Validate();  // before the scene is loaded
@@ -253,6 +257,7 @@ struct GraspsArguments {
 
 // `placegrasp grasps`: propose grasps on a scene's object or a bare mesh (frame O = world).
 int RunGraspsCommand(GraspsArguments a) {
+  CheckOutputPaths({a.request.input}, {a.out, a.export_ply});
   a.request.progress = !a.quiet;
   const GraspsRun run = ProposeGrasps(a.request);
   const GraspSource& source = run.scene.grasps;
@@ -295,6 +300,7 @@ int RunGraspsCommand(GraspsArguments a) {
 }
 
 int RunView(const std::string& result, const std::string& out) {
+  CheckOutputPaths({result}, {out});
   OutputFiles outputs;
   outputs.AddText(out, ResultFileViewerPage(result));
   outputs.Commit();
@@ -310,6 +316,7 @@ struct TrialArguments {
 };
 
 int RunTrialCommand(TrialArguments a) {
+  CheckOutputPaths({a.scene, a.result, a.gripper}, {a.out, a.html});
   if (a.grasp >= 0) a.request.grasp = a.grasp;
   a.request.keyframes = !a.html.empty();
   a.request.progress = !a.quiet;
@@ -371,6 +378,7 @@ void AddExperimentOptions(CLI::App* cmd, ExperimentArguments* a) {
 }
 
 int RunExperimentCommand(const ExperimentArguments& a) {
+  CheckOutputFolder(a.out, "--out");
   const std::unique_ptr<ShardedExperiment> experiment = LoadExperiment(a.config, a.sweep);
   ShardRunOptions options;
   options.out_dir = a.out;
@@ -435,6 +443,10 @@ Scene SceneFromInput(const std::string& input) {
 }
 
 int RunSense(const SenseArguments& a) {
+  CheckOutputFolder(a.out, "--out");
+  if (std::filesystem::is_directory(a.out)) {  // the input may be the scene.yaml sense writes
+    CheckOutputPaths({a.input}, {(std::filesystem::path(a.out) / "scene.yaml").string()});
+  }
   SenseOptions options;
   options.cameras = a.cameras;
   options.noise.level = a.noise;
@@ -598,8 +610,11 @@ int Main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "placegrasp: error: %s; run with --help for the options\n", e.what());
+    return kInputError;
   }
   try {
     if (*filter_cmd) return RunFilterCommand(filter);
@@ -618,6 +633,12 @@ int Main(int argc, char** argv) {
   } catch (const InvalidField& e) {
     std::fprintf(stderr, "placegrasp: error: %s %s\n", Flag(e.field()).c_str(),
                  e.problem().c_str());
+    return kInputError;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "placegrasp: error: out of memory: an input asks for more than this machine has "
+                 "(a fine sdf voxel or sample spacing, a huge mesh, lengths in millimetres); "
+                 "coarsen it or check its units\n");
     return kInputError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "placegrasp: error: %s\n", e.what());

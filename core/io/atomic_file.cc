@@ -66,7 +66,67 @@ class SignalsHeld {
   sigset_t previous_;
 };
 
+namespace fs = std::filesystem;
+
+// The same file however spelled: one existing file, or two spellings of one path.
+bool SameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::equivalent(a, b, ec)) return true;
+  const fs::path canonical_a = fs::weakly_canonical(a, ec);
+  if (ec) return false;
+  const fs::path canonical_b = fs::weakly_canonical(b, ec);
+  return !ec && canonical_a == canonical_b;
+}
+
+void CheckNotNamedTwice(const std::string& path, const std::vector<std::string>& earlier) {
+  for (const std::string& e : earlier) {
+    if (!e.empty() && SameFile(e, path)) {
+      throw std::invalid_argument("'" + path +
+                                  "' is named for two outputs; give each output its own file");
+    }
+  }
+}
+
+void CheckTarget(const std::string& path) {
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
+    throw std::invalid_argument("output '" + path +
+                                "' exists and is not a regular file (a folder or a device); name "
+                                "a file to write");
+  }
+  const fs::path folder = fs::path(path).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder, ec)) {
+    throw std::invalid_argument("cannot write '" + path + "': its folder '" + folder.string() +
+                                "' does not exist; create it or name another");
+  }
+}
+
 }  // namespace
+
+void CheckOutputPaths(const std::vector<std::string>& inputs,
+                      const std::vector<std::string>& outputs) {
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const std::string& out = outputs[i];
+    if (out.empty()) continue;
+    for (const std::string& in : inputs) {
+      if (!in.empty() && SameFile(in, out)) {
+        throw std::invalid_argument("output '" + out + "' is the input '" + in +
+                                    "'; writing it would replace the input, so name another file");
+      }
+    }
+    CheckNotNamedTwice(out, {outputs.begin(), outputs.begin() + i});
+    CheckTarget(out);
+  }
+}
+
+void CheckOutputFolder(const std::string& dir, const std::string& flag) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw std::invalid_argument(flag + " '" + dir +
+                                "' exists and is not a folder; name a folder (it is created "
+                                "when missing)");
+  }
+}
 
 void RemovePendingTemporaries() {
   for (Slot& slot : slots) {
@@ -86,6 +146,10 @@ OutputFiles::~OutputFiles() {
 }
 
 void OutputFiles::Add(const std::string& path, const FileWriter& write) {
+  std::vector<std::string> targets;
+  for (const Pending& p : pending_) targets.push_back(p.target);
+  CheckNotNamedTwice(path, targets);
+  CheckTarget(path);
   // The host too: processes on two machines writing to shared storage may share a PID.
   const std::string temporary = path + ".tmp." + HostName() + "." + std::to_string(::getpid());
   const int slot = Register(temporary);  // before the first byte, so a signal removes it

@@ -20,7 +20,8 @@ class OutputFiles {
   OutputFiles& operator=(const OutputFiles&) = delete;
   ~OutputFiles();
 
-  /// @throws whatever `write` throws (the temporary is removed).
+  /// @throws std::invalid_argument, before writing, for a path already in the set or one that
+  /// CheckOutputPaths refuses; whatever `write` throws (the temporary is removed).
   void Add(const std::string& path, const FileWriter& write);
   void AddText(const std::string& path, const std::string& text);
   /// @throws std::runtime_error when a rename fails.
@@ -33,6 +34,17 @@ class OutputFiles {
   };
   std::vector<Pending> pending_;
 };
+
+/// Refuses, before a command does its work, an output that would replace one of its `inputs` or
+/// another output, that exists as something other than a file (a folder, a device), or whose
+/// folder does not exist. Empty paths (outputs not asked for) are skipped.
+/// @throws std::invalid_argument naming the path and what to do.
+void CheckOutputPaths(const std::vector<std::string>& inputs,
+                      const std::vector<std::string>& outputs);
+
+/// Refuses an output folder `dir` (given as `flag`) that exists as something other than a
+/// folder. @throws std::invalid_argument.
+void CheckOutputFolder(const std::string& dir, const std::string& flag);
 
 /// Makes SIGINT, SIGTERM and SIGHUP (Ctrl-C, kill, a closed terminal) remove the temporaries of
 /// every OutputFiles still pending, then end the process by that signal (exit status 128 + n),

@@ -262,6 +262,23 @@ CASES = [
      {"s.yaml": scene({"count: 20": "count: 200"})},
      ["filter", "s.yaml", "--all-placements", "--step-linear", "4e-5", "--step-angle", "0.0017"],
      "--all-placements would check 200 grasps x 590590 placements = 118118000 gripper poses, more than the cap of 100000000; use larger steps or fewer grasps, or stop at the first feasible placement"),
+    # Output paths, refused before the work.
+    ("output: an output replaces the input", {"s.yaml": scene()},
+     ["filter", "s.yaml", "--export-ply", "s.yaml"],
+     "output 's.yaml' is the input 's.yaml'; writing it would replace the input, so name another file"),
+    ("output: two outputs at one path", {"s.yaml": scene()},
+     ["filter", "s.yaml", "--export-ply", "./out.json"],
+     "'./out.json' is named for two outputs; give each output its own file"),
+    ("output: a folder as the output file", {"s.yaml": scene()},
+     ["filter", "s.yaml", "--export-ply", "."],
+     "output '.' exists and is not a regular file (a folder or a device); name a file to write"),
+    ("output: a missing folder", {"s.yaml": scene()},
+     ["filter", "s.yaml", "--export-ply", "nowhere/s.ply"],
+     "cannot write 'nowhere/s.ply': its folder 'nowhere' does not exist; create it or name another"),
+    ("output: a file as the output folder", {"out.json": "x"}, ["demo"],
+     "--out 'out.json' exists and is not a folder; name a folder (it is created when missing)"),
+    ("cli: an unknown flag", {"s.yaml": scene()}, ["filter", "s.yaml", "--frobnicate"],
+     "The following arguments were not expected: --frobnicate; run with --help for the options"),
 ]
 
 

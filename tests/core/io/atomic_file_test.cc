@@ -112,5 +112,36 @@ TEST(WriteTextFile, NamesTheFileItCannotWrite) {
   }
 }
 
+TEST(OutputFiles, RefusesAPathTwiceAndATargetThatIsNoFile) {
+  const test::TemporaryDirectory dir;
+  OutputFiles outputs;
+  outputs.AddText(dir.File("a.json"), "{}");
+  EXPECT_THROW(outputs.AddText(dir.path().string() + "/./a.json", "{}"), std::invalid_argument);
+  EXPECT_THROW(outputs.AddText(dir.path().string(), "{}"), std::invalid_argument);
+  EXPECT_THROW(outputs.AddText(dir.File("missing/a.json"), "{}"), std::invalid_argument);
+  outputs.Commit();
+  EXPECT_TRUE(std::filesystem::is_directory(dir.path()));
+}
+
+TEST(CheckOutputPaths, RefusesReplacingAnInputOrAnotherOutput) {
+  const test::TemporaryDirectory dir;
+  const std::string input = dir.File("scene.yaml");
+  std::ofstream(input) << "x";
+  EXPECT_NO_THROW(CheckOutputPaths({input, ""}, {dir.File("r.json"), ""}));
+  EXPECT_THROW(CheckOutputPaths({input}, {dir.path().string() + "/../" +
+                                          dir.path().filename().string() + "/scene.yaml"}),
+               std::invalid_argument);
+  EXPECT_THROW(CheckOutputPaths({input}, {dir.File("r.json"), dir.File("r.json")}),
+               std::invalid_argument);
+  try {
+    CheckOutputPaths({}, {dir.File("none/r.json")});
+    FAIL() << "a missing folder was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(CheckOutputFolder(input, "--out"), std::invalid_argument);
+  EXPECT_NO_THROW(CheckOutputFolder(dir.File("new_folder"), "--out"));
+}
+
 }  // namespace
 }  // namespace placegrasp
