@@ -151,7 +151,8 @@ void PhysicsSettings::Validate() const {
   RequirePositive(push_limit, "push_limit");
   RequirePositive(insertion_speed, "insertion_speed");
   if (compliance_time < 2 * timestep) {
-    throw InvalidField("compliance_time", "must be at least two time steps");
+    throw InvalidField("timestep", "must be at most half the compliance time, " +
+                                       FormatNumber(compliance_time) + " s");
   }
 }
 

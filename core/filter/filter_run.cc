@@ -130,8 +130,10 @@ std::shared_ptr<const GridSdf> GridOver(std::shared_ptr<const SignedDistanceFiel
   const Eigen::AlignedBox3d region = reach.intersection(near);
   if (region.isEmpty()) return nullptr;
   ProgressBar bar(label, 0, progress);
-  return GridSdf::Build(field, region, sdf.voxel, static_cast<size_t>(sdf.max_memory_mb * 1e6),
-                        kDefaultExactBand, bar.Callback());
+  // A cap beyond 9e18 bytes is no cap; clamped, since a cast of a larger double would wrap.
+  const double cap_bytes = std::min(sdf.max_memory_mb * 1e6, 9e18);
+  return GridSdf::Build(field, region, sdf.voxel, static_cast<size_t>(cap_bytes), kDefaultExactBand,
+                        bar.Callback());
 }
 
 void PrepareObjectClearance(const Scene& scene, const ObjectClearanceSettings& settings,

@@ -194,17 +194,20 @@ std::vector<Grasp> ImportGraspCsv(const std::string& path, const GripperGeometry
     const std::string row = "line " + std::to_string(number);
     std::vector<double> cells;
     std::stringstream stream(line);
-    bool numeric = true;
-    for (std::string cell; std::getline(stream, cell, ',');) {
+    bool numeric = true, starts_with_number = false;
+    int column = 0;
+    for (std::string cell; std::getline(stream, cell, ','); ++column) {
       try {
         size_t used = 0;
         cells.push_back(std::stod(cell, &used));
         numeric &= cell.find_first_not_of(" \t\r", used) == std::string::npos;
+        starts_with_number |= column == 0;
       } catch (const std::exception&) {
         numeric = false;
       }
     }
-    if (!numeric && number == 1 && grasps.empty()) continue;  // header
+    // A header is a first line whose first cell is no number; a bad first row is an error.
+    if (!starts_with_number && number == 1) continue;
     if (!numeric || cells.size() != 18) {
       throw std::invalid_argument(path + ": " + row +
                                   ": expected 18 numbers (4 x 4 pose row-major, width, quality)");

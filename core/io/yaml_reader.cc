@@ -202,7 +202,11 @@ std::string YamlReader::ExistingPath(const YAML::Node& node, const std::string& 
   std::error_code ec;
   if (folder ? !std::filesystem::is_directory(resolved, ec)
              : !std::filesystem::is_regular_file(resolved, ec)) {
-    Fail(node, key, (folder ? "folder '" : "file '") + resolved.string() + "' does not exist");
+    std::string problem = "' does not exist";
+    if (std::filesystem::exists(resolved, ec)) {
+      problem = folder ? "' is not a folder" : "' is not a regular file";
+    }
+    Fail(node, key, (folder ? "folder '" : "file '") + resolved.string() + problem);
   }
   return resolved.string();
 }

@@ -171,6 +171,9 @@ TEST(ImportGraspCsv, ReadsRowsWithAHeaderAndRefusesBadOnes) {
        "line 2: its pose"},
       {"1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,2,0.03,0.5\n", "line 1: not a rigid transform"},
       {"1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1,0.03,nan\n", "line 1: quality is nan, outside [0, 1]"},
+      // A bad first row starts with a number: an error, not a header skipped.
+      {"1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1,0.03,0.5abc\n", "line 1: expected 18 numbers"},
+      {"1;0;0;0;0;1;0;0;0;0;1;0;0;0;0;1;0.03;0.5\n", "line 1: expected 18 numbers"},
   };
   for (const auto& [text, message] : cases) {
     std::ofstream(dir.File("bad.csv")) << text;
