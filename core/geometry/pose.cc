@@ -28,10 +28,25 @@ bool IsRigidTransform(const Eigen::Isometry3d& pose) {
   return RotationError(pose.linear()) <= kRotationTolerance;
 }
 
+namespace {
+
+void CheckPosition(const Eigen::Vector3d& position, const std::string& what) {
+  const double far = position.cwiseAbs().maxCoeff();
+  if (far > kMaxPosition) {
+    std::ostringstream message;
+    message << what << " lies " << far << " m from the origin, beyond the " << kMaxPosition
+            << " m any robot scene spans; give positions in metres";
+    throw std::invalid_argument(message.str());
+  }
+}
+
+}  // namespace
+
 void CheckRigidTransform(const Eigen::Isometry3d& pose, const std::string& what) {
   if (!pose.matrix().allFinite()) {
     throw std::invalid_argument(what + " has a NaN or infinite entry: " + FormatPose(pose));
   }
+  CheckPosition(pose.translation(), what);
   if (pose.matrix().row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
     throw std::invalid_argument(what +
                                 " has a last row other than [0, 0, 0, 1]: " + FormatPose(pose));
@@ -94,7 +109,10 @@ Eigen::Isometry3d PoseFromComponents(const PoseComponents& pose, const std::stri
   if (pose.rpy && pose.quat_wxyz) {
     throw std::invalid_argument(what + " gives both rpy and quat_wxyz; give one rotation");
   }
-  if (pose.xyz) X.translation() = ThreeNumbers(*pose.xyz, what + ".xyz");
+  if (pose.xyz) {
+    X.translation() = ThreeNumbers(*pose.xyz, what + ".xyz");
+    CheckPosition(X.translation(), what + ".xyz");
+  }
   if (pose.rpy) X.linear() = RotationFromRpy(ThreeNumbers(*pose.rpy, what + ".rpy"));
   if (pose.quat_wxyz) {
     const auto& q = *pose.quat_wxyz;

@@ -9,6 +9,8 @@ namespace placegrasp {
 
 /// Tolerance on |RᵀR − I| and |det R − 1| beyond which a rotation is an input error (DESIGN §2).
 inline constexpr double kRotationTolerance = 1e-6;
+/// Farther from the origin [m], a position is a unit or typing error: no robot scene spans it.
+inline constexpr double kMaxPosition = 1000;
 
 /// R = Rz(yaw)·Ry(pitch)·Rx(roll): extrinsic X-Y-Z, as in scene files.
 Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy);
@@ -19,8 +21,9 @@ double RotationError(const Eigen::Matrix3d& rotation);
 /// True when every entry is finite and the rotation part is orthonormal within kRotationTolerance.
 bool IsRigidTransform(const Eigen::Isometry3d& pose);
 
-/// @throws std::invalid_argument naming `what` when the pose has NaN/inf entries or a rotation
-/// part that is not orthonormal within kRotationTolerance. Never repairs the pose.
+/// @throws std::invalid_argument naming `what` when the pose has NaN/inf entries, a position
+/// beyond kMaxPosition, or a rotation part that is not orthonormal within kRotationTolerance.
+/// Never repairs the pose.
 void CheckRigidTransform(const Eigen::Isometry3d& pose, const std::string& what);
 
 /// Rigid motion rotating by `angle` about the line through `point` along the unit `axis`.

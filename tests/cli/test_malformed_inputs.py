@@ -123,6 +123,9 @@ CASES = [
      ["filter", "s.yaml"], "s.yaml:3: object.pose: .quat_wxyz has norm 1.41421356, not 1; give a unit quaternion, it is not normalised"),
     ("scene: NaN position", {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy": "pose: {xyz: [.nan, 0, 0], rpy"})},
      ["filter", "s.yaml"], "s.yaml:3: object.pose.xyz[0]: must be a finite number, got .nan"),
+    ("scene: a position in millimetres",
+     {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy": "pose: {xyz: [0, 0, 2000], rpy"})},
+     ["filter", "s.yaml"], "s.yaml:3: object.pose: .xyz lies 2000 m from the origin, beyond the 1000 m any robot scene spans; give positions in metres"),
     ("scene: reversed range", {"s.yaml": scene({"range: [-0.02, 0.02]": "range: [0.02, -0.02]"})},
      ["filter", "s.yaml"],
      "s.yaml:10: placing_set.factors[0].linear.range: is reversed; give [lower, upper] with "
