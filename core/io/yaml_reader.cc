@@ -12,12 +12,19 @@ namespace placegrasp {
 YamlReader::YamlReader(const std::string& path, const std::string& kind, const std::string& format)
     : file_(path), directory_(std::filesystem::path(path).parent_path()) {
   RequireRegularFile(path, kind + " file");
+  std::vector<YAML::Node> documents;
   try {
-    root_ = YAML::LoadFile(path);
+    documents = YAML::LoadAllFromFile(path);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": not valid " +
                                 format + ": " + e.msg);
   }
+  if (documents.size() > 1) {
+    throw std::invalid_argument(path + ": holds " + std::to_string(documents.size()) +
+                                " YAML documents (separated by `---`); a " + kind +
+                                " file holds one");
+  }
+  if (!documents.empty()) root_ = documents[0];
 }
 
 void YamlReader::Fail(const YAML::Node& node, const std::string& key,

@@ -416,9 +416,16 @@ Scene ReadSceneFile(const YamlReader& in) {
     const std::string key = "environment[" + std::to_string(i) + "]";
     if (IsSensorEntry(environment[i])) {
       ReadSensorEntry(in, environment[i], key, &sensed);
-    } else {
-      scene.environment.push_back(ReadEnvironmentPart(in, environment[i], key));
+      continue;
     }
+    EnvironmentPart part = ReadEnvironmentPart(in, environment[i], key);
+    for (const EnvironmentPart& earlier : scene.environment) {
+      if (earlier.name == part.name) {  // a task's support, an except list name parts
+        in.Fail(environment[i], key + ".name",
+                "'" + part.name + "' names an earlier part too; give each part its own name");
+      }
+    }
+    scene.environment.push_back(std::move(part));
   }
   if (!sensed.empty()) {
     sensed.origin = Where(in, environment, "environment");
