@@ -72,9 +72,9 @@ namespace fs = std::filesystem;
 bool SameFile(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (fs::equivalent(a, b, ec)) return true;
-  const fs::path canonical_a = fs::weakly_canonical(a, ec);
+  const fs::path canonical_a = fs::weakly_canonical(fs::absolute(a), ec);
   if (ec) return false;
-  const fs::path canonical_b = fs::weakly_canonical(b, ec);
+  const fs::path canonical_b = fs::weakly_canonical(fs::absolute(b), ec);
   return !ec && canonical_a == canonical_b;
 }
 

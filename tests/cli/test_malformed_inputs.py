@@ -286,7 +286,7 @@ CASES = [
     ("output: a file as the output folder", {"out.json": "x"}, ["demo"],
      "--out 'out.json' exists and is not a folder; name a folder (it is created when missing)"),
     ("cli: an unknown flag", {"s.yaml": scene()}, ["filter", "s.yaml", "--frobnicate"],
-     "The following arguments were not expected: --frobnicate; run with --help for the options"),
+     "The following argument was not expected: --frobnicate; run with --help for the options"),
 ]
 
 
