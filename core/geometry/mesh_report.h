@@ -34,8 +34,9 @@ std::string FormatMeshReport(const MeshReport& report);
 enum class MeshRole { kObject, kEnvironment, kGripper };
 
 /// @throws std::invalid_argument naming `what` when the mesh is empty, has non-finite vertices,
-/// has only degenerate faces, or has an extent that looks like millimetres or centimetres for its
-/// role; the sentence says which `scale:` to set.
+/// has only degenerate faces, has an extent that looks like millimetres or centimetres for its
+/// role (the sentence says which `scale:` to set), or, for an object or environment part, is
+/// closed with its faces pointing inward.
 void CheckMeshPlausible(const MeshReport& report, MeshRole role, const std::string& what);
 
 }  // namespace placegrasp

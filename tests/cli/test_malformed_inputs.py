@@ -183,6 +183,9 @@ CASES = [
       "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
      "the object mesh 'm.obj' is not closed (2 boundary edges), so grasp contacts are undefined; "
      "close its holes, or give grasps from a file"),
+    ("mesh: faces pointing inward", {"m.obj": TETRA + "f 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n",
+                                     "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: mesh 'm.obj' is closed but its faces point inward (volume -2.08333e-05 m^3); flip its face orientation in the file"),
     ("mesh: millimetres", {"m.obj": TETRA.replace("0.05", "50") + CLOSED,
                            "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
      "s.yaml:2: object.mesh: mesh 'm.obj' spans 50 m, too large for a graspable object; it is "
