@@ -310,14 +310,14 @@ int RunView(const std::string& result, const std::string& out) {
 
 struct TrialArguments {
   std::string scene, result, out, html, gripper;
-  int grasp = -1;
+  std::optional<int> grasp;  // unset: the result's selected grasp
   TrialRequest request;
   bool quiet = false;
 };
 
 int RunTrialCommand(TrialArguments a) {
   CheckOutputPaths({a.scene, a.result, a.gripper}, {a.out, a.html});
-  if (a.grasp >= 0) a.request.grasp = a.grasp;
+  a.request.grasp = a.grasp;
   a.request.keyframes = !a.html.empty();
   a.request.progress = !a.quiet;
   a.request.Validate();  // before the scene is loaded

@@ -52,9 +52,12 @@ void CheckRefinement(double refinement) {
 void CompareRequest::Validate() const {
   if (methods.empty()) throw InvalidField("methods", "names no method");
   settings.Validate();
-  for (const std::string& m : methods) {
+  for (auto m = methods.begin(); m != methods.end(); ++m) {
+    if (std::find(methods.begin(), m, *m) != m) {
+      throw InvalidField("methods", "names '" + *m + "' twice; name each method once");
+    }
     try {
-      method_settings.Validate(m);
+      method_settings.Validate(*m);
     } catch (const InvalidField& e) {
       if (e.field() != "method") throw;
       throw InvalidField("methods", e.problem());

@@ -288,6 +288,12 @@ CASES = [
      "cannot write 'nowhere/s.ply': its folder 'nowhere' does not exist; create it or name another"),
     ("output: a file as the output folder", {"out.json": "x"}, ["demo"],
      "--out 'out.json' exists and is not a folder; name a folder (it is created when missing)"),
+    ("cli: a method named twice", {"s.yaml": scene()},
+     ["compare", "s.yaml", "--methods", "discrete,discrete"],
+     "--methods names 'discrete' twice; name each method once"),
+    ("cli: a negative grasp id", {"s.yaml": scene()},
+     ["trial", "s.yaml", "--result", "r.json", "--grasp", "-1"],
+     "--grasp must be a grasp id (0 or more)"),
     ("cli: an unknown flag", {"s.yaml": scene()}, ["filter", "s.yaml", "--frobnicate"],
      "The following argument was not expected: --frobnicate; run with --help for the options"),
 ]
