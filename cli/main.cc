@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <new>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/filter/result_json.h"
 #include "core/geometry/mesh_io.h"
@@ -54,10 +56,11 @@ struct EnumArguments {
   std::optional<std::string> object_clearance;  // unset: the scene's
 };
 
+const char kSolverGroup[] = "Continuous solvers";
+
 void AddSolverOptions(CLI::App* command, MethodSettings* m, EnumArguments* e) {
-  const std::string group = "Continuous solvers";
   const auto add = [&](const std::string& flag, auto* value, const std::string& help) {
-    command->add_option(flag, *value, help)->capture_default_str()->group(group);
+    command->add_option(flag, *value, help)->capture_default_str()->group(kSolverGroup);
   };
   add("--objective", &e->objective, NameList(kPlacementObjectiveNames));
   add("--margin-cap", &m->problem.margin_cap,
@@ -70,6 +73,30 @@ void AddSolverOptions(CLI::App* command, MethodSettings* m, EnumArguments* e) {
   add("--tolerance", &m->solver.tolerance, "convergence tolerance");
   add("--starts", &m->solver.starts, "hybrid: seeds refined");
   add("--local", &m->solver.local, "hybrid and nlopt-direct: the local refiner");
+}
+
+// A continuous-solver flag that none of `methods` reads is refused rather than ignored.
+void CheckSolverFlagsApply(const CLI::App& command, const std::vector<std::string>& methods) {
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->get_group() != kSolverGroup || option->count() == 0) continue;
+    const std::string flag = option->get_name();
+    std::string readers = "the continuous methods";
+    std::function<bool(const std::string&)> reads = [](const std::string& method) {
+      return KindOf(method) == MethodKind::kContinuous;
+    };
+    if (flag == "--starts") {
+      readers = "--method hybrid";
+      reads = [](const std::string& method) { return method == "hybrid"; };
+    } else if (flag == "--local") {
+      readers = "--method hybrid or nlopt-direct";
+      reads = [](const std::string& method) {
+        return method == "hybrid" || method == "nlopt-direct";
+      };
+    }
+    if (std::none_of(methods.begin(), methods.end(), reads)) {
+      throw std::invalid_argument(flag + " applies to " + readers + " only");
+    }
+  }
 }
 
 void AddSettingsOptions(CLI::App* command, FilterSettings* s, EnumArguments* e, bool* quiet) {
@@ -427,10 +454,11 @@ int RunInspect(const std::string& path, double scale) {
 }
 
 struct SenseArguments {
-  std::string input, out, method = "tsdf", solver = "cholmod";
+  std::string input, out, method = "tsdf";
+  std::optional<std::string> solver;  // cholmod by default; poisson only
   int cameras = 2;
   double noise = 1.0, voxel = 0.004;
-  std::uint64_t seed = 0;
+  std::int64_t seed = 0;  // signed, so that -1 is refused rather than wrapped
 };
 
 // A scene file, a built-in task (mug-hanging) or a paper task's first scenario (paper:mug-placing).
@@ -450,9 +478,13 @@ int RunSense(const SenseArguments& a) {
   SenseOptions options;
   options.cameras = a.cameras;
   options.noise.level = a.noise;
-  options.noise.seed = a.seed;
+  if (a.seed < 0) throw std::invalid_argument("--seed must be ≥ 0, got " + std::to_string(a.seed));
+  options.noise.seed = static_cast<std::uint64_t>(a.seed);
   options.sensing.method = SensedFieldMethodFromString(a.method);
-  options.sensing.poisson.solver = PoissonSolverFromString(a.solver);
+  if (a.solver && options.sensing.method != SensedFieldMethod::kPoisson) {
+    throw std::invalid_argument("--solver applies to --method poisson only");
+  }
+  options.sensing.poisson.solver = PoissonSolverFromString(a.solver.value_or("cholmod"));
   if (!(a.voxel > 0)) throw std::invalid_argument("--voxel must be a positive length in metres");
   options.sensing.tsdf.voxel = a.voxel;
   options.Validate();
@@ -545,10 +577,9 @@ int Main(int argc, char** argv) {
   grasps_cmd
       ->add_option("--kind", proposal.kind, "part labels: auto | " + NameList(kObjectKindNames))
       ->capture_default_str();
-  grasps_cmd->add_option("--gripper", proposal.gripper, "mesh input: gripper preset")
-      ->capture_default_str();
-  grasps_cmd->add_option("--scale", proposal.scale, "mesh input: scale applied to the vertices")
-      ->capture_default_str();
+  grasps_cmd->add_option("--gripper", proposal.gripper, "mesh input: gripper preset (generic)");
+  grasps_cmd->add_option("--scale", proposal.scale,
+                         "mesh input: scale applied to the vertices (1)");
   grasps_cmd->add_option("--export-ply", grasps.export_ply,
                          "also write a PLY of the grippers coloured by view");
   grasps_cmd->add_flag("--quiet", grasps.quiet, "no progress bars");
@@ -602,8 +633,7 @@ int Main(int argc, char** argv) {
   sense_cmd->add_option("--method", sense.method, "field from the images: tsdf | poisson")
       ->capture_default_str();
   sense_cmd->add_option("--voxel", sense.voxel, "TSDF voxel [m]")->capture_default_str();
-  sense_cmd->add_option("--solver", sense.solver, "Poisson solve: cholmod | iterative")
-      ->capture_default_str();
+  sense_cmd->add_option("--solver", sense.solver, "Poisson solve: cholmod | iterative (cholmod)");
   CLI::App* inspect_cmd = app.add_subcommand("inspect", "report on a mesh file");
   inspect_cmd->add_option("mesh", mesh_path, "mesh file")->required();
   inspect_cmd->add_option("--scale", scale, "scale applied to the vertices")->capture_default_str();
@@ -617,8 +647,14 @@ int Main(int argc, char** argv) {
     return kInputError;
   }
   try {
-    if (*filter_cmd) return RunFilterCommand(filter);
-    if (*compare_cmd) return RunCompareCommand(compare);
+    if (*filter_cmd) {
+      CheckSolverFlagsApply(*filter_cmd, {filter.request.method});
+      return RunFilterCommand(filter);
+    }
+    if (*compare_cmd) {
+      CheckSolverFlagsApply(*compare_cmd, SplitMethods(compare.methods));
+      return RunCompareCommand(compare);
+    }
     if (*experiment_cmd) return RunExperimentCommand(experiment);
     if (*sweep_cmd) return RunExperimentCommand(sweep);
     if (*demo_cmd) return RunDemo(task, demo_out, quiet);

@@ -127,6 +127,9 @@ std::string ResultViewerPage(const Scene& scene, const json& result, const std::
   const json& grasps_in = Field(result, "grasps", "the result");
   if (!grasps_in.is_array()) throw std::invalid_argument("the result's 'grasps' must be a list");
   const json& selected_in = Field(result, "selected", "the result");
+  if (!selected_in.is_null() && !selected_in.is_object()) {
+    throw std::invalid_argument("the result's 'selected' must be null or a grasp");
+  }
   const GripperModel gripper(scene.gripper, scene.sdf.sample_spacing);
 
   json grasps = json::array();

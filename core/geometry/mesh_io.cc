@@ -9,12 +9,14 @@
 #include <functional>
 #include <stdexcept>
 
+#include "core/geometry/mesh_file_check.h"
 #include "core/util/input_file.h"
 
 namespace placegrasp {
 
 TriangleMesh LoadMesh(const std::string& path) {
   RequireRegularFile(path, "mesh file");
+  RequireCompleteMeshFile(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -120,10 +120,19 @@ void CheckMeshPlausible(const MeshReport& report, MeshRole role, const std::stri
       << "; check its units and the `scale:` you set";
     throw std::invalid_argument(m.str());
   }
-  // Signed distances come from the orientation (MeshSdf refuses such a mesh too, without naming
-  // the file); a gripper's meshes are only sampled, so their orientation does not matter.
-  if (role != MeshRole::kGripper && report.closed && report.inconsistent_edges == 0 &&
-      report.volume < 0) {
+  // A gripper's meshes are only sampled, so their orientation does not matter.
+  if (role == MeshRole::kGripper) return;
+  if (report.inconsistent_edges > 0) {
+    throw std::invalid_argument(
+        what + " has " + std::to_string(report.inconsistent_edges) +
+        " edges whose two faces are oriented against each other (flipped faces), so signed "
+        "distances near them have the wrong sign; orient its faces consistently in the file");
+  }
+  RequireOutwardFaces(report, what);
+}
+
+void RequireOutwardFaces(const MeshReport& report, const std::string& what) {
+  if (report.closed && report.inconsistent_edges == 0 && report.volume < 0) {
     std::ostringstream m;
     m << what << " is closed but its faces point inward (volume " << report.volume
       << " m^3); flip its face orientation in the file";

@@ -30,13 +30,19 @@ MeshReport AnalyseMesh(const TriangleMesh& mesh);
 /// Multi-line human-readable report, as `placegrasp inspect` prints it.
 std::string FormatMeshReport(const MeshReport& report);
 
+/// @throws std::invalid_argument "WHAT is closed but its faces point inward (volume V m^3); ..."
+/// when the mesh is closed, consistently oriented and of negative volume: signed distances on it
+/// would have the wrong sign everywhere.
+void RequireOutwardFaces(const MeshReport& report, const std::string& what);
+
 /// Which role a mesh plays decides the sizes that are plausible in metres.
 enum class MeshRole { kObject, kEnvironment, kGripper };
 
 /// @throws std::invalid_argument naming `what` when the mesh is empty, has non-finite vertices,
 /// has only degenerate faces, has an extent that looks like millimetres or centimetres for its
-/// role (the sentence says which `scale:` to set), or, for an object or environment part, is
-/// closed with its faces pointing inward.
+/// role (the sentence says which `scale:` to set), or, for an object or environment part, has
+/// faces oriented against their neighbours (flipped faces) or is closed with every face
+/// pointing inward: the signed distances of both would have the wrong sign.
 void CheckMeshPlausible(const MeshReport& report, MeshRole role, const std::string& what);
 
 }  // namespace placegrasp

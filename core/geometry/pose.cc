@@ -113,7 +113,16 @@ Eigen::Isometry3d PoseFromComponents(const PoseComponents& pose, const std::stri
     X.translation() = ThreeNumbers(*pose.xyz, what + ".xyz");
     CheckPosition(X.translation(), what + ".xyz");
   }
-  if (pose.rpy) X.linear() = RotationFromRpy(ThreeNumbers(*pose.rpy, what + ".rpy"));
+  if (pose.rpy) {
+    const Eigen::Vector3d rpy = ThreeNumbers(*pose.rpy, what + ".rpy");
+    if (rpy.cwiseAbs().maxCoeff() > kMaxRpyAngle) {
+      std::ostringstream message;
+      message << what << ".rpy has an angle of " << rpy.cwiseAbs().maxCoeff()
+              << " rad, more than a full turn; give rpy in radians (degrees × π/180)";
+      throw std::invalid_argument(message.str());
+    }
+    X.linear() = RotationFromRpy(rpy);
+  }
   if (pose.quat_wxyz) {
     const auto& q = *pose.quat_wxyz;
     if (q.size() != 4) {

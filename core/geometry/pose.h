@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@ namespace placegrasp {
 inline constexpr double kRotationTolerance = 1e-6;
 /// Farther from the origin [m], a position is a unit or typing error: no robot scene spans it.
 inline constexpr double kMaxPosition = 1000;
+/// Larger [rad], an rpy angle is in degrees by mistake (90 for a quarter turn).
+inline constexpr double kMaxRpyAngle = 2 * M_PI;
 
 /// R = Rz(yaw)·Ry(pitch)·Rx(roll): extrinsic X-Y-Z, as in scene files.
 Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy);

@@ -1,6 +1,7 @@
 #include "core/io/yaml_reader.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -8,6 +9,22 @@
 #include "core/util/input_file.h"
 
 namespace placegrasp {
+namespace {
+
+// yaml-cpp words a tab in an indent as "illegal map value" and the like; name the tab.
+std::string TabIndentHint(const std::string& path, int line) {
+  std::ifstream in(path);
+  std::string text;
+  for (int i = 0; i <= line; ++i) {
+    if (!std::getline(in, text)) return "";
+  }
+  const std::string indent = text.substr(0, text.find_first_not_of(" \t"));
+  return indent.find('\t') == std::string::npos
+             ? ""
+             : " (the line is indented with a tab, which YAML does not allow: indent with spaces)";
+}
+
+}  // namespace
 
 YamlReader::YamlReader(const std::string& path, const std::string& kind, const std::string& format)
     : file_(path), directory_(std::filesystem::path(path).parent_path()) {
@@ -17,7 +34,7 @@ YamlReader::YamlReader(const std::string& path, const std::string& kind, const s
     documents = YAML::LoadAllFromFile(path);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": not valid " +
-                                format + ": " + e.msg);
+                                format + ": " + e.msg + TabIndentHint(path, e.mark.line));
   }
   if (documents.size() > 1) {
     throw std::invalid_argument(path + ": holds " + std::to_string(documents.size()) +
@@ -195,10 +212,13 @@ Eigen::Isometry3d YamlReader::Pose(const YAML::Node& node, const std::string& ke
   try {
     return PoseFromComponents(components, key);
   } catch (const std::invalid_argument& e) {
-    // The pose's own message starts with the key it was given; say it once.
+    // The pose's own message starts with the key it was given, or with one of its entries
+    // ("object.pose.xyz lies ..."); say that key once, as every other message does.
     const std::string message = e.what();
-    const bool prefixed = message.rfind(key, 0) == 0;
-    Fail(node, key, prefixed ? message.substr(key.size() + (message[key.size()] == ' ')) : message);
+    if (message.rfind(key, 0) != 0) Fail(node, key, message);
+    const size_t end = message.find(' ', key.size());
+    const std::string entry = message.substr(0, end);
+    Fail(node, entry, end == std::string::npos ? "" : message.substr(end + 1));
   }
 }
 

@@ -7,7 +7,15 @@
 
 namespace placegrasp {
 
-void CheckDSafe(double d_safe) { RequireNonNegativeLength(d_safe, "d_safe"); }
+void CheckDSafe(double d_safe) {
+  RequireNonNegativeLength(d_safe, "d_safe");
+  if (d_safe > kMaxDSafe) {
+    throw InvalidField("d_safe", "is " + FormatNumber(d_safe) + " m, more than the " +
+                                     FormatNumber(kMaxDSafe) +
+                                     " m any gripper clearance needs; d_safe is in metres (5 mm "
+                                     "is 0.005)");
+  }
+}
 
 ClearanceChecker::ClearanceChecker(std::shared_ptr<const SignedDistanceField> field,
                                    std::vector<Eigen::Vector3d> environment_points,

@@ -26,7 +26,10 @@ inline ClearanceMode ClearanceModeFromString(const std::string& name) {
   return ValueOf(kClearanceModeNames, name, "clearance mode");
 }
 
-/// The rule for d_safe (Eq. 1c, 1d), wherever it is given: a finite length ≥ 0.
+/// Above this [m] a clearance margin is a unit error (5 written for 5 mm).
+inline constexpr double kMaxDSafe = 1.0;
+
+/// The rule for d_safe (Eq. 1c, 1d), wherever it is given: a length in [0, kMaxDSafe].
 /// @throws InvalidField("d_safe", ...) otherwise.
 void CheckDSafe(double d_safe);
 

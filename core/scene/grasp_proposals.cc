@@ -59,6 +59,11 @@ std::vector<Grasp> ProposeGrasps(const SceneObject& object, const GripperGeometr
   }
   if (!source.file.empty()) {
     grasps = ImportGrasps(source.file, object.X_WO0, gripper);
+    if (grasps.empty()) {  // a failed detector run upstream, not a scene with nothing to pick
+      throw std::invalid_argument("grasps file '" + source.file +
+                                  "' holds no grasps; give a file with at least one grasp, or "
+                                  "drop grasps.file to propose grasps with a detector");
+    }
   } else if (source.detector == "antipodal") {
     AntipodalOptions options;
     options.count = source.count;

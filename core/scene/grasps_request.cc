@@ -41,7 +41,15 @@ void GraspsRequest::Validate() const {
   if (views && detector && *detector != "multiview") {
     throw InvalidField("views", "applies to --detector multiview only");
   }
-  RequirePositive(scale, "scale");
+  if (scale) RequirePositive(*scale, "scale");
+  if (IsSceneFile(input)) {
+    if (scale) {
+      throw InvalidField("scale", "applies to a mesh input only; a scene sets object.scale");
+    }
+    if (gripper) {
+      throw InvalidField("gripper", "applies to a mesh input only; a scene sets gripper");
+    }
+  }
 }
 
 GraspsRun ProposeGrasps(const GraspsRequest& request) {
@@ -52,11 +60,11 @@ GraspsRun ProposeGrasps(const GraspsRequest& request) {
   if (scene_file) {
     scene = LoadScene(request.input, request.progress);
   } else {
-    scene.object.mesh_O = LoadMesh(request.input).Scaled(request.scale);
+    scene.object.mesh_O = LoadMesh(request.input).Scaled(request.scale.value_or(1.0));
     CheckMeshPlausible(AnalyseMesh(scene.object.mesh_O), MeshRole::kObject,
                        "object mesh '" + request.input + "'");
     scene.object.mesh_path = request.input;
-    scene.gripper = GripperGeometry::FromPreset(request.gripper);
+    scene.gripper = GripperGeometry::FromPreset(request.gripper.value_or("generic"));
     scene.grasps.detector = "multiview";
   }
   if (request.kind != "auto" || !scene_file) {

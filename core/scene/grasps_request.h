@@ -21,11 +21,12 @@ struct GraspsRequest {
   std::optional<int> count, views;
   std::optional<long> seed;
   std::optional<double> friction;
-  std::string kind = "auto";        ///< part labels: auto | mug | connector | none
-  std::string gripper = "generic";  ///< mesh input: gripper preset
-  double scale = 1.0;               ///< mesh input: scale applied to the vertices
+  std::string kind = "auto";           ///< part labels: auto | mug | connector | none
+  std::optional<std::string> gripper;  ///< mesh input: gripper preset (generic)
+  std::optional<double> scale;         ///< mesh input: scale applied to the vertices (1)
   bool progress = false;
-  /// @throws InvalidField naming the field out of range.
+  /// @throws InvalidField naming the field out of range, or a mesh-input field given with a
+  /// scene file (the scene names its own gripper and scale).
   void Validate() const;
 };
 

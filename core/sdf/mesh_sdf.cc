@@ -97,11 +97,7 @@ MeshSdf::MeshSdf(const TriangleMesh& mesh_W, const std::string& what) : impl_(ne
   }
   const MeshReport report = AnalyseMesh(m.mesh);
   m.closed = report.closed && report.inconsistent_edges == 0;
-  if (m.closed && report.volume < 0) {
-    throw std::invalid_argument(what + " is closed but its faces point inward (volume " +
-                                std::to_string(report.volume) +
-                                " m^3); flip its face orientation in the file");
-  }
+  RequireOutwardFaces(report, what);  // for meshes that reach here without a scene file
   const int face_count = static_cast<int>(m.mesh.faces.size());
   m.face_normals.resize(face_count);
   m.vertex_normals.assign(m.mesh.vertices.size(), Eigen::Vector3d::Zero());

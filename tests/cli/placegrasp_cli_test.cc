@@ -526,7 +526,7 @@ TEST(PlacegraspCli, SenseRefusesBadArgumentsWithoutOutput) {
       {"--cameras 0", "--cameras must be between 1 and 64, got 0"},
       {"--noise -1", "the noise level must be ≥ 0"},
       {"--method voxblox", "unknown sensing method 'voxblox'; use tsdf or poisson"},
-      {"--solver lu", "unknown Poisson solver 'lu'; use cholmod or iterative"},
+      {"--method poisson --solver lu", "unknown Poisson solver 'lu'; use cholmod or iterative"},
       {"--voxel 0", "--voxel must be a positive length in metres"},
   };
   for (const auto& [arguments, sentence] : cases) {

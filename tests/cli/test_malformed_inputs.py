@@ -26,6 +26,9 @@ sdf: {voxel: 0.004}
 """
 TETRA = "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\n"
 CLOSED = "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+TETRA_PLY_HEADER = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                    "end_header\n")
 I = np.eye(4)
 I[:3, 3] = [0.1, 0, 0.2]
 ROW17 = np.concatenate([[0.8, 0.04, 0.02, 0.02], np.eye(3).ravel(), [0.1, 0, 0.2], [-1]])
@@ -92,6 +95,18 @@ CASES = [
     # Scene files.
     ("scene: not YAML", {"s.yaml": "object: [unclosed\n"}, ["filter", "s.yaml"],
      "s.yaml:2: not valid YAML: end of sequence flow not found"),
+    ("scene: a tab in an indent", {"s.yaml": "object:\n\tprocedural: {type: mug}\n"}, ["filter", "s.yaml"],
+     "s.yaml:2: not valid YAML: illegal map value (the line is indented with a tab, which YAML "
+     "does not allow: indent with spaces)"),
+    ("scene: rpy in degrees", {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}":
+                                                "pose: {xyz: [0, 0, 0], rpy: [0, 0, 90]}"})},
+     ["filter", "s.yaml"],
+     "s.yaml:3: object.pose.rpy: has an angle of 90 rad, more than a full turn; give rpy in radians "
+     "(degrees × π/180)"),
+    ("scene: d_safe in millimetres", {"s.yaml": scene({"d_safe: 0.005": "d_safe: 5"})},
+     ["filter", "s.yaml"],
+     "s.yaml:13: d_safe: is 5 m, more than the 1 m any gripper clearance needs; d_safe is in metres "
+     "(5 mm is 0.005)"),
     ("scene: unknown key", {"s.yaml": scene(append="colour: red\n")}, ["filter", "s.yaml"],
      "s.yaml:16: colour: unknown key; expected one of d_safe, environment, grasps, gripper, "
      "motion, object, object_clearance, placing_set, sdf, sensing, task"),
@@ -120,7 +135,7 @@ CASES = [
     ("scene: quaternion not of unit length",
      {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}":
                        "pose: {xyz: [0, 0, 0], quat_wxyz: [1, 1, 0, 0]}"})},
-     ["filter", "s.yaml"], "s.yaml:3: object.pose: .quat_wxyz has norm 1.41421356, not 1; give a unit quaternion, it is not normalised"),
+     ["filter", "s.yaml"], "s.yaml:3: object.pose.quat_wxyz: has norm 1.41421356, not 1; give a unit quaternion, it is not normalised"),
     ("scene: NaN position", {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy": "pose: {xyz: [.nan, 0, 0], rpy"})},
      ["filter", "s.yaml"], "s.yaml:3: object.pose.xyz[0]: must be a finite number, got .nan"),
     ("scene: two parts of one name", {"s.yaml": scene({"name: post": "name: table"})},
@@ -130,7 +145,7 @@ CASES = [
      ["filter", "s.yaml"], "s.yaml: holds 2 YAML documents (separated by `---`); a scene file holds one"),
     ("scene: a position in millimetres",
      {"s.yaml": scene({"pose: {xyz: [0, 0, 0], rpy": "pose: {xyz: [0, 0, 2000], rpy"})},
-     ["filter", "s.yaml"], "s.yaml:3: object.pose: .xyz lies 2000 m from the origin, beyond the 1000 m any robot scene spans; give positions in metres"),
+     ["filter", "s.yaml"], "s.yaml:3: object.pose.xyz: lies 2000 m from the origin, beyond the 1000 m any robot scene spans; give positions in metres"),
     ("scene: reversed range", {"s.yaml": scene({"range: [-0.02, 0.02]": "range: [0.02, -0.02]"})},
      ["filter", "s.yaml"],
      "s.yaml:10: placing_set.factors[0].linear.range: is reversed; give [lower, upper] with "
@@ -197,12 +212,35 @@ CASES = [
      "probably not in metres: set `scale: 0.0001` (e.g. 0.001 for millimetres, 0.01 for "
      "centimetres)"),
     ("mesh: not a mesh", {"m.stl": b"\x00\x01garbage\xff" * 10, "s.yaml": with_object_mesh("m.stl")},
-     ["filter", "s.yaml"], "s.yaml:2: object.mesh: mesh file 'm.stl' could not be read: Failed to determine STL storage representation for m.stl."),
+     ["filter", "s.yaml"], "s.yaml:2: object.mesh: mesh file 'm.stl' is neither an ASCII STL (it does not start with "
+     "'solid') nor a whole binary STL (100 bytes, too few for the 1634140416 triangles its header "
+     "declares at 84 + 50 each); the file looks truncated or is not an STL: export the mesh again"),
+    ("mesh: a flipped face", {"m.obj": TETRA + CLOSED.replace("f 2 3 4", "f 2 4 3"),
+                              "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: mesh 'm.obj' has 3 edges whose two faces are oriented against each "
+     "other (flipped faces), so signed distances near them have the wrong sign; orient its faces "
+     "consistently in the file"),
+    ("mesh: a PLY short of the faces its header declares",
+     {"m.ply": TETRA_PLY_HEADER + TETRA.replace("v ", "") + "3 0 2 1\n3 0 1 3\n3 0 3 2\n",
+      "s.yaml": with_object_mesh("m.ply")}, ["filter", "s.yaml"],
+     "s.yaml:2: object.mesh: mesh file 'm.ply' ends after 3 of the 4 'face' entries its PLY "
+     "header declares; the file looks truncated or hand-edited: export the mesh again"),
+    ("mesh: an ASCII STL cut before its end", {"m.stl": "solid m\nfacet normal 0 0 1\n outer loop\n"},
+     ["inspect", "m.stl"], "mesh file 'm.stl' is an ASCII STL without its closing 'endsolid' "
+     "line; the file looks truncated or hand-edited: export the mesh again"),
     ("mesh: inspect a missing file", {}, ["inspect", "nowhere.ply"], "mesh file 'nowhere.ply' does not exist or is not a file"),
     # Grasp files.
     ("grasps: .npy of the wrong shape", {"g.npy": np.zeros((3, 5)), "s.yaml": with_grasps_file("g.npy")},
      ["filter", "s.yaml"],
      "g.npy: a grasps .npy is N x 17 (graspnetAPI) or N x 18 (Contact-GraspNet), this one is (3, 5)"),
+    ("grasps: a file with no grasps", {"g.json": '{"frame": "world", "grasps": []}',
+                                        "s.yaml": with_grasps_file("g.json")}, ["filter", "s.yaml"],
+     "grasps file 'g.json' holds no grasps; give a file with at least one grasp, or drop "
+     "grasps.file to propose grasps with a detector"),
+    ("grasps: a .npy with no rows", {"g.npy": np.zeros((0, 17)), "s.yaml": with_grasps_file("g.npy")},
+     ["filter", "s.yaml"],
+     "grasps file 'g.npy' holds no grasps; give a file with at least one grasp, or drop "
+     "grasps.file to propose grasps with a detector"),
     ("grasps: one-dimensional .npy", {"g.npy": np.zeros(17), "s.yaml": with_grasps_file("g.npy")},
      ["filter", "s.yaml"],
      "g.npy: a grasps .npy is N x 17 (graspnetAPI) or N x 18 (Contact-GraspNet), this one is (17)"),
@@ -243,6 +281,28 @@ CASES = [
       "s.yaml": scene()}, ["view", "r.json"],
      "result file 'r.json' has a value of the wrong type ([json.exception.type_error.302] type "
      "must be string, but is number); give a result file written by placegrasp filter or demo"),
+    ("cli: d_safe in millimetres", {"s.yaml": scene()}, ["filter", "s.yaml", "--d-safe", "5"],
+     "--d-safe is 5 m, more than the 1 m any gripper clearance needs; d_safe is in metres (5 mm "
+     "is 0.005)"),
+    ("cli: a continuous-solver flag with the discrete search", {"s.yaml": scene()},
+     ["filter", "s.yaml", "--max-seconds", "1"], "--max-seconds applies to the continuous methods only"),
+    ("cli: --starts with a method other than hybrid", {"s.yaml": scene()},
+     ["compare", "s.yaml", "--methods", "discrete,ipopt", "--starts", "5"],
+     "--starts applies to --method hybrid only"),
+    ("cli: a mesh-input flag with a scene", {"s.yaml": scene()}, ["grasps", "s.yaml", "--scale", "0.001"],
+     "--scale applies to a mesh input only; a scene sets object.scale"),
+    ("cli: a view of a result whose selected grasp is a number",
+     {"r.json": '{"scene": "s.yaml", "method": "discrete", "mode": "nominal", "d_safe": 0.005, '
+                '"selected": 9999, "placing_set": {"steps": [0.01, 0.25]}, "grasps": []}',
+      "s.yaml": scene()}, ["view", "r.json"],
+     "result file 'r.json': the result's 'selected' must be null or a grasp"),
+    ("sense: a negative seed", {"s.yaml": scene()}, ["sense", "s.yaml", "--seed", "-1"],
+     "--seed must be ≥ 0, got -1"),
+    ("sense: a Poisson solver with TSDF fusion", {"s.yaml": scene()},
+     ["sense", "s.yaml", "--solver", "iterative"], "--solver applies to --method poisson only"),
+    ("sense: a voxel the written scene could not fuse", {}, ["sense", "mug-hanging", "--voxel", "1e-6"],
+     "the TSDF volume at voxel 1e-06 m over sensing.region needs 1.28796e+12 MB, more than the "
+     "2048 MB cap; use sensing.voxel 0.0009 or larger, or a smaller region"),
     # Physics trials.
     ("trial: a scene without task", {"s.yaml": scene(), "r.json": '{"grasps": [], "selected": null}'},
      ["trial", "s.yaml", "--result", "r.json"],

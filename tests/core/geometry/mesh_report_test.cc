@@ -91,5 +91,30 @@ TEST(CheckMeshPlausible, RejectsNanVertices) {
                std::invalid_argument);
 }
 
+// One face of a box flipped: closed, but its three edges are traversed the same way by both of
+// their faces, and the pseudonormal sign is wrong near that face.
+TEST(CheckMeshPlausible, RejectsFlippedFacesAndInwardMeshesButNotForAGripper) {
+  TriangleMesh flipped = BoxMesh({0.1, 0.1, 0.1});
+  std::swap(flipped.faces[0][1], flipped.faces[0][2]);
+  const MeshReport report = AnalyseMesh(flipped);
+  ASSERT_TRUE(report.closed);
+  ASSERT_EQ(report.inconsistent_edges, 3u);
+  TriangleMesh inward = BoxMesh({0.1, 0.1, 0.1});
+  for (auto& face : inward.faces) std::swap(face[1], face[2]);
+  for (MeshRole role : {MeshRole::kObject, MeshRole::kEnvironment}) {
+    try {
+      CheckMeshPlausible(report, role, "mesh 'f.obj'");
+      ADD_FAILURE() << "a flipped face was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("mesh 'f.obj' has 3 edges whose two faces"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_THROW(CheckMeshPlausible(AnalyseMesh(inward), role, "m"), std::invalid_argument);
+  }
+  EXPECT_NO_THROW(CheckMeshPlausible(report, MeshRole::kGripper, "m"));
+  EXPECT_NO_THROW(CheckMeshPlausible(AnalyseMesh(inward), MeshRole::kGripper, "m"));
+}
+
 }  // namespace
 }  // namespace placegrasp

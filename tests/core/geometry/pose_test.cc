@@ -77,6 +77,12 @@ TEST(PoseFromComponents, RefusesToRepairInput) {
   bad_row.matrix =
       std::vector<std::vector<double>>{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 1, 1}};
   EXPECT_THROW(PoseFromComponents(bad_row, "q"), std::invalid_argument);
+  PoseComponents degrees;  // a quarter turn written in degrees
+  degrees.rpy = std::vector<double>{0, 0, 90};
+  EXPECT_THROW(PoseFromComponents(degrees, "q"), std::invalid_argument);
+  PoseComponents full_turn;  // radians up to a full turn either way are angles, not mistakes
+  full_turn.rpy = std::vector<double>{-kMaxRpyAngle, 0, kMaxRpyAngle};
+  EXPECT_TRUE(PoseFromComponents(full_turn, "q").linear().isIdentity(1e-12));
 }
 
 TEST(RotationAboutLine, KeepsTheLineFixed) {

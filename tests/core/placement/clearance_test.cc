@@ -12,6 +12,7 @@
 #include "core/sdf/composite_sdf.h"
 #include "core/sdf/environment.h"
 #include "core/sdf/grid_sdf.h"
+#include "core/util/invalid_field.h"
 #include "experiments/fixtures/default_tasks.h"
 #include "test_utilities/certification_scenes.h"
 #include "test_utilities/gripper_urdfs.h"
@@ -59,6 +60,15 @@ CertificationStats Certify(
     EXPECT_LE(checker.Clearance(prepared, X_WG), truth + 1e-9);
   }
   return stats;
+}
+
+TEST(CheckDSafe, AcceptsLengthsUpToAMetreInMetres) {
+  EXPECT_NO_THROW(CheckDSafe(0));
+  EXPECT_NO_THROW(CheckDSafe(kMaxDSafe));
+  for (double wrong : {-0.001, 5.0, 1e308, std::numeric_limits<double>::quiet_NaN(),
+                       std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(CheckDSafe(wrong), InvalidField) << wrong;
+  }
 }
 
 TEST(ClearanceChecker, ConservativeClearImpliesExactClearanceOnThePrimitiveRack) {

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
 
 #include "core/geometry/procedural_meshes.h"
 #include "test_utilities/scene_builders.h"
+#include "test_utilities/test_data.h"
 
 namespace placegrasp {
 namespace {
@@ -43,6 +45,20 @@ TEST(ProposeGrasps, LabelsEveryGraspOfAMug) {
     }
     EXPECT_TRUE(parts.count("handle")) << detector;
     EXPECT_TRUE(parts.count("rim")) << detector;
+  }
+}
+
+TEST(ProposeGrasps, RefusesAGraspsFileWithNoGrasps) {
+  test::TemporaryDirectory dir;
+  GraspSource source;
+  source.file = dir.File("none.json");
+  std::ofstream(source.file) << R"({"frame": "world", "grasps": []})";
+  try {
+    ProposeGrasps(ProceduralMug(), GripperGeometry{}, source);
+    ADD_FAILURE() << "an empty grasps file was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("none.json' holds no grasps"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -320,7 +320,7 @@ TEST_F(SceneFile, EveryMalformedSceneGetsOneSentenceNamingFileLineAndKey) {
        "an exact rotation, it is not repaired",
        "nominal:"},
       {"quaternion not unit", "quat_wxyz: [1.0, 0.0, 0.0, 0.0]", "quat_wxyz: [1.0, 0.0, 0.0, 0.1]",
-       "environment[1].pose: .quat_wxyz has norm 1.00498756, not 1; give a unit quaternion, it is "
+       "environment[1].pose.quat_wxyz: has norm 1.00498756, not 1; give a unit quaternion, it is "
        "not normalised",
        "quat_wxyz"},
       {"reversed range", "range: [-0.03, 0.03]", "range: [0.03, -0.03]",
