@@ -75,8 +75,13 @@ void AddSolverOptions(CLI::App* command, MethodSettings* m, EnumArguments* e) {
   add("--local", &m->solver.local, "hybrid and nlopt-direct: the local refiner");
 }
 
-// A continuous-solver flag that none of `methods` reads is refused rather than ignored.
+// A continuous-solver flag that none of `methods` reads is refused rather than ignored. An
+// unknown method is left to the request's own check, which names it.
 void CheckSolverFlagsApply(const CLI::App& command, const std::vector<std::string>& methods) {
+  const std::vector<std::string> known = PlacementMethodNames();
+  for (const std::string& method : methods) {
+    if (std::find(known.begin(), known.end(), method) == known.end()) return;
+  }
   for (const CLI::Option* option : command.get_options()) {
     if (option->get_group() != kSolverGroup || option->count() == 0) continue;
     const std::string flag = option->get_name();
@@ -85,10 +90,10 @@ void CheckSolverFlagsApply(const CLI::App& command, const std::vector<std::strin
       return KindOf(method) == MethodKind::kContinuous;
     };
     if (flag == "--starts") {
-      readers = "--method hybrid";
+      readers = "the hybrid method";
       reads = [](const std::string& method) { return method == "hybrid"; };
     } else if (flag == "--local") {
-      readers = "--method hybrid or nlopt-direct";
+      readers = "the hybrid and nlopt-direct methods";
       reads = [](const std::string& method) {
         return method == "hybrid" || method == "nlopt-direct";
       };

@@ -54,7 +54,8 @@ bool IsIntegerType(const std::string& type) {
 std::optional<PlyHeader> ReadPlyHeader(std::istream& in) {
   std::string line;
   std::string magic;
-  if (!std::getline(in, line) || !(std::istringstream(line) >> magic) || magic != "ply") {
+  if (!std::getline(in, line) || !(std::istringstream(line) >> magic) ||
+      (magic != "ply" && magic != "PLY")) {  // assimp takes either
     return std::nullopt;
   }
   PlyHeader header;
@@ -79,6 +80,8 @@ std::optional<PlyHeader> ReadPlyHeader(std::istream& in) {
                          (property.count_type.empty() || IsIntegerType(property.count_type));
       if (header.elements.empty() || !known) return std::nullopt;
       header.elements.back().properties.push_back(property);
+    } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
+      return std::nullopt;
     }
   }
   return std::nullopt;
@@ -101,13 +104,13 @@ std::optional<PlyHeader> ReadPlyHeader(std::istream& in) {
 void CheckAsciiPly(std::istream& in, const PlyHeader& header, const std::string& path) {
   std::string token;
   for (const PlyElement& element : header.elements) {
+    if (element.properties.empty()) continue;  // no data, however many it declares
     for (std::uint64_t i = 0; i < element.count; ++i) {
       for (const PlyProperty& property : element.properties) {
         if (!(in >> token)) ThrowShort(path, element, i);
         if (property.count_type.empty()) continue;
         std::int64_t entries = -1;
-        std::istringstream(token) >> entries;
-        if (entries < 0) {
+        if (!(std::istringstream(token) >> entries) || entries < 0) {
           throw std::invalid_argument("mesh file '" + path + "' has a list length '" + token +
                                       "' in '" + element.name + "' entry " + std::to_string(i) +
                                       kReexport);
@@ -163,7 +166,8 @@ void CheckBinaryPly(std::istream& in, const PlyHeader& header, const std::string
       }
     }
   }
-  if (at != data.size()) ThrowExtra(path);
+  // Whitespace after the data is a writer's trailing newline, which assimp reads past too.
+  if (data.find_first_not_of(" \t\r\n", at) != std::string::npos) ThrowExtra(path);
 }
 
 void CheckPly(const std::string& path) {
@@ -182,18 +186,23 @@ std::string LowerCase(std::string text) {
   return text;
 }
 
-// Binary STL: an 80-byte header, a triangle count, 50 bytes a triangle. A file that starts
-// with "solid" is ASCII unless its size fits that layout (as assimp decides).
+// Binary STL: an 80-byte header, a triangle count, 50 bytes a triangle; assimp takes a file of
+// exactly that size as binary, else one that starts with "solid" as ASCII. A binary header may
+// start with "solid" too, so a cut binary file is told apart by the NUL or non-ASCII bytes of
+// its header and count.
 void CheckStl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t first = data.find_first_not_of(" \t\r\n");
-  const bool starts_solid =
-      first != std::string::npos && LowerCase(data.substr(first, 5)) == "solid";
   const std::uint64_t declared = data.size() >= 84 ? ReadUnsigned(&data[80], 4, false) : 0;
-  const bool binary_layout = data.size() >= 84 && (data.size() - 84) / 50 == declared;
-  if (starts_solid && !binary_layout) {
-    const std::size_t last_line_end = data.find_last_not_of(" \t\r\n");
+  if (data.size() >= 84 && data.size() == 84 + 50 * declared) return;
+  const std::size_t first = data.find_first_not_of(" \t\r\n");
+  const bool starts_solid = first != std::string::npos && data.compare(first, 5, "solid") == 0;
+  const std::string head = data.substr(0, 84);
+  const bool binary_bytes = std::any_of(head.begin(), head.end(), [](char c) {
+    return c == '\0' || static_cast<unsigned char>(c) >= 128;
+  });
+  if (starts_solid && !binary_bytes) {
+    const std::size_t last_line_end = data.find_last_not_of(std::string(" \t\r\n\0", 5));
     const std::size_t last_line = data.find_last_of('\n', last_line_end);
     std::istringstream words(data.substr(last_line == std::string::npos ? 0 : last_line + 1));
     std::string keyword;
@@ -205,16 +214,17 @@ void CheckStl(const std::string& path) {
     }
     return;
   }
-  if (data.size() < 84 || data.size() - 84 < 50 * declared) {
+  if (data.size() < 84) {
     throw std::invalid_argument(
         "mesh file '" + path +
-        "' is neither an ASCII STL (it does not start with 'solid') nor a whole binary STL (" +
-        std::to_string(data.size()) + " bytes, " +
-        (data.size() < 84 ? std::string("shorter than its 84-byte header")
-                          : "too few for the " + std::to_string(declared) +
-                                " triangles its header declares at 84 + 50 each") +
-        "); the file looks truncated or is not an STL: export the mesh again");
+        "' is not an STL: it does not start with "
+        "'solid' and is shorter than a binary STL's 84-byte header; export the mesh again");
   }
+  throw std::invalid_argument("mesh file '" + path + "' is a binary STL of " +
+                              std::to_string(data.size()) + " bytes, but the " +
+                              std::to_string(declared) + " triangles its header declares take " +
+                              std::to_string(84 + 50 * declared) +
+                              "; the file looks truncated or is not an STL: export the mesh again");
 }
 
 }  // namespace

@@ -212,9 +212,9 @@ CASES = [
      "probably not in metres: set `scale: 0.0001` (e.g. 0.001 for millimetres, 0.01 for "
      "centimetres)"),
     ("mesh: not a mesh", {"m.stl": b"\x00\x01garbage\xff" * 10, "s.yaml": with_object_mesh("m.stl")},
-     ["filter", "s.yaml"], "s.yaml:2: object.mesh: mesh file 'm.stl' is neither an ASCII STL (it does not start with "
-     "'solid') nor a whole binary STL (100 bytes, too few for the 1634140416 triangles its header "
-     "declares at 84 + 50 each); the file looks truncated or is not an STL: export the mesh again"),
+     ["filter", "s.yaml"], "s.yaml:2: object.mesh: mesh file 'm.stl' is a binary STL of 100 bytes, but the 1634140416 "
+     "triangles its header declares take 81707020884; the file looks truncated or is not an STL: "
+     "export the mesh again"),
     ("mesh: a flipped face", {"m.obj": TETRA + CLOSED.replace("f 2 3 4", "f 2 4 3"),
                               "s.yaml": with_object_mesh("m.obj")}, ["filter", "s.yaml"],
      "s.yaml:2: object.mesh: mesh 'm.obj' has 3 edges whose two faces are oriented against each "
@@ -288,7 +288,7 @@ CASES = [
      ["filter", "s.yaml", "--max-seconds", "1"], "--max-seconds applies to the continuous methods only"),
     ("cli: --starts with a method other than hybrid", {"s.yaml": scene()},
      ["compare", "s.yaml", "--methods", "discrete,ipopt", "--starts", "5"],
-     "--starts applies to --method hybrid only"),
+     "--starts applies to the hybrid method only"),
     ("cli: a mesh-input flag with a scene", {"s.yaml": scene()}, ["grasps", "s.yaml", "--scale", "0.001"],
      "--scale applies to a mesh input only; a scene sets object.scale"),
     ("cli: a view of a result whose selected grasp is a number",

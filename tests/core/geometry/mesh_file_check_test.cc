@@ -148,6 +148,14 @@ TEST_F(MeshFileCheck, RefusesAsciiPlyShortOfItsHeaderOrLongerThanIt) {
   EXPECT_NE(ErrorFor("list.ply", PlyHeader("ascii", v, f) + AsciiPlyBody(f) + "x")
                 .find("holds data past"),
             std::string::npos);
+  std::string upper = PlyHeader("ascii", v, f) + AsciiPlyBody(f - 2);
+  upper.replace(0, 3, "PLY");  // assimp takes either magic word
+  EXPECT_NE(ErrorFor("upper.ply", upper).find("ends after 10 of the 12"), std::string::npos);
+  std::string body = AsciiPlyBody(f);
+  body[body.find("\n3 ") + 1] = 'x';
+  EXPECT_NE(ErrorFor("length.ply", PlyHeader("ascii", v, f) + body)
+                .find("has a list length 'x' in 'face' entry 0"),
+            std::string::npos);
 }
 
 TEST_F(MeshFileCheck, RefusesBinaryPlyShortOfItsHeaderOrLongerThanIt) {
@@ -165,6 +173,7 @@ TEST_F(MeshFileCheck, RefusesBinaryPlyShortOfItsHeaderOrLongerThanIt) {
       std::string::npos);
   EXPECT_NE(ErrorFor("extra.ply", whole + std::string(3, '\0')).find("holds data past"),
             std::string::npos);
+  EXPECT_EQ(ErrorFor("newline.ply", whole + "\n"), "");  // a writer's trailing newline
 }
 
 TEST_F(MeshFileCheck, RefusesCutStlFiles) {
@@ -172,15 +181,33 @@ TEST_F(MeshFileCheck, RefusesCutStlFiles) {
   EXPECT_NE(ErrorFor("cut.stl", text.substr(0, text.size() / 2)).find("without its closing"),
             std::string::npos);
   const std::size_t f = Cube().faces.size();
-  EXPECT_NE(ErrorFor("short.stl", BinaryStl(f, f - 3)).find("too few for the 12 triangles"),
+  EXPECT_NE(
+      ErrorFor("short.stl", BinaryStl(f, f - 3))
+          .find("is a binary STL of 534 bytes, but the 12 triangles its header declares take 684"),
+      std::string::npos);
+  // A binary header may start with "solid"; its count's NUL bytes still tell it from ASCII.
+  std::string solid = BinaryStl(f, f);
+  solid.replace(0, 5, "solid");
+  EXPECT_NE(ErrorFor("solid_cut.stl", solid.substr(0, solid.size() - 50))
+                .find("is a binary STL of 634 bytes"),
+            std::string::npos);
+  EXPECT_NE(ErrorFor("solid_extra.stl", solid + std::string(10, '\0'))
+                .find("is a binary STL of 694 bytes"),
             std::string::npos);
   EXPECT_NE(ErrorFor("tiny.stl", std::string(40, 'x'))
-                .find("whole binary STL (40 bytes, shorter than its 84-byte header)"),
+                .find("is not an STL: it does not start with 'solid' and is shorter"),
             std::string::npos);
 }
 
 TEST_F(MeshFileCheck, LeavesOtherFormatsAndUnknownHeadersToAssimp) {
   EXPECT_EQ(ErrorFor("cube.obj", "v 0 0 0\n"), "");
+  // An element without properties holds no data, whatever count it declares.
+  std::string empty_element = PlyHeader("ascii", 8, 12) + AsciiPlyBody(12);
+  empty_element.replace(empty_element.find("end_header"), 0, "element junk 9223372036854775807\n");
+  EXPECT_EQ(ErrorFor("junk.ply", empty_element), "");
+  std::string shouting = PlyHeader("ascii", 8, 12) + AsciiPlyBody(10);
+  shouting.replace(shouting.find("element face"), 7, "ELEMENT");
+  EXPECT_EQ(ErrorFor("shouting.ply", shouting), "");  // not a keyword: assimp's to judge
   EXPECT_EQ(ErrorFor("odd.ply",
                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty quad x\n"
                      "end_header\n1\n"),
