@@ -1,7 +1,6 @@
 #include "core/geometry/mesh_file_check.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -179,11 +178,6 @@ void CheckPly(const std::string& path) {
   } else if (header->format == "binary_little_endian" || header->format == "binary_big_endian") {
     CheckBinaryPly(in, *header, path);
   }
-}
-
-std::string LowerCase(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
 }
 
 // Binary STL: an 80-byte header, a triangle count, 50 bytes a triangle; assimp takes a file of

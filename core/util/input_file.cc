@@ -14,10 +14,13 @@ void RequireRegularFile(const std::string& path, const std::string& what) {
   }
 }
 
+std::string LowerCase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
 std::string LowerCaseExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
+  return LowerCase(std::filesystem::path(path).extension().string());
 }
 
 }  // namespace placegrasp

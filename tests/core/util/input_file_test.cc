@@ -24,6 +24,11 @@ TEST(RequireRegularFile, AcceptsAFileAndNamesWhatIsMissing) {
   EXPECT_THROW(RequireRegularFile(dir.string(), "point cloud"), std::invalid_argument);
 }
 
+TEST(LowerCase, LowersAsciiLettersOnly) {
+  EXPECT_EQ(LowerCase("EndSolid 3D_Part"), "endsolid 3d_part");
+  EXPECT_EQ(LowerCase("\xC3\x89"), "\xC3\x89");  // a UTF-8 É stays as it is
+}
+
 TEST(LowerCaseExtension, KeepsTheDotAndLowersTheCase) {
   EXPECT_EQ(LowerCaseExtension("scans/cloud.PLY"), ".ply");
   EXPECT_EQ(LowerCaseExtension("depth.Png"), ".png");
