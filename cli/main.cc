@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <new>
 #include <optional>
 #include <sstream>
@@ -73,35 +72,6 @@ void AddSolverOptions(CLI::App* command, MethodSettings* m, EnumArguments* e) {
   add("--tolerance", &m->solver.tolerance, "convergence tolerance");
   add("--starts", &m->solver.starts, "hybrid: seeds refined");
   add("--local", &m->solver.local, "hybrid and nlopt-direct: the local refiner");
-}
-
-// A continuous-solver flag that none of `methods` reads is refused rather than ignored. An
-// unknown method is left to the request's own check, which names it.
-void CheckSolverFlagsApply(const CLI::App& command, const std::vector<std::string>& methods) {
-  const std::vector<std::string> known = PlacementMethodNames();
-  for (const std::string& method : methods) {
-    if (std::find(known.begin(), known.end(), method) == known.end()) return;
-  }
-  for (const CLI::Option* option : command.get_options()) {
-    if (option->get_group() != kSolverGroup || option->count() == 0) continue;
-    const std::string flag = option->get_name();
-    std::string readers = "the continuous methods";
-    std::function<bool(const std::string&)> reads = [](const std::string& method) {
-      return KindOf(method) == MethodKind::kContinuous;
-    };
-    if (flag == "--starts") {
-      readers = "the hybrid method";
-      reads = [](const std::string& method) { return method == "hybrid"; };
-    } else if (flag == "--local") {
-      readers = "the hybrid and nlopt-direct methods";
-      reads = [](const std::string& method) {
-        return method == "hybrid" || method == "nlopt-direct";
-      };
-    }
-    if (std::none_of(methods.begin(), methods.end(), reads)) {
-      throw std::invalid_argument(flag + " applies to " + readers + " only");
-    }
-  }
 }
 
 void AddSettingsOptions(CLI::App* command, FilterSettings* s, EnumArguments* e, bool* quiet) {
@@ -653,11 +623,9 @@ int Main(int argc, char** argv) {
   }
   try {
     if (*filter_cmd) {
-      CheckSolverFlagsApply(*filter_cmd, {filter.request.method});
       return RunFilterCommand(filter);
     }
     if (*compare_cmd) {
-      CheckSolverFlagsApply(*compare_cmd, SplitMethods(compare.methods));
       return RunCompareCommand(compare);
     }
     if (*experiment_cmd) return RunExperimentCommand(experiment);

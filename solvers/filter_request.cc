@@ -9,6 +9,7 @@ namespace placegrasp {
 void FilterRequest::Validate() const {
   settings.Validate();
   method_settings.Validate(method);
+  method_settings.RequireRead({method});
   const std::string missing = UnavailableReason(method);
   if (!missing.empty()) throw std::invalid_argument(missing);
 }

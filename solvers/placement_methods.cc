@@ -1,5 +1,6 @@
 #include "solvers/placement_methods.h"
 
+#include <algorithm>
 #include <functional>
 #include <stdexcept>
 
@@ -166,6 +167,47 @@ void MethodSettings::Validate(const std::string& method) const {
   }
   if (placement_order != PlacementOrder::kGrid && m.kind != MethodKind::kSampling) {
     throw InvalidField("placement_order", "applies to --method discrete only");
+  }
+}
+
+void MethodSettings::RequireRead(const std::vector<std::string>& methods) const {
+  using Reads = std::function<bool(const Method&)>;
+  const Reads continuous = [](const Method& m) { return m.kind == MethodKind::kContinuous; };
+  const Reads hybrid = [](const Method& m) { return &m == &Find("hybrid"); };
+  const Reads local = [&](const Method& m) { return hybrid(m) || &m == &Find("nlopt-direct"); };
+  const Reads steps = [&](const Method& m) { return !continuous(m) || hybrid(m); };
+  const char* const any_continuous = "the continuous methods";
+  struct Setting {
+    const char* field;
+    bool set;  // away from its default
+    const Reads& reads;
+    const char* readers;
+  };
+  const MethodSettings d;
+  const Setting settings[] = {
+      {"objective", problem.objective != d.problem.objective, continuous, any_continuous},
+      {"margin_cap", problem.margin_cap != d.problem.margin_cap, continuous, any_continuous},
+      {"buffer", problem.buffer != d.problem.buffer, continuous, any_continuous},
+      {"prune_beyond", problem.prune_beyond != d.problem.prune_beyond, continuous, any_continuous},
+      {"motion_spacing", problem.motion_spacing != d.problem.motion_spacing, continuous,
+       any_continuous},
+      {"preferred", problem.preferred.size() != 0, continuous, any_continuous},
+      {"solver_field", field != d.field, continuous, any_continuous},
+      {"max_iterations", solver.max_iterations != d.solver.max_iterations, continuous,
+       any_continuous},
+      {"max_seconds", solver.max_seconds != d.solver.max_seconds, continuous, any_continuous},
+      {"tolerance", solver.tolerance != d.solver.tolerance, continuous, any_continuous},
+      {"starts", solver.starts != d.solver.starts, hybrid, "the hybrid method"},
+      {"local", solver.local != d.solver.local, local, "the hybrid and nlopt-direct methods"},
+      {"discrete_steps", !solver.discrete_steps.empty(), steps,
+       "the discrete search, bnb and the hybrid"},
+  };
+  for (const Setting& s : settings) {
+    const bool read = std::any_of(methods.begin(), methods.end(),
+                                  [&](const std::string& m) { return s.reads(Find(m)); });
+    if (s.set && !read) {
+      throw InvalidField(s.field, std::string("applies to ") + s.readers + " only");
+    }
   }
 }
 

@@ -64,6 +64,13 @@ struct MethodSettings {
   /// continuous method), and all_placements or a placement order other than grid with a
   /// `method` that is not the discrete search.
   void Validate(const std::string& method) const;
+  /// Settings are shared by a run's methods and each reads what applies to it; a setting away
+  /// from its default that none of `methods` reads is refused rather than ignored.
+  /// @throws InvalidField naming it and its readers: "starts" "applies to the hybrid method
+  /// only"; `local` is read by the hybrid and nlopt-direct, `discrete_steps` by the discrete
+  /// search, bnb and the hybrid, every other solver and problem setting by the continuous
+  /// methods. Call it after Validate(method) for each method, which names an unknown one.
+  void RequireRead(const std::vector<std::string>& methods) const;
 };
 
 /// The search `method` stands for on the prepared run: the discrete search over the run's

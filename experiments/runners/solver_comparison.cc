@@ -63,6 +63,7 @@ void CompareRequest::Validate() const {
       throw InvalidField("methods", e.problem());
     }
   }
+  method_settings.RequireRead(methods);
   CheckRefinement(reference_refinement);
 }
 

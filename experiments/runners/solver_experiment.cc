@@ -123,21 +123,20 @@ class SolverShards : public ShardedExperiment {
 std::vector<std::pair<std::string, SolverOptions>> SolverShards::Settings(
     const std::string& method, const FilterRun& run) const {
   std::vector<std::pair<std::string, SolverOptions>> settings;
-  SolverOptions base;
-  base.max_seconds = c_.max_seconds;
-  base.max_iterations = c_.max_iterations;
   char name[32];
   if (KindOf(method) != MethodKind::kContinuous) {  // steps, or branch and bound's resolution
     for (double scale : c_.discrete_step_scales) {
       std::snprintf(name, sizeof name, "step_x%g", scale);
-      SolverOptions options = base;
+      SolverOptions options;
       for (double step : run.steps) options.discrete_steps.push_back(scale * step);
       settings.emplace_back(name, options);
     }
   } else {
     for (double tolerance : c_.tolerances) {
       std::snprintf(name, sizeof name, "tol_%g", tolerance);
-      SolverOptions options = base;
+      SolverOptions options;
+      options.max_seconds = c_.max_seconds;
+      options.max_iterations = c_.max_iterations;
       options.tolerance = tolerance;
       settings.emplace_back(name, options);
     }

@@ -242,6 +242,8 @@ def test_a_continuous_solver_verifies_its_placements(demo_scene):
     assert (run.place_clearance[run.feasible] >= run.d_safe).all()
     with pytest.raises(ValueError, match="^max_iterations must be at least 1, got 0$"):
         placegrasp.filter(demo_scene, few, method="ipopt", max_iterations=0)
+    with pytest.raises(ValueError, match="^starts applies to the hybrid method only$"):
+        placegrasp.filter(demo_scene, few, method="ipopt", starts=5)
 
 
 def test_compare_reports_every_method(demo_scene):

@@ -47,6 +47,47 @@ TEST(FilterRequest, NamesTheFieldThatIsWrong) {
   EXPECT_EQ(FieldOf(request), "buffer");
 }
 
+// A setting that the chosen method does not read is refused, not ignored, and one at its
+// default is not a setting.
+TEST(FilterRequest, RefusesASettingItsMethodDoesNotRead) {
+  const auto problem = [](FilterRequest request) {
+    try {
+      request.Validate();
+    } catch (const InvalidField& e) {
+      return e.field() + " " + e.problem();
+    }
+    return std::string();
+  };
+  FilterRequest request;  // the discrete search
+  request.method_settings.solver.max_seconds = 1;
+  EXPECT_EQ(problem(request), "max_seconds applies to the continuous methods only");
+  request.method = "ipopt";
+  EXPECT_EQ(problem(request), "");
+  request.method_settings.solver.starts = 5;
+  EXPECT_EQ(problem(request), "starts applies to the hybrid method only");
+  request.method = "hybrid";
+  EXPECT_EQ(problem(request), "");
+  request = {};
+  request.method_settings.solver.local = "ceres";
+  EXPECT_EQ(problem(request), "local applies to the hybrid and nlopt-direct methods only");
+  request.method = "nlopt-direct";
+  EXPECT_EQ(problem(request), "");
+  request = {};
+  request.method = "ipopt";
+  request.method_settings.solver.discrete_steps = {0.01, 0.1};
+  EXPECT_EQ(problem(request), "discrete_steps applies to the discrete search, bnb and the hybrid only");
+  request.method = "bnb";
+  EXPECT_EQ(problem(request), "");
+  request = {};
+  request.method = "bnb";
+  request.method_settings.field = SolverField::kExact;
+  EXPECT_EQ(problem(request), "solver_field applies to the continuous methods only");
+  request = {};
+  request.method_settings.solver.starts = MethodSettings{}.solver.starts;
+  request.method_settings.problem.buffer = MethodSettings{}.problem.buffer;
+  EXPECT_EQ(problem(request), "");
+}
+
 // The hybrid checks its seeds as the discrete search checks placements, so it finds every grasp
 // that the discrete search at the seeds' steps finds. Only for the two-pose check: with motion
 // checks a continuous answer whose place leg is blocked is rejected, where the discrete search

@@ -45,5 +45,23 @@ TEST(CompareRequest, AnUnknownMethodIsNamedAsTheMethodsField) {
   EXPECT_THROW(request.Validate(), InvalidField);
 }
 
+// The methods of a comparison share their settings: one is refused only when none of them
+// reads it.
+TEST(CompareRequest, RefusesASettingNoneOfItsMethodsReads) {
+  CompareRequest request;
+  request.methods = {"discrete", "ipopt"};
+  request.method_settings.solver.max_seconds = 1;
+  EXPECT_NO_THROW(request.Validate());
+  request.method_settings.solver.starts = 5;
+  try {
+    request.Validate();
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidField& e) {
+    EXPECT_EQ(e.field(), "starts");
+  }
+  request.methods.push_back("hybrid");
+  EXPECT_NO_THROW(request.Validate());
+}
+
 }  // namespace
 }  // namespace placegrasp
