@@ -419,11 +419,12 @@ int RunInspect(const std::string& path, double scale) {
   const TriangleMesh mesh = LoadMesh(path).Scaled(scale);
   const MeshReport report = AnalyseMesh(mesh);
   std::printf("mesh %s (scale %g)\n%s", path.c_str(), scale, FormatMeshReport(report).c_str());
+  // What `filter` would say of it as the object: its size in metres, and its faces.
   try {
-    CheckMeshPlausible(report, MeshRole::kObject, "as an object, it");
-    std::printf("units             plausible for an object in metres\n");
+    CheckMeshPlausible(report, MeshRole::kObject, "it");
+    std::printf("as an object      accepted (a plausible size in metres, faces outward)\n");
   } catch (const std::invalid_argument& e) {
-    std::printf("units             warning: %s\n", e.what());
+    std::printf("as an object      refused: %s\n", e.what());
   }
   return 0;
 }

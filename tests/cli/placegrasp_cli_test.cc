@@ -544,8 +544,9 @@ TEST(PlacegraspCli, InspectReportsAMesh) {
   const CliRun run = Cli("inspect " + data + "/meshes/ycb/025_mug/nontextured.ply", dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("closed            yes"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("plausible for an object in metres"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("as an object      accepted"), std::string::npos) << run.out;
   const CliRun dave = Cli("inspect " + data + "/meshes/dave/m_to_f_plug/Electrical-Plug.dae", dir);
+  EXPECT_NE(dave.out.find("as an object      refused: it spans"), std::string::npos) << dave.out;
   EXPECT_NE(dave.out.find("set `scale: 0.1`"), std::string::npos) << dave.out;
 }
 
