@@ -208,6 +208,11 @@ void CheckStl(const std::string& path) {
     }
     return;
   }
+  if (first != std::string::npos && !binary_bytes && LowerCase(data.substr(first, 5)) == "solid") {
+    throw std::invalid_argument("mesh file '" + path + "' starts with '" + data.substr(first, 5) +
+                                "', and assimp reads an ASCII STL only when it starts with "
+                                "lower-case 'solid'; write 'solid' or export the mesh again");
+  }
   if (data.size() < 84) {
     throw std::invalid_argument(
         "mesh file '" + path +

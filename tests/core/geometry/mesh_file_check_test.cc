@@ -194,6 +194,11 @@ TEST_F(MeshFileCheck, RefusesCutStlFiles) {
   EXPECT_NE(ErrorFor("solid_extra.stl", solid + std::string(10, '\0'))
                 .find("is a binary STL of 694 bytes"),
             std::string::npos);
+  // Assimp cannot tell what an STL that starts with "SOLID" is and refuses it.
+  std::string upper = AsciiStl();
+  upper.replace(0, 5, "SOLID");
+  EXPECT_NE(ErrorFor("upper.stl", upper).find("starts with 'SOLID', and assimp reads an ASCII STL"),
+            std::string::npos);
   EXPECT_NE(ErrorFor("tiny.stl", std::string(40, 'x'))
                 .find("is not an STL: it does not start with 'solid' and is shorter"),
             std::string::npos);
