@@ -181,20 +181,17 @@ void CheckPly(const std::string& path) {
 }
 
 // Binary STL: an 80-byte header, a triangle count, 50 bytes a triangle; assimp takes a file of
-// exactly that size as binary, else one that starts with "solid" as ASCII. A binary header may
-// start with "solid" too, so a cut binary file is told apart by the NUL or non-ASCII bytes of
-// its header and count.
+// exactly that size as binary, else one whose first line starts with "solid" (after spaces and
+// tabs) as ASCII, and refuses the rest. A binary header may start with "solid" too, so a cut
+// binary file is told apart by the NUL bytes of its count, which ASCII never has.
 void CheckStl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::uint64_t declared = data.size() >= 84 ? ReadUnsigned(&data[80], 4, false) : 0;
   if (data.size() >= 84 && data.size() == 84 + 50 * declared) return;
-  const std::size_t first = data.find_first_not_of(" \t\r\n");
+  const std::size_t first = data.find_first_not_of(" \t");
   const bool starts_solid = first != std::string::npos && data.compare(first, 5, "solid") == 0;
-  const std::string head = data.substr(0, 84);
-  const bool binary_bytes = std::any_of(head.begin(), head.end(), [](char c) {
-    return c == '\0' || static_cast<unsigned char>(c) >= 128;
-  });
+  const bool binary_bytes = data.substr(0, 84).find('\0') != std::string::npos;
   if (starts_solid && !binary_bytes) {
     const std::size_t last_line_end = data.find_last_not_of(std::string(" \t\r\n\0", 5));
     const std::size_t last_line = data.find_last_of('\n', last_line_end);
@@ -208,10 +205,13 @@ void CheckStl(const std::string& path) {
     }
     return;
   }
-  if (first != std::string::npos && !binary_bytes && LowerCase(data.substr(first, 5)) == "solid") {
-    throw std::invalid_argument("mesh file '" + path + "' starts with '" + data.substr(first, 5) +
-                                "', and assimp reads an ASCII STL only when it starts with "
-                                "lower-case 'solid'; write 'solid' or export the mesh again");
+  const std::size_t word = data.find_first_not_of(" \t\r\n");
+  if (word != std::string::npos && !binary_bytes && LowerCase(data.substr(word, 5)) == "solid") {
+    const std::string start = word == first ? "'" + data.substr(word, 5) + "'" : "an empty line";
+    throw std::invalid_argument("mesh file '" + path + "' starts with " + start +
+                                ", and assimp reads an ASCII STL only when its first line starts "
+                                "with lower-case 'solid'; write 'solid' there or export the mesh "
+                                "again");
   }
   if (data.size() < 84) {
     throw std::invalid_argument(

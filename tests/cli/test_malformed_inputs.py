@@ -232,7 +232,7 @@ CASES = [
      {"m.stl": "SOLID m\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
                " endloop\nendfacet\nendsolid m\n"},
      ["inspect", "m.stl"], "mesh file 'm.stl' starts with 'SOLID', and assimp reads an ASCII STL only "
-     "when it starts with lower-case 'solid'; write 'solid' or export the mesh again"),
+     "when its first line starts with lower-case 'solid'; write 'solid' there or export the mesh again"),
     ("mesh: inspect a missing file", {}, ["inspect", "nowhere.ply"], "mesh file 'nowhere.ply' does not exist or is not a file"),
     # Grasp files.
     ("grasps: .npy of the wrong shape", {"g.npy": np.zeros((3, 5)), "s.yaml": with_grasps_file("g.npy")},

@@ -121,6 +121,10 @@ TEST_F(MeshFileCheck, AcceptsCompleteFilesAndTheirRoundTrip) {
   EXPECT_EQ(LoadMesh(big).faces.size(), f);  // assimp agrees the big-endian file is whole
   EXPECT_EQ(ErrorFor("d.stl", AsciiStl()), "");
   EXPECT_EQ(ErrorFor("e.stl", BinaryStl(f, f)), "");
+  std::string named = AsciiStl();
+  named.replace(0, 10, "solid Caf\xC3\xA9");  // a UTF-8 name is still ASCII STL to assimp
+  EXPECT_EQ(ErrorFor("named.stl", named), "");
+  EXPECT_EQ(LoadMesh(Write("named_load.stl", named)).faces.size(), f);
   // A binary STL whose header starts with "solid" is still binary when its size fits.
   std::string solid_header = BinaryStl(f, f);
   solid_header.replace(0, 5, "solid");
@@ -198,6 +202,8 @@ TEST_F(MeshFileCheck, RefusesCutStlFiles) {
   std::string upper = AsciiStl();
   upper.replace(0, 5, "SOLID");
   EXPECT_NE(ErrorFor("upper.stl", upper).find("starts with 'SOLID', and assimp reads an ASCII STL"),
+            std::string::npos);
+  EXPECT_NE(ErrorFor("empty_line.stl", "\n" + AsciiStl()).find("starts with an empty line"),
             std::string::npos);
   EXPECT_NE(ErrorFor("tiny.stl", std::string(40, 'x'))
                 .find("is not an STL: it does not start with 'solid' and is shorter"),
