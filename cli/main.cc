@@ -419,10 +419,15 @@ int RunInspect(const std::string& path, double scale) {
   const TriangleMesh mesh = LoadMesh(path).Scaled(scale);
   const MeshReport report = AnalyseMesh(mesh);
   std::printf("mesh %s (scale %g)\n%s", path.c_str(), scale, FormatMeshReport(report).c_str());
-  // What `filter` would say of it as the object: its size in metres, and its faces.
+  // Whether `filter` takes it as the object: a plausible size in metres, faces outward, and an
+  // inside (grasp contacts and the exact clearance check need one).
   try {
     CheckMeshPlausible(report, MeshRole::kObject, "it");
-    std::printf("as an object      accepted (a plausible size in metres, faces outward)\n");
+    if (!report.closed) {
+      throw std::invalid_argument("it is not closed (" + std::to_string(report.boundary_edges) +
+                                  " boundary edges), so its inside is undefined; close its holes");
+    }
+    std::printf("as an object      accepted (a plausible size in metres, closed, faces outward)\n");
   } catch (const std::invalid_argument& e) {
     std::printf("as an object      refused: %s\n", e.what());
   }
