@@ -176,6 +176,8 @@ void MethodSettings::RequireRead(const std::vector<std::string>& methods) const 
   const Reads hybrid = [](const Method& m) { return &m == &Find("hybrid"); };
   const Reads local = [&](const Method& m) { return hybrid(m) || &m == &Find("nlopt-direct"); };
   const Reads steps = [&](const Method& m) { return !continuous(m) || hybrid(m); };
+  // Ceres's least squares cannot express an objective (ceres_solver.h).
+  const Reads objective = [&](const Method& m) { return continuous(m) && &m != &Find("ceres"); };
   const char* const any_continuous = "the continuous methods";
   struct Setting {
     const char* field;
@@ -185,13 +187,14 @@ void MethodSettings::RequireRead(const std::vector<std::string>& methods) const 
   };
   const MethodSettings d;
   const Setting settings[] = {
-      {"objective", problem.objective != d.problem.objective, continuous, any_continuous},
+      {"objective", problem.objective != d.problem.objective, objective,
+       "the continuous methods but ceres"},
       {"margin_cap", problem.margin_cap != d.problem.margin_cap, continuous, any_continuous},
       {"buffer", problem.buffer != d.problem.buffer, continuous, any_continuous},
       {"prune_beyond", problem.prune_beyond != d.problem.prune_beyond, continuous, any_continuous},
       {"motion_spacing", problem.motion_spacing != d.problem.motion_spacing, continuous,
        any_continuous},
-      {"preferred", problem.preferred.size() != 0, continuous, any_continuous},
+      {"preferred", problem.preferred.size() != 0, objective, "the continuous methods but ceres"},
       {"solver_field", field != d.field, continuous, any_continuous},
       {"max_iterations", solver.max_iterations != d.solver.max_iterations, continuous,
        any_continuous},
@@ -200,7 +203,7 @@ void MethodSettings::RequireRead(const std::vector<std::string>& methods) const 
       {"starts", solver.starts != d.solver.starts, hybrid, "the hybrid method"},
       {"local", solver.local != d.solver.local, local, "the hybrid and nlopt-direct methods"},
       {"discrete_steps", !solver.discrete_steps.empty(), steps,
-       "the discrete search, bnb and the hybrid"},
+       "the discrete search, bnb and the hybrid method"},
   };
   for (const Setting& s : settings) {
     const bool read = std::any_of(methods.begin(), methods.end(),

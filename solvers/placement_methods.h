@@ -65,11 +65,12 @@ struct MethodSettings {
   /// `method` that is not the discrete search.
   void Validate(const std::string& method) const;
   /// Settings are shared by a run's methods and each reads what applies to it; a setting away
-  /// from its default that none of `methods` reads is refused rather than ignored.
-  /// @throws InvalidField naming it and its readers: "starts" "applies to the hybrid method
-  /// only"; `local` is read by the hybrid and nlopt-direct, `discrete_steps` by the discrete
-  /// search, bnb and the hybrid, every other solver and problem setting by the continuous
-  /// methods. Call it after Validate(method) for each method, which names an unknown one.
+  /// from its default that none of `methods` reads is refused rather than ignored. The readers:
+  /// `starts` the hybrid; `local` the hybrid and nlopt-direct; `discrete_steps` the discrete
+  /// search, bnb and the hybrid; `objective` and `preferred` the continuous methods but Ceres; every other
+  /// solver and problem setting, and `field`, the continuous methods.
+  /// @throws InvalidField naming the setting, e.g. starts: "applies to the hybrid method only".
+  /// Call it after Validate(method) for each method, which names an unknown one.
   void RequireRead(const std::vector<std::string>& methods) const;
 };
 

@@ -75,8 +75,15 @@ TEST(FilterRequest, RefusesASettingItsMethodDoesNotRead) {
   request = {};
   request.method = "ipopt";
   request.method_settings.solver.discrete_steps = {0.01, 0.1};
-  EXPECT_EQ(problem(request), "discrete_steps applies to the discrete search, bnb and the hybrid only");
+  EXPECT_EQ(problem(request),
+            "discrete_steps applies to the discrete search, bnb and the hybrid method only");
   request.method = "bnb";
+  EXPECT_EQ(problem(request), "");
+  request = {};
+  request.method = "ceres";
+  request.method_settings.problem.objective = PlacementObjective::kClosestToPreferred;
+  EXPECT_EQ(problem(request), "objective applies to the continuous methods but ceres only");
+  request.method = "ipopt";
   EXPECT_EQ(problem(request), "");
   request = {};
   request.method = "bnb";
